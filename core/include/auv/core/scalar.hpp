@@ -1,0 +1,61 @@
+// The scalar abstraction of the core. Every algorithm is a template on a scalar type T and
+// reaches the math it needs only through Math<T>, so that a new scalar (fixed point) is added by
+// specialising Math<T> and scalar conversions, never by editing the algorithms.
+//
+// Contract of Math<T> (every specialisation):
+//   T    fromDouble(double)   constexpr conversion of a constant; used for compile-time gains
+//   double toDouble(T)        host-side inspection only (tests, logs); never in the control step
+//   T    sin(T), cos(T)       radians, any finite argument
+//   T    tanh(T)
+//   T    sqrt(T)              argument >= 0; negative gives 0
+//   T    exp(T)               used at start-up only (observer gains)
+//   T    signedPow(T x, T a)  sgn(x)|x|^a for a in (0, 2); exactly 0 at x = 0 (never log 0)
+//   T    abs(T), min, max, clamp
+//   bool isFinite(T)
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+#include "auv/core/config.hpp"
+
+namespace auv {
+
+template <class T>
+struct Math;
+
+namespace detail {
+template <class T>
+struct IeeeMath {
+  static constexpr T fromDouble(double v) { return static_cast<T>(v); }
+  static constexpr double toDouble(T v) { return static_cast<double>(v); }
+  static T sin(T x) { return std::sin(x); }
+  static T cos(T x) { return std::cos(x); }
+  static T tanh(T x) { return std::tanh(x); }
+  static T exp(T x) { return std::exp(x); }
+  static T sqrt(T x) { return x > T(0) ? std::sqrt(x) : T(0); }
+  static T abs(T x) { return std::fabs(x); }
+  static T signedPow(T x, T a) {
+    if (x == T(0)) return T(0);
+    const T m = std::pow(std::fabs(x), a);
+    return x < T(0) ? -m : m;
+  }
+  static bool isFinite(T x) { return std::isfinite(x); }
+  static constexpr T min(T a, T b) { return b < a ? b : a; }
+  static constexpr T max(T a, T b) { return a < b ? b : a; }
+  static constexpr T clamp(T x, T lo, T hi) { return x < lo ? lo : (hi < x ? hi : x); }
+};
+}  // namespace detail
+
+template <>
+struct Math<double> : detail::IeeeMath<double> {};
+template <>
+struct Math<float> : detail::IeeeMath<float> {};
+
+/// Shorthand for a compile-time constant in scalar T: kT<T>(0.6).
+template <class T>
+constexpr T sc(double v) {
+  return Math<T>::fromDouble(v);
+}
+
+}  // namespace auv

@@ -1,0 +1,1 @@
+#include "auv/core/scalar.hpp"

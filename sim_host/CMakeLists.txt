@@ -1,0 +1,1 @@
+# Host-only: the plant simulator, scenarios, metrics and the auv-sim main program.

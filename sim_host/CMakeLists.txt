@@ -1,1 +1,16 @@
 # Host-only: the plant simulator, scenarios, metrics and the auv-sim main program.
+add_library(auv_sim STATIC src/plant.cpp src/scenario.cpp src/metrics.cpp src/run.cpp)
+target_include_directories(auv_sim PUBLIC include)
+target_link_libraries(auv_sim PUBLIC auv_core)
+auv_host_flags(auv_sim)
+
+add_library(auv_assert_abort OBJECT src/assert_abort.cpp)
+target_link_libraries(auv_assert_abort PRIVATE auv_core)
+
+add_executable(auv-sim src/main.cpp)
+target_link_libraries(auv-sim PRIVATE auv_assert_abort)
+target_link_libraries(auv-sim PRIVATE auv_sim)
+target_compile_definitions(auv-sim PRIVATE
+  AUV_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios"
+  AUV_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
+auv_host_flags(auv-sim)

@@ -1,1 +1,20 @@
-#include "auv/core/scalar.hpp"
+// Explicit instantiation of the core for every scalar the project ships, so that each one is
+// compiled under the firmware warning set on every build.
+#include "auv/core/paper_params.hpp"
+
+namespace auv {
+
+template class Leso<double>;
+template class Leso<float>;
+template class NtsmLaw<double>;
+template class NtsmLaw<float>;
+template class LadrcLaw<double>;
+template class LadrcLaw<float>;
+template class HeadingUnwrapper<double>;
+template class HeadingUnwrapper<float>;
+template class HelixTrajectory<double>;
+template class HelixTrajectory<float>;
+template class TrackingController<double>;
+template class TrackingController<float>;
+
+}  // namespace auv

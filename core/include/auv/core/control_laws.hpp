@@ -1,0 +1,113 @@
+// The two state-error feedback laws of one channel. Both are pure: U = law(z, reference).
+//
+//   e = z1 - r,  edot = z2 - rdot
+//
+// NTSM (SPEC.md section 4, the paper's (27) and (31), with sgn(edot) kept in every channel):
+//   S = e + (1/beta) sgn(edot) |edot|^lambda
+//   U = -( (beta/lambda) sgn(edot) |edot|^(2-lambda) + J S + sigma tanh(S) + z3 - rddot )
+//
+// LADRC (SPEC.md section 5, Gao 2003):
+//   U = kp (r - z1) + kd (c1 rdot - z2) - z3 + c2 rddot,  kp = wc^2, kd = 2 wc,
+//   c1, c2 in {0, 1}: whether the reference's rate and acceleration are fed forward.
+#pragma once
+
+#include "auv/core/scalar.hpp"
+
+namespace auv {
+
+template <class T>
+struct ChannelReference {
+  T r{0};     ///< reference
+  T rd{0};    ///< its first derivative
+  T rdd{0};   ///< its second derivative
+};
+
+template <class T>
+struct ChannelEstimate {
+  T z1{0}, z2{0}, z3{0};
+};
+
+template <class T>
+struct NtsmGains {
+  T beta;    ///< > 0
+  T lambda;  ///< in (1, 2)
+  T j;       ///< reaching-law linear gain J > 0
+  T sigma;   ///< reaching-law tanh gain > 0 (bound of the observer's error)
+
+  constexpr bool valid() const {
+    return beta > T(0) && lambda > T(1) && lambda < T(2) && j > T(0) && sigma > T(0);
+  }
+};
+
+template <class T>
+class NtsmLaw {
+ public:
+  /// Gains must satisfy valid(); otherwise a contract violation is reported and the law
+  /// outputs 0 (never a NaN).
+  explicit NtsmLaw(const NtsmGains<T>& g)
+      : ok_(g.valid()),
+        inv_beta_(ok_ ? T(1) / g.beta : T(0)),
+        beta_over_lambda_(ok_ ? g.beta / g.lambda : T(0)),
+        lambda_(g.lambda),
+        two_minus_lambda_(T(2) - g.lambda),
+        j_(g.j),
+        sigma_(g.sigma) {
+    AUV_ASSERT(ok_);
+  }
+
+  /// Sliding variable S for the given errors.
+  T slidingSurface(T e, T edot) const {
+    return e + inv_beta_ * Math<T>::signedPow(edot, lambda_);
+  }
+
+  T update(const ChannelEstimate<T>& z, const ChannelReference<T>& ref) const {
+    if (!ok_) return T(0);
+    const T e = z.z1 - ref.r;
+    const T edot = z.z2 - ref.rd;
+    const T s = slidingSurface(e, edot);
+    return -(beta_over_lambda_ * Math<T>::signedPow(edot, two_minus_lambda_) + j_ * s +
+             sigma_ * Math<T>::tanh(s) + z.z3 - ref.rdd);
+  }
+
+ private:
+  bool ok_;
+  T inv_beta_, beta_over_lambda_, lambda_, two_minus_lambda_, j_, sigma_;
+};
+
+template <class T>
+struct LadrcGains {
+  T wc_rad_s;            ///< controller bandwidth, > 0
+  bool feed_rate;        ///< feed rdot forward (c1)
+  bool feed_accel;       ///< feed rddot forward (c2)
+  constexpr bool valid() const { return wc_rad_s > T(0); }
+};
+
+template <class T>
+class LadrcLaw {
+ public:
+  explicit LadrcLaw(const LadrcGains<T>& g)
+      : ok_(g.valid()),
+        kp_(g.wc_rad_s * g.wc_rad_s),
+        kd_(T(2) * g.wc_rad_s),
+        feed_rate_(g.feed_rate),
+        feed_accel_(g.feed_accel) {
+    AUV_ASSERT(ok_);
+  }
+
+  T update(const ChannelEstimate<T>& z, const ChannelReference<T>& ref) const {
+    if (!ok_) return T(0);
+    const T rd = feed_rate_ ? ref.rd : T(0);
+    const T rdd = feed_accel_ ? ref.rdd : T(0);
+    return kp_ * (ref.r - z.z1) + kd_ * (rd - z.z2) - z.z3 + rdd;
+  }
+
+  T kp() const { return kp_; }
+  T kd() const { return kd_; }
+
+ private:
+  bool ok_;
+  T kp_, kd_;
+  bool feed_rate_, feed_accel_;
+};
+
+}  // namespace auv

@@ -1,0 +1,71 @@
+// Decoupling of SPEC.md section 2: the virtual control U = B(theta, psi) tau and its inverse.
+//
+// The upper-left block of B is R(theta, psi) diag(1/m11, 1/m22, 1/m33) with R orthonormal, so
+//   tau_uvw = diag(m11, m22, m33) R^T U_xyz,  tau_q = m55 U_theta,  tau_r = m66 cos(theta) U_psi,
+// a closed form with no general inverse and no allocation.
+//
+// Guard near theta = +-90 deg: B is singular there (the yaw channel loses its actuator:
+// psi' = r / cos(theta)). The pitch used in both maps is clamped to +-pitch_limit_rad, and the
+// result says whether the clamp acted so the caller can flag it. With the clamp, every output
+// is finite for finite input.
+#pragma once
+
+#include "auv/core/scalar.hpp"
+#include "auv/core/types.hpp"
+
+namespace auv {
+
+/// Rigid-body plus added inertia of the five degrees of freedom (kg, kg, kg, kg m^2, kg m^2).
+template <class T>
+struct VehicleInertia {
+  T m11, m22, m33, m55, m66;
+};
+
+template <class T>
+struct Attitude {
+  T sin_theta, cos_theta, sin_psi, cos_psi;
+  bool pitch_guarded;  ///< |theta| exceeded the limit and was clamped
+};
+
+/// Trigonometry of the attitude used by both maps; computed once per control step.
+template <class T>
+Attitude<T> makeAttitude(T theta_rad, T psi_rad, T pitch_limit_rad) {
+  using M = Math<T>;
+  const T th = M::clamp(theta_rad, -pitch_limit_rad, pitch_limit_rad);
+  return Attitude<T>{M::sin(th), M::cos(th), M::sin(psi_rad), M::cos(psi_rad),
+                     !(th == theta_rad)};
+}
+
+/// tau = B^-1 U.
+template <class T>
+Vec5<T> thrustFromVirtual(const Vec5<T>& u, const Attitude<T>& a, const VehicleInertia<T>& m) {
+  const T cc = a.cos_psi * a.cos_theta;
+  const T sc = a.sin_psi * a.cos_theta;
+  const T cs = a.cos_psi * a.sin_theta;
+  const T ss = a.sin_psi * a.sin_theta;
+  Vec5<T> tau;
+  tau(0) = m.m11 * (cc * u(0) + sc * u(1) - a.sin_theta * u(2));
+  tau(1) = m.m22 * (a.cos_psi * u(1) - a.sin_psi * u(0));
+  tau(2) = m.m33 * (cs * u(0) + ss * u(1) + a.cos_theta * u(2));
+  tau(3) = m.m55 * u(3);
+  tau(4) = m.m66 * a.cos_theta * u(4);
+  return tau;
+}
+
+/// U = B tau. With the pitch clamp, the yaw entry uses the clamped cos(theta) so that this is
+/// the exact inverse of thrustFromVirtual().
+template <class T>
+Vec5<T> virtualFromThrust(const Vec5<T>& tau, const Attitude<T>& a, const VehicleInertia<T>& m) {
+  const T fu = tau(0) / m.m11;
+  const T fv = tau(1) / m.m22;
+  const T fw = tau(2) / m.m33;
+  Vec5<T> u;
+  u(0) = a.cos_psi * a.cos_theta * fu - a.sin_psi * fv + a.cos_psi * a.sin_theta * fw;
+  u(1) = a.sin_psi * a.cos_theta * fu + a.cos_psi * fv + a.sin_psi * a.sin_theta * fw;
+  u(2) = -a.sin_theta * fu + a.cos_theta * fw;
+  u(3) = tau(3) / m.m55;
+  u(4) = tau(4) / (m.m66 * a.cos_theta);
+  return u;
+}
+
+}  // namespace auv

@@ -1,0 +1,133 @@
+// The five-channel trajectory-tracking controller: per channel a LESO plus a feedback law
+// (NTSM-ADRDC or the LADRC baseline), composed into thrust through the decoupling map.
+//
+// One control step, update(measurement, reference):
+//   1. unwrap the measured heading;
+//   2. each channel's LESO predicts with the virtual control actually applied over the last
+//      period, then corrects with this sample's measurement;
+//   3. each channel's law gives the virtual control U_i;
+//   4. tau = B^-1(theta, psi) U with the measured attitude (pitch guarded);
+//   5. every tau_i is checked finite; if one is not, the whole output is zero and flagged.
+// The virtual control recorded for the next prediction is U; a caller that saturates or
+// allocates thrust reports what was really applied with setAppliedThrust(), so the observers
+// see the plant's real input and do not wind up.
+#pragma once
+
+#include <cstdint>
+
+#include "auv/core/control_laws.hpp"
+#include "auv/core/decoupling.hpp"
+#include "auv/core/heading.hpp"
+#include "auv/core/leso.hpp"
+#include "auv/core/trajectory.hpp"
+#include "auv/core/types.hpp"
+
+namespace auv {
+
+enum class LawKind : std::uint8_t { kNtsm = 0, kLadrc = 1 };
+
+template <class T>
+struct ControllerConfig {
+  LawKind law;
+  T period_s;             ///< control period h, s (> 0)
+  T observer_bw_rad_s;    ///< LESO bandwidth w0, rad/s (> 0), same for all channels
+  NtsmGains<T> ntsm[kNumChannels];
+  LadrcGains<T> ladrc[kNumChannels];
+  VehicleInertia<T> inertia;
+  T pitch_limit_rad;      ///< decoupling guard, in (0, pi/2)
+};
+
+/// One navigation sample: position (m, north-east-down), pitch (rad), heading (rad, wrapped
+/// to (-pi, pi] as a compass gives it; an unwrapped heading is accepted too).
+template <class T>
+struct Measurement {
+  T x_m, y_m, z_m, theta_rad, psi_rad;
+};
+
+enum StatusFlag : std::uint8_t {
+  kStatusPitchGuarded = 1u << 0,  ///< |theta| beyond the decoupling guard; clamped
+  kStatusNonFinite = 1u << 1,     ///< a non-finite value reached the output; output zeroed
+};
+
+template <class T>
+struct ControlOutput {
+  Vec5<T> tau;        ///< thrust [N N N N m N m]
+  Vec5<T> u_virtual;  ///< virtual control U (channel accelerations)
+  std::uint8_t status;
+};
+
+template <class T>
+class TrackingController {
+ public:
+  explicit TrackingController(const ControllerConfig<T>& cfg)
+      : cfg_(cfg),
+        gains_(lesoGainsZoh(cfg.observer_bw_rad_s, cfg.period_s)),
+        leso_{Leso<T>(gains_), Leso<T>(gains_), Leso<T>(gains_), Leso<T>(gains_), Leso<T>(gains_)},
+        ntsm_{NtsmLaw<T>(cfg.ntsm[0]), NtsmLaw<T>(cfg.ntsm[1]), NtsmLaw<T>(cfg.ntsm[2]),
+              NtsmLaw<T>(cfg.ntsm[3]), NtsmLaw<T>(cfg.ntsm[4])},
+        ladrc_{LadrcLaw<T>(cfg.ladrc[0]), LadrcLaw<T>(cfg.ladrc[1]), LadrcLaw<T>(cfg.ladrc[2]),
+               LadrcLaw<T>(cfg.ladrc[3]), LadrcLaw<T>(cfg.ladrc[4])} {
+    reset();
+  }
+
+  /// Forget all state. The next update() initialises every observer from its measurement
+  /// (z = [y, 0, 0]) and assumes zero applied control, so a restart gives no thrust kick from
+  /// stale estimates.
+  void reset() {
+    for (auto& l : leso_) l.reset();
+    heading_.reset();
+    u_applied_.setZero();
+    attitude_ = makeAttitude(T(0), T(0), cfg_.pitch_limit_rad);
+  }
+
+  ControlOutput<T> update(const Measurement<T>& m, const ReferenceSample<T>& ref) {
+    const T psi = heading_.update(m.psi_rad, ref.r(kChPsi));
+    const T y[kNumChannels] = {m.x_m, m.y_m, m.z_m, m.theta_rad, psi};
+    ControlOutput<T> out;
+    out.status = 0;
+    for (std::size_t i = 0; i < kNumChannels; ++i) {
+      const auto k = Eigen::Index(i);
+      leso_[i].update(y[i], u_applied_(k));
+      const ChannelEstimate<T> z{leso_[i].z1(), leso_[i].z2(), leso_[i].z3()};
+      const ChannelReference<T> r = ref.channel(i);
+      out.u_virtual(k) = cfg_.law == LawKind::kNtsm ? ntsm_[i].update(z, r) : ladrc_[i].update(z, r);
+    }
+    attitude_ = makeAttitude(m.theta_rad, m.psi_rad, cfg_.pitch_limit_rad);
+    if (attitude_.pitch_guarded) out.status |= kStatusPitchGuarded;
+    out.tau = thrustFromVirtual(out.u_virtual, attitude_, cfg_.inertia);
+    bool finite = true;
+    for (Eigen::Index k = 0; k < 5; ++k) {
+      finite = finite && Math<T>::isFinite(out.tau(k)) && Math<T>::isFinite(out.u_virtual(k));
+    }
+    if (!finite) {
+      out.tau.setZero();
+      out.u_virtual.setZero();
+      out.status |= kStatusNonFinite;
+    }
+    u_applied_ = out.u_virtual;
+    return out;
+  }
+
+  /// Reports the thrust actually applied after this step's update() (after saturation or
+  /// allocation). The observers' next prediction uses B(theta, psi) tau_applied, with the
+  /// attitude of the last update().
+  void setAppliedThrust(const Vec5<T>& tau_applied) {
+    u_applied_ = virtualFromThrust(tau_applied, attitude_, cfg_.inertia);
+  }
+
+  const Leso<T>& observer(std::size_t channel) const { return leso_[channel]; }
+  const ControllerConfig<T>& config() const { return cfg_; }
+  const Vec5<T>& appliedVirtualControl() const { return u_applied_; }
+
+ private:
+  ControllerConfig<T> cfg_;
+  LesoGains<T> gains_;
+  Leso<T> leso_[kNumChannels];
+  NtsmLaw<T> ntsm_[kNumChannels];
+  LadrcLaw<T> ladrc_[kNumChannels];
+  HeadingUnwrapper<T> heading_;
+  Vec5<T> u_applied_;
+  Attitude<T> attitude_{};
+};
+
+}  // namespace auv

@@ -1,0 +1,44 @@
+// One closed-loop case: the plant in double, the controller in the chosen scalar.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "auv/core/tracking_controller.hpp"
+#include "auv/sim/metrics.hpp"
+#include "auv/sim/scenario.hpp"
+
+namespace auv::sim {
+
+enum class ScalarKind { kDouble, kFloat };
+
+const char* scalarName(ScalarKind s);
+const char* lawName(LawKind l);
+bool parseScalar(const std::string& s, ScalarKind& out);
+bool parseLaw(const std::string& s, LawKind& out);
+
+/// One row per control instant t_k: the state measured there, the reference, the thrust the
+/// controller produced from that measurement (held until t_{k+1}), and E(t_k).
+struct SampleRow {
+  double t_s;
+  std::array<double, 5> eta, ref, tau;
+  std::array<double, 3> ref_rate;
+  double e_m;
+  unsigned status;
+};
+
+struct CaseResult {
+  std::string scenario;
+  LawKind law;
+  ScalarKind scalar;
+  std::vector<SampleRow> rows;
+  Metrics metrics;
+};
+
+CaseResult runCase(const Scenario& sc, LawKind law, ScalarKind scalar);
+
+/// Writes the rows as CSV with a header line. Returns false if the file cannot be written.
+bool writeCsv(const CaseResult& r, const std::string& path);
+
+}  // namespace auv::sim

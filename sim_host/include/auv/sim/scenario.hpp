@@ -1,0 +1,48 @@
+// Scenarios: small key = value text files a user copies and edits (README "Scenario files").
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "auv/sim/plant.hpp"
+
+namespace auv::sim {
+
+struct PaperFigures {  ///< the paper's reported values for a case, shown beside ours
+  std::optional<double> max_m, min_m, avg_m, converge_s;
+};
+
+struct Scenario {
+  std::string name = "unnamed";
+  std::string source;  ///< file it was read from
+
+  double duration_s = 100.0;
+  double control_period_s = 0.05;
+  double plant_step_s = 0.001;
+  double observer_bandwidth_rad_s = 15.0;
+
+  double window_start_s = 20.0;
+  double converge_threshold_m = 0.05;
+
+  // Helix reference (SPEC.md section 6).
+  double ref_center_x_m = 5, ref_center_y_m = 5, ref_radius_m = 10, ref_rate_rad_s = 0.03;
+  double ref_z0_m = 0, ref_descent_m_s = 0.05, ref_pitch_rad = 0.03;
+  double ref_yaw0_rad = 0, ref_yaw_rate_rad_s = 0.03;
+
+  PlantState initial{};
+  Environment environment{};
+  PlantParams plant{};
+
+  PaperFigures paper_ntsm, paper_ladrc;
+};
+
+/// Parses scenario text. On error returns false and sets `error` to one line naming the
+/// problem (with the line number). Unknown keys, duplicate keys, malformed numbers and values
+/// out of range are all errors.
+bool parseScenario(const std::string& text, const std::string& source, Scenario& out,
+                   std::string& error);
+
+/// Reads and parses a file; an unreadable file is an error like any other.
+bool loadScenario(const std::string& path, Scenario& out, std::string& error);
+
+}  // namespace auv::sim

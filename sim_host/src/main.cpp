@@ -1,0 +1,187 @@
+// auv-sim: runs the paper's cases (or the user's scenarios) and prints the paper's tables.
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <sys/stat.h>
+#include <vector>
+
+#include "auv/sim/run.hpp"
+#include "auv/sim/scenario.hpp"
+
+#ifndef AUV_SCENARIO_DIR
+#error "AUV_SCENARIO_DIR must point at the shipped scenarios"
+#endif
+#ifndef AUV_TOOLS_DIR
+#error "AUV_TOOLS_DIR must point at tools/"
+#endif
+
+namespace {
+
+using namespace auv;
+using namespace auv::sim;
+
+constexpr int kExitBadInput = 2;
+
+void usage(std::FILE* f) {
+  std::fprintf(f,
+R"(usage: auv-sim [options] [SCENARIO_FILE...]
+
+Runs NTSM-ADRDC and the LADRC baseline on each scenario (default: the paper's two,
+paper-undisturbed and paper-disturbed), prints the paper's Table 2/3 beside ours, and writes
+per-case CSV time series and PNG figures into the output folder.
+
+options:
+  --controller ntsm|ladrc   run only this controller (default: both)
+  --scalar double|float     scalar type of the controller (default: double); the plant is
+                            always double
+  --out DIR                 output folder for CSV and PNG (default: out)
+  --no-plots                write CSV only
+  --json                    print one JSON object per case on stdout instead of the table
+  -h, --help                this text
+
+exit status: 0 success, 1 a run or an output failed, 2 bad input.
+scenario keys: see README.md "Scenario files"; shipped: %s
+)", AUV_SCENARIO_DIR);
+}
+
+[[noreturn]] void badInput(const std::string& msg) {
+  std::fprintf(stderr, "auv-sim: error: %s\n", msg.c_str());
+  std::exit(kExitBadInput);
+}
+
+std::string fmt(double v, const char* f = "%.5f") {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+std::string fmtOpt(const std::optional<double>& v, const char* f = "%.5f") {
+  return v ? fmt(*v, f) : std::string("-");
+}
+
+std::string convergeText(double c) { return c < 0 ? std::string("never") : fmt(c, "%.2f"); }
+
+void printJson(const CaseResult& r) {
+  const Metrics& m = r.metrics;
+  std::printf(
+      "{\"scenario\": \"%s\", \"controller\": \"%s\", \"scalar\": \"%s\", \"max_m\": %.9g, "
+      "\"min_m\": %.9g, \"avg_m\": %.9g, \"converge_s\": %s, \"window_start_s\": %.9g, "
+      "\"samples_in_window\": %d}\n",
+      r.scenario.c_str(), lawName(r.law), scalarName(r.scalar), m.max_m, m.min_m, m.avg_m,
+      m.converge_s < 0 ? "null" : fmt(m.converge_s, "%.3f").c_str(), m.window_start_s,
+      m.samples_in_window);
+}
+
+bool makeDir(const std::string& d) {
+  struct stat st {};
+  if (stat(d.c_str(), &st) == 0) return S_ISDIR(st.st_mode);
+  return mkdir(d.c_str(), 0755) == 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<LawKind> laws = {LawKind::kNtsm, LawKind::kLadrc};
+  ScalarKind scalar = ScalarKind::kDouble;
+  std::string out_dir = "out";
+  bool json = false, plots = true;
+  std::vector<std::string> files;
+
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&](const char* flag) -> std::string {
+      if (i + 1 >= argc) badInput(std::string(flag) + " needs a value");
+      return argv[++i];
+    };
+    if (a == "-h" || a == "--help") {
+      usage(stdout);
+      return 0;
+    } else if (a == "--controller") {
+      LawKind l{};
+      const std::string v = value("--controller");
+      if (!parseLaw(v, l)) badInput("--controller must be ntsm or ladrc, not '" + v + "'");
+      laws = {l};
+    } else if (a == "--scalar") {
+      const std::string v = value("--scalar");
+      if (!parseScalar(v, scalar)) badInput("--scalar must be double or float, not '" + v + "'");
+    } else if (a == "--out") {
+      out_dir = value("--out");
+      if (out_dir.empty()) badInput("--out needs a folder name");
+    } else if (a == "--json") {
+      json = true;
+    } else if (a == "--no-plots") {
+      plots = false;
+    } else if (!a.empty() && a[0] == '-') {
+      badInput("unknown option '" + a + "' (see --help)");
+    } else {
+      files.push_back(a);
+    }
+  }
+  if (files.empty()) {
+    files = {std::string(AUV_SCENARIO_DIR) + "/paper-undisturbed.scn",
+             std::string(AUV_SCENARIO_DIR) + "/paper-disturbed.scn"};
+  }
+  std::vector<Scenario> scenarios;
+  for (const auto& f : files) {
+    Scenario s;
+    std::string err;
+    if (!loadScenario(f, s, err)) badInput(err);
+    scenarios.push_back(s);
+  }
+  if (!makeDir(out_dir)) badInput("cannot create output folder '" + out_dir + "'");
+
+  int status = 0;
+  std::vector<CaseResult> results;
+  for (const Scenario& s : scenarios) {
+    std::vector<std::string> csvs;
+    for (LawKind l : laws) {
+      std::fprintf(stderr, "auv-sim: running %s / %s / %s (%.0f s)...\n", s.name.c_str(),
+                   lawName(l), scalarName(scalar), s.duration_s);
+      CaseResult r = runCase(s, l, scalar);
+      const std::string csv =
+          out_dir + "/" + s.name + "_" + lawName(l) + "_" + scalarName(scalar) + ".csv";
+      if (!writeCsv(r, csv)) {
+        std::fprintf(stderr, "auv-sim: error: cannot write %s\n", csv.c_str());
+        status = 1;
+      } else {
+        csvs.push_back(csv);
+      }
+      if (json) printJson(r);
+      results.push_back(std::move(r));
+    }
+    if (plots && !csvs.empty()) {
+      std::string cmd = "/usr/bin/python3 '" + std::string(AUV_TOOLS_DIR) +
+                        "/plot_case.py' --out '" + out_dir + "' --name '" + s.name + "_" +
+                        scalarName(scalar) + "'";
+      for (const auto& c : csvs) cmd += " '" + c + "'";
+      if (std::system(cmd.c_str()) != 0) {
+        std::fprintf(stderr, "auv-sim: warning: plotting failed (is python3-matplotlib "
+                             "installed? tools/setup.sh installs it); CSV files are written\n");
+        status = 1;
+      }
+    }
+  }
+
+  if (!json) {
+    std::printf("\n%-20s %-6s %-6s | %-9s %-9s %-9s %-8s | %-9s %-9s %-9s %-8s\n", "scenario",
+                "ctrl", "scalar", "max_m", "min_m", "avg_m", "conv_s", "paper max", "min",
+                "avg", "conv");
+    std::printf("%s\n", std::string(118, '-').c_str());
+    for (const CaseResult& r : results) {
+      const Scenario* s = nullptr;
+      for (const auto& sc : scenarios)
+        if (sc.name == r.scenario) s = &sc;
+      const PaperFigures& p = r.law == LawKind::kNtsm ? s->paper_ntsm : s->paper_ladrc;
+      std::printf("%-20s %-6s %-6s | %-9s %-9s %-9s %-8s | %-9s %-9s %-9s %-8s\n",
+                  r.scenario.c_str(), lawName(r.law), scalarName(r.scalar),
+                  fmt(r.metrics.max_m).c_str(), fmt(r.metrics.min_m).c_str(),
+                  fmt(r.metrics.avg_m).c_str(), convergeText(r.metrics.converge_s).c_str(),
+                  fmtOpt(p.max_m).c_str(), fmtOpt(p.min_m).c_str(), fmtOpt(p.avg_m).c_str(),
+                  fmtOpt(p.converge_s, "%.0f").c_str());
+    }
+    std::printf("\nmetrics: E at the control instants with t >= window start (20 s undisturbed, "
+                "26 s disturbed); conv_s: E < threshold (0.05 m) from then on.\n"
+                "outputs: %s/\n", out_dir.c_str());
+  }
+  return status;
+}

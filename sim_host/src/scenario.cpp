@@ -1,0 +1,182 @@
+#include "auv/sim/scenario.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace auv::sim {
+namespace {
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return "";
+  const auto e = s.find_last_not_of(" \t\r");
+  return s.substr(b, e - b + 1);
+}
+
+bool parseNumber(const std::string& v, double& out) {
+  if (v.empty()) return false;
+  errno = 0;
+  char* end = nullptr;
+  const double d = std::strtod(v.c_str(), &end);
+  if (errno != 0 || end == v.c_str() || *end != '\0' || !std::isfinite(d)) return false;
+  out = d;
+  return true;
+}
+
+enum class Range { kAny, kPositive, kNonNegative, kPitch };
+
+struct Key {
+  std::function<void(Scenario&, double)> set;
+  Range range;
+};
+
+const std::map<std::string, Key>& numericKeys() {
+  static const std::map<std::string, Key> keys = [] {
+    std::map<std::string, Key> k;
+    auto add = [&k](const char* name, Range r, auto member) {
+      k[name] = Key{[member](Scenario& s, double v) { member(s) = v; }, r};
+    };
+    add("duration_s", Range::kPositive, [](Scenario& s) -> double& { return s.duration_s; });
+    add("control_period_s", Range::kPositive, [](Scenario& s) -> double& { return s.control_period_s; });
+    add("plant_step_s", Range::kPositive, [](Scenario& s) -> double& { return s.plant_step_s; });
+    add("observer_bandwidth_rad_s", Range::kPositive, [](Scenario& s) -> double& { return s.observer_bandwidth_rad_s; });
+    add("metrics.window_start_s", Range::kNonNegative, [](Scenario& s) -> double& { return s.window_start_s; });
+    add("metrics.converge_threshold_m", Range::kPositive, [](Scenario& s) -> double& { return s.converge_threshold_m; });
+    add("reference.center_x_m", Range::kAny, [](Scenario& s) -> double& { return s.ref_center_x_m; });
+    add("reference.center_y_m", Range::kAny, [](Scenario& s) -> double& { return s.ref_center_y_m; });
+    add("reference.radius_m", Range::kNonNegative, [](Scenario& s) -> double& { return s.ref_radius_m; });
+    add("reference.rate_rad_s", Range::kAny, [](Scenario& s) -> double& { return s.ref_rate_rad_s; });
+    add("reference.z0_m", Range::kAny, [](Scenario& s) -> double& { return s.ref_z0_m; });
+    add("reference.descent_m_s", Range::kAny, [](Scenario& s) -> double& { return s.ref_descent_m_s; });
+    add("reference.pitch_rad", Range::kPitch, [](Scenario& s) -> double& { return s.ref_pitch_rad; });
+    add("reference.yaw0_rad", Range::kAny, [](Scenario& s) -> double& { return s.ref_yaw0_rad; });
+    add("reference.yaw_rate_rad_s", Range::kAny, [](Scenario& s) -> double& { return s.ref_yaw_rate_rad_s; });
+    add("initial.x_m", Range::kAny, [](Scenario& s) -> double& { return s.initial.eta[0]; });
+    add("initial.y_m", Range::kAny, [](Scenario& s) -> double& { return s.initial.eta[1]; });
+    add("initial.z_m", Range::kAny, [](Scenario& s) -> double& { return s.initial.eta[2]; });
+    add("initial.theta_rad", Range::kPitch, [](Scenario& s) -> double& { return s.initial.eta[3]; });
+    add("initial.psi_rad", Range::kAny, [](Scenario& s) -> double& { return s.initial.eta[4]; });
+    add("initial.u_m_s", Range::kAny, [](Scenario& s) -> double& { return s.initial.nu[0]; });
+    add("initial.v_m_s", Range::kAny, [](Scenario& s) -> double& { return s.initial.nu[1]; });
+    add("initial.w_m_s", Range::kAny, [](Scenario& s) -> double& { return s.initial.nu[2]; });
+    add("initial.q_rad_s", Range::kAny, [](Scenario& s) -> double& { return s.initial.nu[3]; });
+    add("initial.r_rad_s", Range::kAny, [](Scenario& s) -> double& { return s.initial.nu[4]; });
+    add("current.north_m_s", Range::kAny, [](Scenario& s) -> double& { return s.environment.current_north_m_s; });
+    add("current.east_m_s", Range::kAny, [](Scenario& s) -> double& { return s.environment.current_east_m_s; });
+    add("disturbance.scale", Range::kNonNegative, [](Scenario& s) -> double& { return s.environment.disturbance_scale; });
+    return k;
+  }();
+  return keys;
+}
+
+bool setPaperKey(const std::string& key, double v, Scenario& s) {
+  PaperFigures* fig = nullptr;
+  std::string rest;
+  if (key.rfind("paper.ntsm.", 0) == 0) {
+    fig = &s.paper_ntsm;
+    rest = key.substr(11);
+  } else if (key.rfind("paper.ladrc.", 0) == 0) {
+    fig = &s.paper_ladrc;
+    rest = key.substr(12);
+  } else {
+    return false;
+  }
+  if (rest == "max_m") fig->max_m = v;
+  else if (rest == "min_m") fig->min_m = v;
+  else if (rest == "avg_m") fig->avg_m = v;
+  else if (rest == "converge_s") fig->converge_s = v;
+  else return false;
+  return true;
+}
+
+const char* rangeText(Range r) {
+  switch (r) {
+    case Range::kPositive: return "must be > 0";
+    case Range::kNonNegative: return "must be >= 0";
+    case Range::kPitch: return "must be within (-1.4, 1.4) rad (pitch guard)";
+    case Range::kAny: break;
+  }
+  return "";
+}
+
+bool inRange(Range r, double v) {
+  switch (r) {
+    case Range::kPositive: return v > 0;
+    case Range::kNonNegative: return v >= 0;
+    case Range::kPitch: return std::fabs(v) < 1.4;
+    case Range::kAny: break;
+  }
+  return true;
+}
+
+}  // namespace
+
+bool parseScenario(const std::string& text, const std::string& source, Scenario& out,
+                   std::string& error) {
+  Scenario s;
+  s.source = source;
+  std::set<std::string> seen;
+  std::istringstream in(text);
+  std::string line;
+  int lineno = 0;
+  auto fail = [&](const std::string& what) {
+    error = source + ":" + std::to_string(lineno) + ": " + what;
+    return false;
+  };
+  while (std::getline(in, line)) {
+    ++lineno;
+    const auto hash = line.find('#');
+    if (hash != std::string::npos) line = line.substr(0, hash);
+    line = trim(line);
+    if (line.empty()) continue;
+    const auto eq = line.find('=');
+    if (eq == std::string::npos) return fail("expected 'key = value', got '" + line + "'");
+    const std::string key = trim(line.substr(0, eq));
+    const std::string val = trim(line.substr(eq + 1));
+    if (key.empty()) return fail("missing key before '='");
+    if (!seen.insert(key).second) return fail("duplicate key '" + key + "'");
+    if (key == "name") {
+      if (val.empty() || val.find_first_of(" /\\\t") != std::string::npos)
+        return fail("name must be non-empty without spaces or slashes");
+      s.name = val;
+      continue;
+    }
+    double v = 0;
+    if (!parseNumber(val, v)) return fail("value of '" + key + "' is not a finite number: '" + val + "'");
+    if (setPaperKey(key, v, s)) continue;
+    const auto& keys = numericKeys();
+    const auto it = keys.find(key);
+    if (it == keys.end()) return fail("unknown key '" + key + "'");
+    if (!inRange(it->second.range, v)) return fail("'" + key + "' = " + val + ": " + rangeText(it->second.range));
+    it->second.set(s, v);
+  }
+  lineno = 0;
+  if (s.plant_step_s > s.control_period_s)
+    return fail("plant_step_s must not exceed control_period_s");
+  const double ratio = s.control_period_s / s.plant_step_s;
+  if (std::fabs(ratio - std::round(ratio)) > 1e-9 * ratio)
+    return fail("control_period_s must be a whole multiple of plant_step_s");
+  if (s.duration_s / s.control_period_s > 1e7)
+    return fail("duration_s / control_period_s exceeds 1e7 steps");
+  out = s;
+  return true;
+}
+
+bool loadScenario(const std::string& path, Scenario& out, std::string& error) {
+  std::ifstream f(path);
+  if (!f) {
+    error = path + ": cannot read scenario file";
+    return false;
+  }
+  std::ostringstream ss;
+  ss << f.rdbuf();
+  return parseScenario(ss.str(), path, out, error);
+}
+
+}  // namespace auv::sim

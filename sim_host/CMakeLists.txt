@@ -14,3 +14,8 @@ target_compile_definitions(auv-sim PRIVATE
   AUV_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios"
   AUV_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
 auv_host_flags(auv-sim)
+
+add_executable(auv-bench src/bench_main.cpp)
+target_link_libraries(auv-bench PRIVATE auv_sim auv_assert_abort)
+target_compile_definitions(auv-bench PRIVATE AUV_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
+auv_host_flags(auv-bench)

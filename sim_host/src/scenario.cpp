@@ -4,8 +4,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
-#include <functional>
-#include <map>
 #include <set>
 #include <sstream>
 
@@ -31,48 +29,48 @@ bool parseNumber(const std::string& v, double& out) {
 
 enum class Range { kAny, kPositive, kNonNegative, kPitch };
 
+// A static table (no allocation: the parser also runs inside leak-checked tests).
 struct Key {
-  std::function<void(Scenario&, double)> set;
+  const char* name;
   Range range;
+  double& (*get)(Scenario&);
 };
 
-const std::map<std::string, Key>& numericKeys() {
-  static const std::map<std::string, Key> keys = [] {
-    std::map<std::string, Key> k;
-    auto add = [&k](const char* name, Range r, auto member) {
-      k[name] = Key{[member](Scenario& s, double v) { member(s) = v; }, r};
-    };
-    add("duration_s", Range::kPositive, [](Scenario& s) -> double& { return s.duration_s; });
-    add("control_period_s", Range::kPositive, [](Scenario& s) -> double& { return s.control_period_s; });
-    add("plant_step_s", Range::kPositive, [](Scenario& s) -> double& { return s.plant_step_s; });
-    add("observer_bandwidth_rad_s", Range::kPositive, [](Scenario& s) -> double& { return s.observer_bandwidth_rad_s; });
-    add("metrics.window_start_s", Range::kNonNegative, [](Scenario& s) -> double& { return s.window_start_s; });
-    add("metrics.converge_threshold_m", Range::kPositive, [](Scenario& s) -> double& { return s.converge_threshold_m; });
-    add("reference.center_x_m", Range::kAny, [](Scenario& s) -> double& { return s.ref_center_x_m; });
-    add("reference.center_y_m", Range::kAny, [](Scenario& s) -> double& { return s.ref_center_y_m; });
-    add("reference.radius_m", Range::kNonNegative, [](Scenario& s) -> double& { return s.ref_radius_m; });
-    add("reference.rate_rad_s", Range::kAny, [](Scenario& s) -> double& { return s.ref_rate_rad_s; });
-    add("reference.z0_m", Range::kAny, [](Scenario& s) -> double& { return s.ref_z0_m; });
-    add("reference.descent_m_s", Range::kAny, [](Scenario& s) -> double& { return s.ref_descent_m_s; });
-    add("reference.pitch_rad", Range::kPitch, [](Scenario& s) -> double& { return s.ref_pitch_rad; });
-    add("reference.yaw0_rad", Range::kAny, [](Scenario& s) -> double& { return s.ref_yaw0_rad; });
-    add("reference.yaw_rate_rad_s", Range::kAny, [](Scenario& s) -> double& { return s.ref_yaw_rate_rad_s; });
-    add("initial.x_m", Range::kAny, [](Scenario& s) -> double& { return s.initial.eta[0]; });
-    add("initial.y_m", Range::kAny, [](Scenario& s) -> double& { return s.initial.eta[1]; });
-    add("initial.z_m", Range::kAny, [](Scenario& s) -> double& { return s.initial.eta[2]; });
-    add("initial.theta_rad", Range::kPitch, [](Scenario& s) -> double& { return s.initial.eta[3]; });
-    add("initial.psi_rad", Range::kAny, [](Scenario& s) -> double& { return s.initial.eta[4]; });
-    add("initial.u_m_s", Range::kAny, [](Scenario& s) -> double& { return s.initial.nu[0]; });
-    add("initial.v_m_s", Range::kAny, [](Scenario& s) -> double& { return s.initial.nu[1]; });
-    add("initial.w_m_s", Range::kAny, [](Scenario& s) -> double& { return s.initial.nu[2]; });
-    add("initial.q_rad_s", Range::kAny, [](Scenario& s) -> double& { return s.initial.nu[3]; });
-    add("initial.r_rad_s", Range::kAny, [](Scenario& s) -> double& { return s.initial.nu[4]; });
-    add("current.north_m_s", Range::kAny, [](Scenario& s) -> double& { return s.environment.current_north_m_s; });
-    add("current.east_m_s", Range::kAny, [](Scenario& s) -> double& { return s.environment.current_east_m_s; });
-    add("disturbance.scale", Range::kNonNegative, [](Scenario& s) -> double& { return s.environment.disturbance_scale; });
-    return k;
-  }();
-  return keys;
+constexpr Key kKeys[] = {
+    {"duration_s", Range::kPositive, [](Scenario& s) -> double& { return s.duration_s; }},
+    {"control_period_s", Range::kPositive, [](Scenario& s) -> double& { return s.control_period_s; }},
+    {"plant_step_s", Range::kPositive, [](Scenario& s) -> double& { return s.plant_step_s; }},
+    {"observer_bandwidth_rad_s", Range::kPositive, [](Scenario& s) -> double& { return s.observer_bandwidth_rad_s; }},
+    {"metrics.window_start_s", Range::kNonNegative, [](Scenario& s) -> double& { return s.window_start_s; }},
+    {"metrics.converge_threshold_m", Range::kPositive, [](Scenario& s) -> double& { return s.converge_threshold_m; }},
+    {"reference.center_x_m", Range::kAny, [](Scenario& s) -> double& { return s.ref_center_x_m; }},
+    {"reference.center_y_m", Range::kAny, [](Scenario& s) -> double& { return s.ref_center_y_m; }},
+    {"reference.radius_m", Range::kNonNegative, [](Scenario& s) -> double& { return s.ref_radius_m; }},
+    {"reference.rate_rad_s", Range::kAny, [](Scenario& s) -> double& { return s.ref_rate_rad_s; }},
+    {"reference.z0_m", Range::kAny, [](Scenario& s) -> double& { return s.ref_z0_m; }},
+    {"reference.descent_m_s", Range::kAny, [](Scenario& s) -> double& { return s.ref_descent_m_s; }},
+    {"reference.pitch_rad", Range::kPitch, [](Scenario& s) -> double& { return s.ref_pitch_rad; }},
+    {"reference.yaw0_rad", Range::kAny, [](Scenario& s) -> double& { return s.ref_yaw0_rad; }},
+    {"reference.yaw_rate_rad_s", Range::kAny, [](Scenario& s) -> double& { return s.ref_yaw_rate_rad_s; }},
+    {"initial.x_m", Range::kAny, [](Scenario& s) -> double& { return s.initial.eta[0]; }},
+    {"initial.y_m", Range::kAny, [](Scenario& s) -> double& { return s.initial.eta[1]; }},
+    {"initial.z_m", Range::kAny, [](Scenario& s) -> double& { return s.initial.eta[2]; }},
+    {"initial.theta_rad", Range::kPitch, [](Scenario& s) -> double& { return s.initial.eta[3]; }},
+    {"initial.psi_rad", Range::kAny, [](Scenario& s) -> double& { return s.initial.eta[4]; }},
+    {"initial.u_m_s", Range::kAny, [](Scenario& s) -> double& { return s.initial.nu[0]; }},
+    {"initial.v_m_s", Range::kAny, [](Scenario& s) -> double& { return s.initial.nu[1]; }},
+    {"initial.w_m_s", Range::kAny, [](Scenario& s) -> double& { return s.initial.nu[2]; }},
+    {"initial.q_rad_s", Range::kAny, [](Scenario& s) -> double& { return s.initial.nu[3]; }},
+    {"initial.r_rad_s", Range::kAny, [](Scenario& s) -> double& { return s.initial.nu[4]; }},
+    {"current.north_m_s", Range::kAny, [](Scenario& s) -> double& { return s.environment.current_north_m_s; }},
+    {"current.east_m_s", Range::kAny, [](Scenario& s) -> double& { return s.environment.current_east_m_s; }},
+    {"disturbance.scale", Range::kNonNegative, [](Scenario& s) -> double& { return s.environment.disturbance_scale; }},
+};
+
+const Key* findKey(const std::string& name) {
+  for (const Key& k : kKeys)
+    if (name == k.name) return &k;
+  return nullptr;
 }
 
 bool setPaperKey(const std::string& key, double v, Scenario& s) {
@@ -150,11 +148,10 @@ bool parseScenario(const std::string& text, const std::string& source, Scenario&
     double v = 0;
     if (!parseNumber(val, v)) return fail("value of '" + key + "' is not a finite number: '" + val + "'");
     if (setPaperKey(key, v, s)) continue;
-    const auto& keys = numericKeys();
-    const auto it = keys.find(key);
-    if (it == keys.end()) return fail("unknown key '" + key + "'");
-    if (!inRange(it->second.range, v)) return fail("'" + key + "' = " + val + ": " + rangeText(it->second.range));
-    it->second.set(s, v);
+    const Key* k = findKey(key);
+    if (k == nullptr) return fail("unknown key '" + key + "'");
+    if (!inRange(k->range, v)) return fail("'" + key + "' = " + val + ": " + rangeText(k->range));
+    k->get(s) = v;
   }
   lineno = 0;
   if (s.plant_step_s > s.control_period_s)

@@ -1,0 +1,208 @@
+// Fixed<FracBits>: a signed binary fixed-point scalar on int32 with int64 intermediates.
+//
+// Format: a value v is stored as the int32 raw = v * 2^FracBits ("Q(31-F).F" plus sign bit).
+//   Fixed<16> = Q16_16: range [-32768, 32768 - 2^-16], resolution (LSB) 2^-16 = 1.53e-5.
+//   Fixed<28> = Q3_28:  range [-8, 8 - 2^-28],         resolution 2^-28 = 3.7e-9 (coefficients).
+// FracBits is a compile-time constant in [1, 30]; the format of every signal is a static choice.
+//
+// Scaling and Overflow Behavior (every operator, unless its name says otherwise):
+//   - Results are saturated: a result above the range becomes max(), below it becomes min().
+//     Nothing wraps, nothing is undefined behaviour, no operation fails or traps.
+//   - Rounding is to nearest, ties away from zero (the same rule as std::round and as libfixmath
+//     with rounding enabled), so that (-a) * b == -(a * b) exactly when nothing saturates.
+//   - Intermediates are int64; a product or a quotient is rounded once.
+//   - A saturated value is still an ordinary finite value: there is no infinity and no NaN.
+//     isSaturated() tells whether a value sits on a range end (a hint, not a sticky flag).
+//   - The *Wrapping variants are two's-complement modular and are named so at every call site.
+//
+// Conversions are explicit: fromDouble() (constexpr, for compile-time constants; a run-time call
+// on the target would pull in soft-float, so use it only in constant expressions there), a
+// constructor from any integer type (saturating), fromRaw()/raw() and toDouble() (host-side
+// inspection only). There is deliberately no constructor from double or float.
+//
+// No heap, no exceptions, no RTTI, no floating point in any operator.
+#pragma once
+
+#include <cstdint>
+#include <type_traits>
+
+namespace auv {
+
+// The right shift of a negative int64 must be arithmetic (implementation-defined before C++20;
+// true on GCC/Clang for every target we build).
+static_assert((-int64_t{3} >> 1) == -2, "arithmetic right shift of signed integers required");
+
+template <int FracBits>
+class Fixed {
+  static_assert(FracBits >= 1 && FracBits <= 30, "Fixed<F>: F must be in [1, 30]");
+
+ public:
+  static constexpr int kFracBits = FracBits;
+  static constexpr int32_t kRawMax = INT32_MAX;
+  static constexpr int32_t kRawMin = INT32_MIN;
+  static constexpr int32_t kRawOne = int32_t{1} << FracBits;
+
+  /// Zero.
+  constexpr Fixed() noexcept : raw_(0) {}
+
+  /// From an integer: v * 2^F, saturated to [min(), max()]. Exact when in range.
+  template <class I, typename std::enable_if<std::is_integral<I>::value, int>::type = 0>
+  constexpr explicit Fixed(I v) noexcept : raw_(fromInteger(v)) {}
+
+  /// Not provided: a double must go through fromDouble(), so that every conversion is named.
+  template <class D, typename std::enable_if<std::is_floating_point<D>::value, int>::type = 0>
+  explicit Fixed(D) = delete;
+
+  /// The value whose raw representation is r (value r * 2^-F). Exact.
+  static constexpr Fixed fromRaw(int32_t r) noexcept {
+    Fixed f;
+    f.raw_ = r;
+    return f;
+  }
+
+  /// Round-to-nearest (ties away from zero) conversion of a double, saturating; NaN gives 0.
+  /// constexpr: meant for compile-time constants (no double arithmetic then reaches the target).
+  static constexpr Fixed fromDouble(double v) noexcept {
+    if (v != v) return Fixed();
+    // Compare before scaling, so that no huge argument overflows the double product.
+    if (v >= kMaxAsDouble) return max();
+    if (v <= kMinAsDouble) return min();
+    const double s = v * kScale;
+    return fromRaw(saturate(s >= 0.0 ? static_cast<int64_t>(s + 0.5)
+                                     : -static_cast<int64_t>(-s + 0.5)));
+  }
+
+  /// Converts from another Q format: rounded to nearest (ties away from zero), saturating.
+  template <int G>
+  static constexpr Fixed fromFixed(Fixed<G> x) noexcept {
+    const int64_t r = x.raw();
+    if (G > FracBits) return fromRaw(saturate(roundShift(r, G - FracBits)));
+    return fromRaw(saturate(r * (int64_t{1} << (FracBits - G > 0 ? FracBits - G : 0))));
+  }
+
+  /// Exact value as double. Host-side inspection only (tests, logs), never in the control step.
+  constexpr double toDouble() const noexcept { return static_cast<double>(raw_) / kScale; }
+
+  constexpr int32_t raw() const noexcept { return raw_; }
+
+  static constexpr Fixed max() noexcept { return fromRaw(kRawMax); }
+  static constexpr Fixed min() noexcept { return fromRaw(kRawMin); }
+  /// One LSB, 2^-F.
+  static constexpr Fixed epsilon() noexcept { return fromRaw(1); }
+
+  /// True if the value is max() or min(), i.e. possibly the result of a saturation.
+  constexpr bool isSaturated() const noexcept { return raw_ == kRawMax || raw_ == kRawMin; }
+
+  /// Saturating: -min() gives max(). Otherwise exact.
+  constexpr Fixed operator-() const noexcept {
+    return fromRaw(raw_ == kRawMin ? kRawMax : -raw_);
+  }
+  constexpr Fixed operator+() const noexcept { return *this; }
+
+  /// Saturating sum. Exact when in range.
+  friend constexpr Fixed operator+(Fixed a, Fixed b) noexcept {
+    return fromRaw(saturate(int64_t{a.raw_} + b.raw_));
+  }
+  /// Saturating difference. Exact when in range.
+  friend constexpr Fixed operator-(Fixed a, Fixed b) noexcept {
+    return fromRaw(saturate(int64_t{a.raw_} - b.raw_));
+  }
+  /// Saturating product, rounded to nearest (ties away from zero): error <= 0.5 LSB in range.
+  friend constexpr Fixed operator*(Fixed a, Fixed b) noexcept {
+    return fromRaw(saturate(roundShift(int64_t{a.raw_} * b.raw_, FracBits)));
+  }
+  /// Saturating quotient, rounded to nearest (ties away from zero): error <= 0.5 LSB in range.
+  /// Division by zero saturates: x / 0 is max() for x > 0, min() for x < 0, and 0 for x == 0.
+  /// Costs a 64-by-64-bit integer division (libgcc __aeabi_ldivmod on Cortex-M3).
+  friend constexpr Fixed operator/(Fixed a, Fixed b) noexcept {
+    if (b.raw_ == 0) return a.raw_ > 0 ? max() : (a.raw_ < 0 ? min() : Fixed());
+    const bool negative = (a.raw_ < 0) != (b.raw_ < 0);
+    const uint64_t num = magnitude(a.raw_) << FracBits;
+    const uint64_t den = magnitude(b.raw_);
+    const uint64_t q = (num + den / 2U) / den;
+    if (negative) return q >= uint64_t{1} << 31 ? min() : fromRaw(-static_cast<int32_t>(q));
+    return q > uint64_t{INT32_MAX} ? max() : fromRaw(static_cast<int32_t>(q));
+  }
+
+  constexpr Fixed& operator+=(Fixed b) noexcept { return *this = *this + b; }
+  constexpr Fixed& operator-=(Fixed b) noexcept { return *this = *this - b; }
+  constexpr Fixed& operator*=(Fixed b) noexcept { return *this = *this * b; }
+  constexpr Fixed& operator/=(Fixed b) noexcept { return *this = *this / b; }
+
+  /// Two's-complement modular sum (wraps on overflow). For phase-like quantities only.
+  static constexpr Fixed addWrapping(Fixed a, Fixed b) noexcept {
+    return fromRaw(wrap(static_cast<uint32_t>(a.raw_) + static_cast<uint32_t>(b.raw_)));
+  }
+  /// Two's-complement modular difference (wraps on overflow).
+  static constexpr Fixed subWrapping(Fixed a, Fixed b) noexcept {
+    return fromRaw(wrap(static_cast<uint32_t>(a.raw_) - static_cast<uint32_t>(b.raw_)));
+  }
+
+  friend constexpr bool operator==(Fixed a, Fixed b) noexcept { return a.raw_ == b.raw_; }
+  friend constexpr bool operator!=(Fixed a, Fixed b) noexcept { return a.raw_ != b.raw_; }
+  friend constexpr bool operator<(Fixed a, Fixed b) noexcept { return a.raw_ < b.raw_; }
+  friend constexpr bool operator<=(Fixed a, Fixed b) noexcept { return a.raw_ <= b.raw_; }
+  friend constexpr bool operator>(Fixed a, Fixed b) noexcept { return a.raw_ > b.raw_; }
+  friend constexpr bool operator>=(Fixed a, Fixed b) noexcept { return a.raw_ >= b.raw_; }
+
+  /// Clamps an int64 to the int32 range.
+  static constexpr int32_t saturate(int64_t v) noexcept {
+    return v > INT32_MAX ? kRawMax : (v < INT32_MIN ? kRawMin : static_cast<int32_t>(v));
+  }
+  /// v / 2^s rounded to nearest, ties away from zero; s in [1, 62], |v| < 2^63 - 2^s.
+  static constexpr int64_t roundShift(int64_t v, int s) noexcept {
+    const int64_t half = int64_t{1} << (s - 1);
+    return v >= 0 ? (v + half) >> s : (v + (half - 1)) >> s;
+  }
+
+ private:
+  static constexpr double kScale = static_cast<double>(int64_t{1} << FracBits);
+  static constexpr double kMaxAsDouble = (2147483648.0 - 0.5) / kScale;
+  static constexpr double kMinAsDouble = (-2147483648.0 - 0.5) / kScale;
+
+  static constexpr uint64_t magnitude(int32_t v) noexcept {
+    return v < 0 ? uint64_t{0} - static_cast<uint64_t>(int64_t{v}) : static_cast<uint64_t>(v);
+  }
+  static constexpr int32_t wrap(uint32_t u) noexcept {
+    return u > uint32_t{INT32_MAX} ? static_cast<int32_t>(u - 2147483648U) + kRawMin
+                                   : static_cast<int32_t>(u);
+  }
+  template <class I>
+  static constexpr int32_t fromInteger(I v) noexcept {
+    constexpr int32_t kIntMax = kRawMax >> FracBits;
+    constexpr int32_t kIntMin = kRawMin >> FracBits;
+    if (std::is_signed<I>::value) {
+      const int64_t s = static_cast<int64_t>(v);
+      if (s > kIntMax) return kRawMax;
+      if (s < kIntMin) return kRawMin;
+      return static_cast<int32_t>(s * kRawOne);
+    }
+    const uint64_t u = static_cast<uint64_t>(v);
+    return u > static_cast<uint64_t>(kIntMax) ? kRawMax : static_cast<int32_t>(u) * kRawOne;
+  }
+
+  int32_t raw_;
+};
+
+/// The default format of the controller's signals (see the report in tests/fixed for the ranges).
+using Q16_16 = Fixed<16>;
+/// Format for small constant coefficients (|c| < 8) such as h, h^2/2 and observer gains below 8.
+using Q3_28 = Fixed<28>;
+
+/// x * c with c in another Q format, result in x's format: one int64 product, one rounding
+/// (to nearest, ties away from zero), saturating. Keeps the precision of small coefficients:
+/// h^2/2 = 0.00125 is 82 LSB in Q16.16 (0.1 % representation error) but 335544 LSB in Q3.28.
+template <int F, int G>
+constexpr Fixed<F> mulMixed(Fixed<F> x, Fixed<G> c) noexcept {
+  return Fixed<F>::fromRaw(
+      Fixed<F>::saturate(Fixed<F>::roundShift(int64_t{x.raw()} * c.raw(), G)));
+}
+
+/// Saturating absolute value: abs(min()) is max(). Found by argument-dependent lookup (Eigen's
+/// numext::abs uses it).
+template <int F>
+constexpr Fixed<F> abs(Fixed<F> x) noexcept {
+  return x.raw() < 0 ? -x : x;
+}
+
+}  // namespace auv

@@ -1,0 +1,279 @@
+// Math<Fixed<F>>: the scalar contract of scalar.hpp for the fixed-point type, integer only.
+//
+// No floating-point operation happens at run time in any function here: the Cortex-M3 target
+// has no FPU and its image must not contain soft-float helpers. Every polynomial coefficient and
+// constant is computed at compile time (constexpr from double literals) and stored as an integer.
+// Internal arithmetic is Q1.31 / Q0.32 / Q32 in int64 or uint64, so that the only error of a
+// result in Q16.16 is essentially its final rounding.
+//
+// Error bounds below are stated for F = 16 (Q16.16) against the double-precision function of
+// the exact input value (x.toDouble()), measured on dense grids by tests/fixed and stated with
+// margin; 1 LSB = 2^-16 = 1.53e-5. For other F the same algorithms hold for 8 <= F <= 28; the
+// internal error (about 2^-30 absolute for sin/cos/tanh) then limits the bound for F > 24.
+//
+// Scaling and Overflow Behavior: results that do not fit the format saturate to max()/min()
+// (exp, signedPow); nothing wraps. All functions are total: every input has a defined output.
+#pragma once
+
+#include <cstdint>
+
+#include "auv/core/fixed.hpp"
+#include "auv/core/scalar.hpp"
+
+namespace auv {
+
+namespace fixed_detail {
+
+/// round(v * 2^s) for a constant v >= 0 (compile-time use).
+constexpr uint64_t constScaled(double v, int s) {
+  for (int i = 0; i < s; ++i) v *= 2.0;
+  return static_cast<uint64_t>(v + 0.5);
+}
+
+/// ln(2)^k / k! in Q0.32: the Taylor coefficients of 2^f = sum (f ln 2)^k / k!.
+constexpr uint64_t exp2Coef(int k) {
+  double c = 1.0;
+  for (int i = 1; i <= k; ++i) c *= 0.693147180559945309417 / i;
+  return constScaled(c, 32);
+}
+
+/// 1 / k! in Q1.31.
+constexpr int64_t invFactorialQ31(int k) {
+  double c = 1.0;
+  for (int i = 2; i <= k; ++i) c /= i;
+  return static_cast<int64_t>(constScaled(c, 31));
+}
+
+/// (a * b) / 2^31 rounded, for Q1.31 operands of magnitude < 1.
+constexpr int64_t mulQ31(int64_t a, int64_t b) { return (a * b + (int64_t{1} << 30)) >> 31; }
+
+/// (a * b) / 2^32 rounded, for Q0.32 / Q32 operands with a, b <= 2^32.
+constexpr uint64_t mulQ32(uint64_t a, uint64_t b) { return (a * b + (uint64_t{1} << 31)) >> 32; }
+
+/// 2^f for f = fq / 2^32 in [0, 1), as Q32 in [2^32, 2^33). Degree-11 Taylor polynomial in f:
+/// truncation < 1e-10, rounding of the 11 Horner steps < 3e-10 relative.
+constexpr uint64_t exp2FracQ32(uint32_t fq) {
+  constexpr uint64_t kC[12] = {0,           exp2Coef(1),  exp2Coef(2), exp2Coef(3),
+                               exp2Coef(4), exp2Coef(5),  exp2Coef(6), exp2Coef(7),
+                               exp2Coef(8), exp2Coef(9),  exp2Coef(10), exp2Coef(11)};
+  const uint64_t f = fq;
+  uint64_t q = kC[11];
+  for (int k = 10; k >= 1; --k) q = kC[k] + mulQ32(f, q);
+  return (uint64_t{1} << 32) + mulQ32(f, q);
+}
+
+/// log2(m) for an integer m >= 1, as Q32 (integer part exact, 32 fraction bits). Bit-by-bit
+/// method: square the normalised mantissa u in [1, 2); u^2 >= 2 yields the next bit 1.
+/// Error below 2e-9 (the squarings round in Q1.31; the last bit is truncated).
+constexpr int64_t log2Q32(uint32_t m) {
+  const int k = 31 - __builtin_clz(m);
+  uint32_t x = m << (31 - k);  // u in Q1.31
+  uint32_t frac = 0;
+  for (int bit = 31; bit >= 0; --bit) {
+    const uint64_t sq = uint64_t{x} * x;  // u^2 in Q2.62
+    uint64_t next = 0;
+    if (sq >= (uint64_t{1} << 63)) {
+      frac |= uint32_t{1} << bit;
+      next = (sq + (uint64_t{1} << 31)) >> 32;  // u^2 / 2 in Q1.31
+    } else {
+      next = (sq + (uint64_t{1} << 30)) >> 31;  // u^2 in Q1.31
+    }
+    x = next > 0xFFFFFFFFu ? 0xFFFFFFFFu : static_cast<uint32_t>(next);
+  }
+  return static_cast<int64_t>(k) * (int64_t{1} << 32) + frac;
+}
+
+/// round(v * log2(e)) in Q32 for v a raw Q.F value with |v| < 2^(F + 6).
+template <int F>
+constexpr int64_t mulLog2e(int64_t v) {
+  constexpr int kS = 55 - F;  // log2(e) in Q(55-F): the product stays below 2^63
+  constexpr int64_t kLog2e = static_cast<int64_t>(constScaled(1.44269504088896340736, kS));
+  return Fixed<F>::roundShift(v * kLog2e, F + kS - 32);
+}
+
+/// 2^(y / 2^32) as a raw Q.F value, rounded to nearest, saturated to INT32_MAX, 0 below 0.5 LSB.
+template <int F>
+constexpr int32_t exp2ToRaw(int64_t y_q32) {
+  const int64_t e = (y_q32 >> 32) + F;  // result = 2^frac * 2^e raw units
+  if (e >= 31) return INT32_MAX;
+  if (e <= -2) return 0;
+  const uint64_t m = exp2FracQ32(static_cast<uint32_t>(y_q32 & 0xFFFFFFFF));
+  const int s = static_cast<int>(32 - e);  // in [2, 33]
+  const uint64_t r = (m + (uint64_t{1} << (s - 1))) >> s;
+  return r > uint64_t{INT32_MAX} ? INT32_MAX : static_cast<int32_t>(r);
+}
+
+constexpr uint32_t magnitude32(int32_t v) {
+  return v < 0 ? 0U - static_cast<uint32_t>(v) : static_cast<uint32_t>(v);
+}
+
+struct SinCosQ31 {
+  int64_t sin;  // Q1.31, in [-2^31, 2^31]
+  int64_t cos;
+};
+
+/// sin and cos of x = x_raw * 2^-F. Range reduction: the phase x / (2 pi) modulo 1 is formed
+/// exactly in 64-bit modular arithmetic with 2^(64-F)/(2 pi) as the constant (error < 1e-9 rad
+/// for any int32 input), then reduced to |theta| <= pi/4 around the nearest multiple of pi/2.
+/// Taylor polynomials to theta^11 (sin) and theta^12 (cos) in Q1.31: error < 4e-10.
+template <int F>
+constexpr SinCosQ31 sinCos(int32_t x_raw) {
+  constexpr uint64_t kTurnsPerRaw = constScaled(0.159154943091895335769, 64 - F);
+  constexpr int64_t kPiQ32 = static_cast<int64_t>(constScaled(3.14159265358979323846, 32));
+  const uint64_t prod = static_cast<uint64_t>(int64_t{x_raw}) * kTurnsPerRaw;  // mod 2^64
+  const uint32_t phase = static_cast<uint32_t>((prod + (uint64_t{1} << 31)) >> 32);
+  const uint32_t quadrant = ((phase + (uint32_t{1} << 29)) >> 30) & 3U;
+  const int32_t r = static_cast<int32_t>(phase - (quadrant << 30));  // [-2^29, 2^29]
+  const int64_t th = (int64_t{r} * kPiQ32 + (int64_t{1} << 31)) >> 32;  // theta in Q1.31
+  const int64_t u = mulQ31(th, th);
+  int64_t g = invFactorialQ31(11);
+  g = invFactorialQ31(9) - mulQ31(u, g);
+  g = invFactorialQ31(7) - mulQ31(u, g);
+  g = invFactorialQ31(5) - mulQ31(u, g);
+  g = invFactorialQ31(3) - mulQ31(u, g);
+  const int64_t s = th - mulQ31(th, mulQ31(u, g));
+  int64_t h = invFactorialQ31(12);
+  h = invFactorialQ31(10) - mulQ31(u, h);
+  h = invFactorialQ31(8) - mulQ31(u, h);
+  h = invFactorialQ31(6) - mulQ31(u, h);
+  h = invFactorialQ31(4) - mulQ31(u, h);
+  h = invFactorialQ31(2) - mulQ31(u, h);
+  const int64_t c = (int64_t{1} << 31) - mulQ31(u, h);
+  switch (quadrant) {
+    case 0U: return {s, c};
+    case 1U: return {c, -s};
+    case 2U: return {-s, -c};
+    default: return {-c, s};
+  }
+}
+
+/// floor(sqrt(n)) and remainder, bit by bit (no division).
+constexpr uint64_t isqrtRounded(uint64_t n) {
+  uint64_t bit = uint64_t{1} << 62;
+  while (bit > n) bit >>= 2;
+  uint64_t rem = n;
+  uint64_t root = 0;
+  while (bit != 0) {
+    if (rem >= root + bit) {
+      rem -= root + bit;
+      root = (root >> 1) + bit;
+    } else {
+      root >>= 1;
+    }
+    bit >>= 2;
+  }
+  return rem > root ? root + 1 : root;  // n - root^2 > root  <=>  n > (root + 1/2)^2
+}
+
+}  // namespace fixed_detail
+
+/// Math<T> for T = Fixed<F>, 8 <= F <= 28. All functions are constexpr, integer only, noexcept.
+template <int F>
+struct Math<Fixed<F>> {
+  static_assert(F >= 8 && F <= 28, "Math<Fixed<F>> is implemented for 8 <= F <= 28");
+  using T = Fixed<F>;
+
+  /// Compile-time constants only on the target (see Fixed::fromDouble).
+  static constexpr T fromDouble(double v) { return T::fromDouble(v); }
+  /// Host-side inspection only.
+  static constexpr double toDouble(T v) { return v.toDouble(); }
+
+  /// sin(x), x in radians, any value of the format (to +-32768 rad in Q16.16).
+  /// Bound (Q16.16): |sin(x) - std::sin(x)| <= 1 LSB for every input (measured 0.50 LSB).
+  /// Cost: two 64-bit multiplies for the reduction, 7 Q1.31 multiplies.
+  static constexpr T sin(T x) {
+    return T::fromRaw(toF(fixed_detail::sinCos<F>(x.raw()).sin));
+  }
+  /// cos(x), as sin. Bound (Q16.16): <= 1 LSB for every input (measured 0.50 LSB).
+  static constexpr T cos(T x) {
+    return T::fromRaw(toF(fixed_detail::sinCos<F>(x.raw()).cos));
+  }
+
+  /// tanh(x); exactly +-1 for |x| >= (F + 2) / 2 (9 in Q16.16), where the rounded value is 1.
+  /// Computed as (1 - e^-2|x|) / (1 + e^-2|x|) with e^-2|x| in Q32 and one 64-bit division.
+  /// Bound (Q16.16): |tanh(x) - std::tanh(x)| <= 1 LSB for every input (measured 0.50 LSB).
+  static constexpr T tanh(T x) {
+    const uint64_t a = fixed_detail::magnitude32(x.raw());
+    if (a >= (uint64_t{F + 2} << (F - 1))) return x.raw() < 0 ? -T(1) : T(1);
+    const int64_t y = -fixed_detail::mulLog2e<F>(static_cast<int64_t>(2 * a));  // Q32, <= 0
+    const uint64_t m = fixed_detail::exp2FracQ32(static_cast<uint32_t>(y & 0xFFFFFFFF));
+    const int sh = static_cast<int>(-(y >> 32));  // in [0, F + 4)
+    const uint64_t e = sh == 0 ? m : (m + (uint64_t{1} << (sh - 1))) >> sh;  // e^-2|x| in Q32
+    const uint64_t one = uint64_t{1} << 32;
+    const uint64_t num = (one - e) << F;
+    const uint64_t den = one + e;
+    const int32_t t = static_cast<int32_t>((num + den / 2U) / den);
+    return T::fromRaw(x.raw() < 0 ? -t : t);
+  }
+
+  /// e^x, saturating to max() above ln(max()) (10.397 in Q16.16) and 0 below half an LSB.
+  /// Meant for start-up (observer gains). Computed as 2^(x log2 e), 2^frac by polynomial.
+  /// Bound (Q16.16): |exp(x) - std::exp(x)| <= 1 LSB + 2e-9 * e^x for x below the saturation
+  /// point (measured 0.50 LSB + 4e-10 e^x; at most 0.55 LSB over the range).
+  static constexpr T exp(T x) {
+    const int64_t r = x.raw();
+    if (r >= (int64_t{32} << F)) return T::max();
+    if (r <= -(int64_t{32} << F)) return T();
+    return T::fromRaw(fixed_detail::exp2ToRaw<F>(fixed_detail::mulLog2e<F>(r)));
+  }
+
+  /// sqrt(x), correctly rounded (error <= 0.5 LSB, exact integer algorithm); x <= 0 gives 0.
+  static constexpr T sqrt(T x) {
+    if (x.raw() <= 0) return T();
+    const uint64_t n = static_cast<uint64_t>(x.raw()) << F;
+    return T::fromRaw(static_cast<int32_t>(fixed_detail::isqrtRounded(n)));
+  }
+
+  /// log2(x) for x > 0; x <= 0 gives min() (the format's "minus infinity").
+  /// Bound (Q16.16): |log2(x) - std::log2(x)| <= 1 LSB (measured 0.50 LSB).
+  static constexpr T log2(T x) {
+    if (x.raw() <= 0) return T::min();
+    const int64_t l = fixed_detail::log2Q32(static_cast<uint32_t>(x.raw())) - (int64_t{F} << 32);
+    return T::fromRaw(T::saturate(T::roundShift(l, 32 - F)));
+  }
+
+  /// sgn(x) |x|^a, computed as sgn(x) 2^(a log2|x|) in integer arithmetic. Exactly 0 at x = 0
+  /// (no logarithm is taken); results below half an LSB are 0; results beyond the range
+  /// saturate to +-max(). Defined for every a (a <= 0 included); the bound is for 0 < a < 2.
+  /// Bound (Q16.16), against std::pow(|x|, a.toDouble()):
+  ///   |err| <= 1 LSB + 1e-8 |x|^a   (measured 0.50 LSB + 2.5e-9 |x|^a; for |x| <= 10 and the
+  ///   NTSM exponents the error is below 0.51 LSB).
+  /// Cost: 32 squarings for log2, 11 multiplies for exp2.
+  static constexpr T signedPow(T x, T a) {
+    const int32_t xr = x.raw();
+    if (xr == 0) return T();
+    const int64_t l = fixed_detail::log2Q32(fixed_detail::magnitude32(xr)) - (int64_t{F} << 32);
+    // y = a * l in Q32. l is split so that the product cannot overflow for any a.
+    const int64_t l_hi = l >> 32;                                    // |l_hi| <= 32
+    const int64_t l_lo = static_cast<int64_t>(l & 0xFFFFFFFF);       // [0, 2^32)
+    const int64_t ar = a.raw();
+    const int64_t y = ar * l_hi * (int64_t{1} << (32 - F)) + T::roundShift(ar * l_lo, F);
+    const int32_t m = fixed_detail::exp2ToRaw<F>(y);
+    return T::fromRaw(xr < 0 ? -m : m);
+  }
+
+  /// Saturating: abs(min()) is max().
+  static constexpr T abs(T x) { return auv::abs(x); }
+  static constexpr T min(T a, T b) { return b < a ? b : a; }
+  static constexpr T max(T a, T b) { return a < b ? b : a; }
+  static constexpr T clamp(T x, T lo, T hi) { return x < lo ? lo : (hi < x ? hi : x); }
+  /// Always true: a fixed-point value has no NaN or infinity. A saturated value is finite too;
+  /// see isSaturated().
+  static constexpr bool isFinite(T) { return true; }
+  /// True if x sits on a range end (max() or min()), i.e. possibly clipped by a saturation.
+  static constexpr bool isSaturated(T x) { return x.isSaturated(); }
+
+ private:
+  /// Q1.31 (int64, |v| <= 2^31) to raw Q.F, rounded.
+  static constexpr int32_t toF(int64_t v) {
+    return static_cast<int32_t>(T::roundShift(v, 31 - F));
+  }
+};
+
+/// sqrt found by argument-dependent lookup (Eigen's numext::sqrt, e.g. in norm()).
+template <int F>
+constexpr Fixed<F> sqrt(Fixed<F> x) {
+  return Math<Fixed<F>>::sqrt(x);
+}
+
+}  // namespace auv

@@ -66,10 +66,10 @@ void printJson(const CaseResult& r) {
   std::printf(
       "{\"scenario\": \"%s\", \"controller\": \"%s\", \"scalar\": \"%s\", \"max_m\": %.9g, "
       "\"min_m\": %.9g, \"avg_m\": %.9g, \"converge_s\": %s, \"window_start_s\": %.9g, "
-      "\"samples_in_window\": %d}\n",
+      "\"samples_in_window\": %d, \"max_between_samples_m\": %.9g}\n",
       r.scenario.c_str(), lawName(r.law), scalarName(r.scalar), m.max_m, m.min_m, m.avg_m,
       m.converge_s < 0 ? "null" : fmt(m.converge_s, "%.3f").c_str(), m.window_start_s,
-      m.samples_in_window);
+      m.samples_in_window, m.max_fine_m);
 }
 
 bool makeDir(const std::string& d) {

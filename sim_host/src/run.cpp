@@ -1,5 +1,6 @@
 #include "auv/sim/run.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -61,6 +62,7 @@ CaseResult runTyped(const Scenario& sc, LawKind law, ScalarKind scalar) {
   CaseResult res{sc.name, law, scalar, {}, {}};
   res.rows.reserve(static_cast<std::size_t>(steps) + 1);
   std::vector<double> ts, es;
+  double max_fine = 0;  // E at every plant step, not only at the control instants
   ts.reserve(res.rows.capacity());
   es.reserve(res.rows.capacity());
   for (long k = 0; k <= steps; ++k) {
@@ -86,10 +88,17 @@ CaseResult runTyped(const Scenario& sc, LawKind law, ScalarKind scalar) {
     es.push_back(row.e_m);
     if (k == steps) break;
     for (long j = 0; j < sub; ++j) {
-      plant.stepRk4(t + static_cast<double>(j) * dt, dt, row.tau, s);
+      const double tj = t + static_cast<double>(j) * dt;
+      plant.stepRk4(tj, dt, row.tau, s);
+      if (tj + dt >= sc.window_start_s) {
+        const ReferenceSample<double> rj = truth.sample(tj + dt);
+        const double dx = s.eta[0] - rj.r(0), dy = s.eta[1] - rj.r(1), dz = s.eta[2] - rj.r(2);
+        max_fine = std::max(max_fine, std::sqrt(dx * dx + dy * dy + dz * dz));
+      }
     }
   }
   res.metrics = computeMetrics(ts, es, sc.window_start_s, sc.converge_threshold_m);
+  res.metrics.max_fine_m = std::max(max_fine, res.metrics.max_m);
   return res;
 }
 

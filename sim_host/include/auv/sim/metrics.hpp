@@ -12,6 +12,9 @@ struct Metrics {
   /// negative if E ends above it (never converged).
   double converge_s = -1;
   int samples_in_window = 0;
+  /// Max of E over every plant step (1 ms) in the window, between the control instants too.
+  /// Filled by the simulator, not by computeMetrics().
+  double max_fine_m = 0;
 };
 
 /// t_s and e_m are equally long, t_s increasing. A window that holds no sample gives

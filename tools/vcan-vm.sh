@@ -10,7 +10,7 @@ readonly kSkip=77 kUsage=2 kTimeout=124 kInfra=125
 readonly kRequiredModules=(can can-raw vcan virtio_pci 9pnet_virtio 9p)
 readonly kOptionalModules=(can-dev can-bcm can-gw can-isotp can-j1939 vxcan overlay)
 # Bump when the initramfs layout or init script changes, so cached images are rebuilt.
-readonly kInitVersion=2
+readonly kInitVersion=3
 
 me=vcan-vm
 
@@ -119,7 +119,7 @@ unpack_kernel() {  # $1 = .deb, $2 = target dir
   local deb=$1 dst=$2 x kver mdir
   x=$(mktemp -d "$cache/unpack.XXXXXX")
   dpkg-deb -x "$deb" "$x" || { rm -rf "$x"; skip "cannot unpack $deb"; }
-  kver=$(ls "$x/lib/modules" 2>/dev/null | head -n 1)
+  kver=$(find "$x/lib/modules" -mindepth 1 -maxdepth 1 -printf '%f\n' 2>/dev/null | head -n 1)
   [[ -n $kver && -f $x/boot/vmlinuz-$kver ]] || { rm -rf "$x"; skip "$deb has no kernel image"; }
   mdir=$x/lib/modules/$kver
   rm -rf "$dst.tmp"; mkdir -p "$dst.tmp/modules"
@@ -161,8 +161,9 @@ else
 fi
 [[ $kpkg =~ ^linux-image-[A-Za-z0-9.+~-]+$ ]] || die "$kUsage" "bad kernel package name '$kpkg'"
 kdir=$cache/$kpkg
+cached_deb() { compgen -G "$cache/${kpkg}_*.deb" | head -n 1 || true; }
 if [[ ! -f $kdir/vmlinuz ]]; then
-  deb=$(ls "$cache/${kpkg}_"*.deb 2>/dev/null | head -n 1 || true)
+  deb=$(cached_deb)
   if [[ -z $deb ]]; then
     command -v apt-get >/dev/null || skip "apt-get not found, cannot download $kpkg"
     echo "$me: downloading $kpkg into $cache (once)" >&2
@@ -173,13 +174,13 @@ if [[ ! -f $kdir/vmlinuz ]]; then
     fi
     mv "$dl"/*.deb "$cache/"
     rm -rf "$dl" "$dl.log"
-    deb=$(ls "$cache/${kpkg}_"*.deb | head -n 1)
+    deb=$(cached_deb)
   fi
   unpack_kernel "$deb" "$kdir"
   echo "$kpkg" >"$cache/kernel-pkg"
 fi
 kver=$(<"$kdir/kver")
-kpkg_version=$(basename "$(ls "$cache/${kpkg}_"*.deb 2>/dev/null | head -n 1)" .deb 2>/dev/null || true)
+kpkg_version=$(basename "$(cached_deb)" .deb)
 
 # --- initramfs -----------------------------------------------------------------------------------
 # Resolves module load order from the "depends=" field of each module's .modinfo section.
@@ -223,6 +224,7 @@ done
 o9p=trans=virtio,version=9p2000.L,msize=512000
 mount -t 9p -o "$o9p" auvctl /ctl || { say "cannot mount control share"; halt_now; }
 . /ctl/params
+ip link set up lo
 for i in $AUV_IFACES; do
   ip link add dev "$i" type vcan && ip link set up "$i" || say "cannot create $i"
 done
@@ -288,6 +290,7 @@ own_out=0
 if [[ -z $out_dir ]]; then out_dir=$run/out; own_out=1; fi
 mkdir -p "$out_dir"
 out_dir=$(cd -- "$out_dir" && pwd -P)
+# shellcheck disable=SC2317  # called by the EXIT trap
 cleanup() {
   rm -rf "$run/ctl" "$run/console.log" "$run/stdout.fifo" "$run/stderr.fifo"
   if [[ $own_out -eq 1 ]]; then rm -rf "$out_dir"; fi
@@ -325,6 +328,7 @@ esac
   printf 'exec'; printf ' %q' "$@"; printf '\n'
 } >"$run/ctl/run.sh"
 
+# shellcheck disable=SC2054  # qemu option values are comma-separated by design
 qemu_args=(
   -machine pc -accel tcg -cpu max -smp "$cpus" -m "$memory_mb"
   -nodefaults -no-user-config -display none -no-reboot

@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# Runs a firmware image under QEMU and returns the image's own exit code.
+#   tools/run-qemu.sh --board an386|an385 IMAGE.elf [--timeout S] [--insn-count [--insn-out FILE]]
+#
+#   --board an386   mps2-an386, Cortex-M4F (images of the m4f preset)
+#   --board an385   mps2-an385, Cortex-M3  (images of the m3 preset)
+#   --timeout S     wall-clock limit, default 60 s; on expiry QEMU is killed and the exit code is 124
+#   --insn-count    load tools/qemu-insn-plugin (built on demand) and count the guest instructions
+#                   between each auv_bench_mark_begin() and the next auv_bench_mark_end() of the
+#                   image; the summary goes to stderr, prefixed "insn_count:"
+#   --insn-out FILE also write every interval, one count per line, to FILE
+#
+# The image's console (CMSDK UART0) is this script's stdout. The exit code is the one the image
+# passed to boardExit()/returned from main() (semihosting SYS_EXIT_EXTENDED), or 124 on timeout.
+# Timing is deterministic: -icount shift=0 makes QEMU's virtual clock advance 1 ns per
+# instruction. Set QEMU=... to use another qemu-system-arm.
+set -uo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+usage() {
+  echo "usage: tools/run-qemu.sh --board an386|an385 IMAGE.elf [--timeout S] [--insn-count [--insn-out FILE]]" >&2
+  exit 2
+}
+board="" image="" timeout_s=60 insn=0 insn_out=""
+while [[ $# -gt 0 ]]; do
+  case "$1" in
+    --board) [[ $# -ge 2 ]] || usage; board=$2; shift 2 ;;
+    --timeout) [[ $# -ge 2 && "$2" =~ ^[0-9]+$ ]] || usage; timeout_s=$2; shift 2 ;;
+    --insn-count) insn=1; shift ;;
+    --insn-out) [[ $# -ge 2 ]] || usage; insn=1; insn_out=$2; shift 2 ;;
+    -h|--help) usage ;;
+    -*) echo "run-qemu.sh: unknown option $1" >&2; usage ;;
+    *) [[ -z "$image" ]] || usage; image=$1; shift ;;
+  esac
+done
+case "$board" in
+  an386|an385) machine="mps2-$board" ;;
+  *) echo "run-qemu.sh: --board must be an386 or an385" >&2; usage ;;
+esac
+[[ -n "$image" && -f "$image" ]] || { echo "run-qemu.sh: no such image '$image'" >&2; usage; }
+
+# Refuse an image linked for the other board: the M4F image would fault on the M3 (no FPU).
+arch=$(arm-none-eabi-readelf -A "$image" 2>/dev/null | awk -F': ' '/Tag_CPU_arch:/{print $2}')
+case "$board:$arch" in
+  an386:v7E-M|an385:v7) ;;
+  *) echo "run-qemu.sh: $image is built for '${arch:-?}', not for $machine" >&2; exit 2 ;;
+esac
+
+qemu=${QEMU:-qemu-system-arm}
+args=(-M "$machine" -nographic -monitor none -serial stdio
+      -semihosting-config enable=on,target=native -icount shift=0 -kernel "$image")
+if [[ $insn -eq 1 ]]; then
+  plugin_dir="$here/qemu-insn-plugin"
+  make -s -C "$plugin_dir" >&2 || { echo "run-qemu.sh: cannot build the plugin" >&2; exit 2; }
+  sym() { arm-none-eabi-nm "$image" | awk -v s="$1" '$3==s{print $1}'; }
+  begin=$(sym auv_bench_mark_begin) end=$(sym auv_bench_mark_end)
+  if [[ -z "$begin" || -z "$end" ]]; then
+    echo "run-qemu.sh: $image has no auv_bench_mark_begin/auv_bench_mark_end" >&2; exit 2
+  fi
+  plugin="$plugin_dir/insn_count.so,begin=0x$begin,end=0x$end"
+  [[ -n "$insn_out" ]] && plugin+=",out=$insn_out"
+  args+=(-plugin "$plugin" -d plugin)
+fi
+
+# stdin from /dev/null: QEMU must not steal the terminal (and -nographic's mux ignores EOF).
+timeout --kill-after=5 "$timeout_s" "$qemu" "${args[@]}" </dev/null
+rc=$?
+if [[ $rc -eq 124 || $rc -eq 137 ]]; then
+  echo "run-qemu.sh: $image did not exit within ${timeout_s} s" >&2
+  exit 124
+fi
+exit $rc

@@ -39,6 +39,13 @@ CaseResult runTyped(const Scenario& sc, LawKind law, ScalarKind scalar) {
   ControllerConfig<T> cfg = paperControllerConfig<T>(law);
   cfg.period_s = M::fromDouble(sc.control_period_s);
   cfg.observer_bw_rad_s = M::fromDouble(sc.observer_bandwidth_rad_s);
+  for (std::size_t i = 0; i < kNumChannels; ++i) {
+    const Tuning::Ntsm& n = sc.tuning.ntsm[i];
+    cfg.ntsm[i] = {M::fromDouble(n.beta), M::fromDouble(n.lambda), M::fromDouble(n.j),
+                   M::fromDouble(n.sigma)};
+    cfg.ladrc[i] = {M::fromDouble(sc.tuning.ladrc_bandwidth_rad_s), sc.tuning.ladrc_feed_rate,
+                    sc.tuning.ladrc_feed_accel};
+  }
   TrackingController<T> ctl(cfg);
 
   const HelixParams<T> hp{M::fromDouble(sc.ref_center_x_m), M::fromDouble(sc.ref_center_y_m),

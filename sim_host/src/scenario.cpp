@@ -7,7 +7,18 @@
 #include <set>
 #include <sstream>
 
+#include "auv/core/paper_params.hpp"
+
 namespace auv::sim {
+
+Tuning::Tuning() {
+  const ControllerConfig<double> c = paperControllerConfig<double>();
+  for (int i = 0; i < 5; ++i) ntsm[i] = {c.ntsm[i].beta, c.ntsm[i].lambda, c.ntsm[i].j, c.ntsm[i].sigma};
+  ladrc_bandwidth_rad_s = c.ladrc[0].wc_rad_s;
+  ladrc_feed_rate = c.ladrc[0].feed_rate;
+  ladrc_feed_accel = c.ladrc[0].feed_accel;
+}
+
 namespace {
 
 std::string trim(const std::string& s) {
@@ -27,7 +38,7 @@ bool parseNumber(const std::string& v, double& out) {
   return true;
 }
 
-enum class Range { kAny, kPositive, kNonNegative, kPitch };
+enum class Range { kAny, kPositive, kNonNegative, kPitch, kLambda, kBool };
 
 // A static table (no allocation: the parser also runs inside leak-checked tests).
 struct Key {
@@ -65,6 +76,27 @@ constexpr Key kKeys[] = {
     {"current.north_m_s", Range::kAny, [](Scenario& s) -> double& { return s.environment.current_north_m_s; }},
     {"current.east_m_s", Range::kAny, [](Scenario& s) -> double& { return s.environment.current_east_m_s; }},
     {"disturbance.scale", Range::kNonNegative, [](Scenario& s) -> double& { return s.environment.disturbance_scale; }},
+    {"ntsm.x.beta", Range::kPositive, [](Scenario& s) -> double& { return s.tuning.ntsm[0].beta; }},
+    {"ntsm.x.lambda", Range::kLambda, [](Scenario& s) -> double& { return s.tuning.ntsm[0].lambda; }},
+    {"ntsm.x.j", Range::kPositive, [](Scenario& s) -> double& { return s.tuning.ntsm[0].j; }},
+    {"ntsm.x.sigma", Range::kPositive, [](Scenario& s) -> double& { return s.tuning.ntsm[0].sigma; }},
+    {"ntsm.y.beta", Range::kPositive, [](Scenario& s) -> double& { return s.tuning.ntsm[1].beta; }},
+    {"ntsm.y.lambda", Range::kLambda, [](Scenario& s) -> double& { return s.tuning.ntsm[1].lambda; }},
+    {"ntsm.y.j", Range::kPositive, [](Scenario& s) -> double& { return s.tuning.ntsm[1].j; }},
+    {"ntsm.y.sigma", Range::kPositive, [](Scenario& s) -> double& { return s.tuning.ntsm[1].sigma; }},
+    {"ntsm.z.beta", Range::kPositive, [](Scenario& s) -> double& { return s.tuning.ntsm[2].beta; }},
+    {"ntsm.z.lambda", Range::kLambda, [](Scenario& s) -> double& { return s.tuning.ntsm[2].lambda; }},
+    {"ntsm.z.j", Range::kPositive, [](Scenario& s) -> double& { return s.tuning.ntsm[2].j; }},
+    {"ntsm.z.sigma", Range::kPositive, [](Scenario& s) -> double& { return s.tuning.ntsm[2].sigma; }},
+    {"ntsm.theta.beta", Range::kPositive, [](Scenario& s) -> double& { return s.tuning.ntsm[3].beta; }},
+    {"ntsm.theta.lambda", Range::kLambda, [](Scenario& s) -> double& { return s.tuning.ntsm[3].lambda; }},
+    {"ntsm.theta.j", Range::kPositive, [](Scenario& s) -> double& { return s.tuning.ntsm[3].j; }},
+    {"ntsm.theta.sigma", Range::kPositive, [](Scenario& s) -> double& { return s.tuning.ntsm[3].sigma; }},
+    {"ntsm.psi.beta", Range::kPositive, [](Scenario& s) -> double& { return s.tuning.ntsm[4].beta; }},
+    {"ntsm.psi.lambda", Range::kLambda, [](Scenario& s) -> double& { return s.tuning.ntsm[4].lambda; }},
+    {"ntsm.psi.j", Range::kPositive, [](Scenario& s) -> double& { return s.tuning.ntsm[4].j; }},
+    {"ntsm.psi.sigma", Range::kPositive, [](Scenario& s) -> double& { return s.tuning.ntsm[4].sigma; }},
+    {"ladrc.bandwidth_rad_s", Range::kPositive, [](Scenario& s) -> double& { return s.tuning.ladrc_bandwidth_rad_s; }},
 };
 
 const Key* findKey(const std::string& name) {
@@ -98,6 +130,8 @@ const char* rangeText(Range r) {
     case Range::kPositive: return "must be > 0";
     case Range::kNonNegative: return "must be >= 0";
     case Range::kPitch: return "must be within (-1.4, 1.4) rad (pitch guard)";
+    case Range::kLambda: return "must be in (1, 2)";
+    case Range::kBool: return "must be 0 or 1";
     case Range::kAny: break;
   }
   return "";
@@ -108,6 +142,8 @@ bool inRange(Range r, double v) {
     case Range::kPositive: return v > 0;
     case Range::kNonNegative: return v >= 0;
     case Range::kPitch: return std::fabs(v) < 1.4;
+    case Range::kLambda: return v > 1 && v < 2;
+    case Range::kBool: return v == 0 || v == 1;
     case Range::kAny: break;
   }
   return true;
@@ -148,6 +184,11 @@ bool parseScenario(const std::string& text, const std::string& source, Scenario&
     double v = 0;
     if (!parseNumber(val, v)) return fail("value of '" + key + "' is not a finite number: '" + val + "'");
     if (setPaperKey(key, v, s)) continue;
+    if (key == "ladrc.feed_rate" || key == "ladrc.feed_accel") {
+      if (!inRange(Range::kBool, v)) return fail("'" + key + "' = " + val + ": " + rangeText(Range::kBool));
+      (key == "ladrc.feed_rate" ? s.tuning.ladrc_feed_rate : s.tuning.ladrc_feed_accel) = v != 0;
+      continue;
+    }
     const Key* k = findKey(key);
     if (k == nullptr) return fail("unknown key '" + key + "'");
     if (!inRange(k->range, v)) return fail("'" + key + "' = " + val + ": " + rangeText(k->range));

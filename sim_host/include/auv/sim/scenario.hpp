@@ -12,6 +12,15 @@ struct PaperFigures {  ///< the paper's reported values for a case, shown beside
   std::optional<double> max_m, min_m, avg_m, converge_s;
 };
 
+/// Controller tuning a scenario may override; defaults are the paper's (core/paper_params.hpp).
+struct Tuning {
+  struct Ntsm { double beta, lambda, j, sigma; };
+  Ntsm ntsm[5];                 ///< x, y, z, theta, psi
+  double ladrc_bandwidth_rad_s;
+  bool ladrc_feed_rate, ladrc_feed_accel;
+  Tuning();
+};
+
 struct Scenario {
   std::string name = "unnamed";
   std::string source;  ///< file it was read from
@@ -32,6 +41,8 @@ struct Scenario {
   PlantState initial{};
   Environment environment{};
   PlantParams plant{};
+
+  Tuning tuning;
 
   PaperFigures paper_ntsm, paper_ladrc;
 };

@@ -104,9 +104,13 @@ def main(argv):
         for lab, d in runs:
             ax.plot(d["t_s"], d[k], color=COLOURS.get(lab), lw=0.9, label=lab)
         ax.set_ylabel(yl); ax.grid(alpha=0.3)
-        ax.set_yscale("symlog", linthresh=10)
+        # The first seconds ask for kilonewtons, the rest for tens of newtons: a log scale
+        # shows both, where a channel spans that much.
+        vals = sorted(abs(v) for _, d in runs for v in d[k])
+        if vals[-1] > 100 * max(vals[len(vals) // 2], 1e-9):
+            ax.set_yscale("symlog", linthresh=max(vals[len(vals) // 2], 1e-3))
     axs[0].legend(loc="best"); axs[-1].set_xlabel("t (s)")
-    axs[0].set_title(f"{a.name}: control inputs (symlog scale)")
+    axs[0].set_title(f"{a.name}: control inputs")
     fig.tight_layout(); fig.savefig(pre + "_tau.png", dpi=110); plt.close(fig)
     return 0
 

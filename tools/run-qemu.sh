@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # Runs a firmware image under QEMU and returns the image's own exit code.
-#   tools/run-qemu.sh --board an386|an385 IMAGE.elf [--timeout S] [--insn-count [--insn-out FILE]]
+#   tools/run-qemu.sh --board an386|an385 IMAGE.elf [--timeout S] [--expect-exit N]
+#                     [--insn-count [--insn-out FILE]]
 #
 #   --board an386   mps2-an386, Cortex-M4F (images of the m4f preset)
 #   --board an385   mps2-an385, Cortex-M3  (images of the m3 preset)
 #   --timeout S     wall-clock limit, default 60 s; on expiry QEMU is killed and the exit code is 124
+#   --expect-exit N exit 0 if the image exits with N, else 1 (for CTest checks of failure paths)
 #   --insn-count    load tools/qemu-insn-plugin (built on demand) and count the guest instructions
 #                   between each auv_bench_mark_begin() and the next auv_bench_mark_end() of the
 #                   image; the summary goes to stderr, prefixed "insn_count:"
@@ -17,14 +19,15 @@
 set -uo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 usage() {
-  echo "usage: tools/run-qemu.sh --board an386|an385 IMAGE.elf [--timeout S] [--insn-count [--insn-out FILE]]" >&2
+  echo "usage: tools/run-qemu.sh --board an386|an385 IMAGE.elf [--timeout S] [--expect-exit N] [--insn-count [--insn-out FILE]]" >&2
   exit 2
 }
-board="" image="" timeout_s=60 insn=0 insn_out=""
+board="" image="" timeout_s=60 insn=0 insn_out="" expect=""
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --board) [[ $# -ge 2 ]] || usage; board=$2; shift 2 ;;
     --timeout) [[ $# -ge 2 && "$2" =~ ^[0-9]+$ ]] || usage; timeout_s=$2; shift 2 ;;
+    --expect-exit) [[ $# -ge 2 && "$2" =~ ^[0-9]+$ ]] || usage; expect=$2; shift 2 ;;
     --insn-count) insn=1; shift ;;
     --insn-out) [[ $# -ge 2 ]] || usage; insn=1; insn_out=$2; shift 2 ;;
     -h|--help) usage ;;
@@ -67,5 +70,10 @@ rc=$?
 if [[ $rc -eq 124 || $rc -eq 137 ]]; then
   echo "run-qemu.sh: $image did not exit within ${timeout_s} s" >&2
   exit 124
+fi
+if [[ -n "$expect" ]]; then
+  if [[ $rc -eq $expect ]]; then exit 0; fi
+  echo "run-qemu.sh: $image exited with $rc, expected $expect" >&2
+  exit 1
 fi
 exit $rc

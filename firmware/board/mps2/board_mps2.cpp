@@ -114,6 +114,8 @@ void boardInit() noexcept {
 
 [[noreturn]] void boardExit(int code) noexcept {
   exiting = true;
+  // The host keeps only the low 8 bits: 256 must not turn into success.
+  if (code < 0 || code > 255) code = 1;
   // SYS_EXIT_EXTENDED carries the exit code; plain A32/T32 SYS_EXIT can only say
   // "success" or "error" (QEMU then exits with 0 or 1).
   const std::uint32_t extended[2] = {kAdpStoppedApplicationExit, static_cast<std::uint32_t>(code)};

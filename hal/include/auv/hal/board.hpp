@@ -22,8 +22,8 @@ void boardInit() noexcept;
 /// Name of the board the image was built for, e.g. "mps2-an386". Static storage, never null.
 const char* boardName() noexcept;
 
-/// Ends the program with `code` (0 = success). On QEMU with
-/// `-semihosting-config enable=on,target=native` the code (low 8 bits) becomes QEMU's exit status.
+/// Ends the program with `code` (0 = success; codes outside 0..255 become 1). On QEMU with
+/// `-semihosting-config enable=on,target=native` the code becomes QEMU's exit status.
 /// Without a semihosting host (no debugger attached) the port halts in a wait-for-interrupt loop.
 [[noreturn]] void boardExit(int code) noexcept;
 

@@ -1,6 +1,7 @@
 // Explicit instantiation of the core for every scalar the project ships, so that each one is
 // compiled under the firmware warning set on every build.
 #include "auv/core/paper_params.hpp"
+#include "auv/core/vehicle.hpp"
 
 namespace auv {
 
@@ -16,5 +17,7 @@ template class HelixTrajectory<double>;
 template class HelixTrajectory<float>;
 template class TrackingController<double>;
 template class TrackingController<float>;
+template class ThrustAllocator<double, kNumThrusters>;
+template class ThrustAllocator<float, kNumThrusters>;
 
 }  // namespace auv

@@ -1,0 +1,135 @@
+// Thrust allocation: from the generalised force tau (5 DOF) to individual thruster forces and
+// back, for a vehicle described as data (vehicle.hpp).
+//
+// Configuration matrix T (5 x N): column i is thruster i's unit force in the five degrees of
+// freedom, [d_x, d_y, d_z, (r x d)_y, (r x d)_z] for position r (m, body frame) and direction d
+// (unit); roll ((r x d)_x) is not controlled (SPEC.md section 1) and the layout is chosen to
+// produce none. tau = T f.
+//
+// The allocation is the minimum-norm pseudo-inverse f = T^+ tau, T^+ = T^T (T T^T)^-1, computed
+// once at start-up (configure()). If any |f_i| exceeds its limit, the whole vector f is scaled by
+// the largest ratio: the produced tau_applied = T f_sat is then parallel to the requested tau
+// (the direction of tau is kept exactly; only its magnitude is lost). tau_applied is what the
+// caller reports to the controller (TrackingController::setAppliedThrust) so that the observers
+// see the thrust really produced and do not wind up.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include <Eigen/Core>
+
+#include "auv/core/scalar.hpp"
+#include "auv/core/types.hpp"
+
+namespace auv {
+
+template <class T>
+struct ThrusterSpec {
+  T pos_x_m, pos_y_m, pos_z_m;  ///< position in the body frame (x fwd, y stbd, z down)
+  T dir_x, dir_y, dir_z;        ///< unit direction of positive thrust
+  T max_force_n;                ///< symmetric limit |f| <= max_force_n, > 0
+};
+
+enum class AllocStatus : std::uint8_t {
+  kOk = 0,
+  kBadSpec,        ///< a limit <= 0 or a direction not unit length (within 1e-3)
+  kNotFullRank,    ///< T T^T singular: the layout cannot produce every tau
+};
+
+template <class T, std::size_t N>
+class ThrustAllocator {
+ public:
+  static_assert(N >= 5 && N <= 8, "5 to 8 thrusters: the bus carries at most 8 commands");
+  using Forces = Eigen::Matrix<T, int(N), 1>;
+  using ConfigMatrix = Eigen::Matrix<T, 5, int(N)>;
+  using PseudoInverse = Eigen::Matrix<T, int(N), 5>;
+
+  struct Result {
+    Forces force_n;      ///< per thruster, after saturation
+    Vec5<T> tau_applied; ///< T force_n: what the thrusters produce
+    T scale;             ///< 1 if nothing saturated, else the factor applied (0 < scale < 1)
+  };
+
+  /// Builds T and T^+ for the layout. Start-up only (uses a 5x5 Gauss-Jordan elimination with
+  /// partial pivoting; no allocation). On failure the allocator outputs zero force.
+  [[nodiscard]] AllocStatus configure(const ThrusterSpec<T> (&spec)[N]) {
+    ok_ = false;
+    for (std::size_t i = 0; i < N; ++i) {
+      const ThrusterSpec<T>& s = spec[i];
+      const T n2 = s.dir_x * s.dir_x + s.dir_y * s.dir_y + s.dir_z * s.dir_z;
+      if (!(s.max_force_n > T(0)) || Math<T>::abs(n2 - T(1)) > sc<T>(1e-3)) return AllocStatus::kBadSpec;
+      const auto c = Eigen::Index(i);
+      t_(0, c) = s.dir_x;
+      t_(1, c) = s.dir_y;
+      t_(2, c) = s.dir_z;
+      t_(3, c) = s.pos_z_m * s.dir_x - s.pos_x_m * s.dir_z;  // (r x d)_y
+      t_(4, c) = s.pos_x_m * s.dir_y - s.pos_y_m * s.dir_x;  // (r x d)_z
+      limit_(c) = s.max_force_n;
+    }
+    Eigen::Matrix<T, 5, 5> a = t_ * t_.transpose();
+    Eigen::Matrix<T, 5, 5> inv = Eigen::Matrix<T, 5, 5>::Identity();
+    T scale_ref = T(0);
+    for (Eigen::Index r = 0; r < 5; ++r) scale_ref = Math<T>::max(scale_ref, Math<T>::abs(a(r, r)));
+    for (Eigen::Index col = 0; col < 5; ++col) {
+      Eigen::Index piv = col;
+      for (Eigen::Index r = col + 1; r < 5; ++r)
+        if (Math<T>::abs(a(r, col)) > Math<T>::abs(a(piv, col))) piv = r;
+      if (!(Math<T>::abs(a(piv, col)) > sc<T>(1e-6) * scale_ref)) return AllocStatus::kNotFullRank;
+      a.row(col).swap(a.row(piv));
+      inv.row(col).swap(inv.row(piv));
+      const T d = a(col, col);
+      a.row(col) /= d;
+      inv.row(col) /= d;
+      for (Eigen::Index r = 0; r < 5; ++r) {
+        if (r == col) continue;
+        const T f = a(r, col);
+        a.row(r) -= f * a.row(col);
+        inv.row(r) -= f * inv.row(col);
+      }
+    }
+    pinv_ = t_.transpose() * inv;
+    ok_ = true;
+    return AllocStatus::kOk;
+  }
+
+  /// Allocates tau; saturates keeping its direction. Non-finite input gives zero force.
+  Result allocate(const Vec5<T>& tau) const {
+    Result out;
+    out.scale = T(1);
+    out.force_n.setZero();
+    out.tau_applied.setZero();
+    if (!ok_) return out;
+    for (Eigen::Index k = 0; k < 5; ++k)
+      if (!Math<T>::isFinite(tau(k))) return out;
+    out.force_n = pinv_ * tau;
+    T worst = T(1);
+    for (Eigen::Index i = 0; i < Eigen::Index(N); ++i)
+      worst = Math<T>::max(worst, Math<T>::abs(out.force_n(i)) / limit_(i));
+    if (worst > T(1)) {
+      out.scale = T(1) / worst;
+      out.force_n *= out.scale;
+      // Rounding must not leave a force a hair above its limit.
+      for (Eigen::Index i = 0; i < Eigen::Index(N); ++i)
+        out.force_n(i) = Math<T>::clamp(out.force_n(i), -limit_(i), limit_(i));
+    }
+    out.tau_applied = t_ * out.force_n;
+    return out;
+  }
+
+  /// The generalised force that given thruster forces produce (the plant's side).
+  Vec5<T> produced(const Forces& f) const { return t_ * f; }
+
+  bool configured() const { return ok_; }
+  const ConfigMatrix& configuration() const { return t_; }
+  const PseudoInverse& pseudoInverse() const { return pinv_; }
+  const Forces& limits() const { return limit_; }
+
+ private:
+  ConfigMatrix t_ = ConfigMatrix::Zero();
+  PseudoInverse pinv_ = PseudoInverse::Zero();
+  Forces limit_ = Forces::Zero();
+  bool ok_ = false;
+};
+
+}  // namespace auv

@@ -1,0 +1,126 @@
+// Thrust allocation: oracles are the defining identities (T T^+ = I, tau = T f), the layout's
+// geometry written out by hand, and the saturation contract (limits held, direction kept).
+#include <cmath>
+
+#include "auv/core/vehicle.hpp"
+
+#include <CppUTest/TestHarness.h>
+
+using namespace auv;
+
+namespace {
+
+using Alloc = ThrustAllocator<double, kNumThrusters>;
+
+Alloc make(double limit_n) {
+  ThrusterSpec<double> spec[kNumThrusters];
+  defaultThrusterLayout(spec, limit_n);
+  Alloc a;
+  CHECK_TRUE(a.configure(spec) == AllocStatus::kOk);
+  return a;
+}
+
+double cosAngle(const Vec5<double>& a, const Vec5<double>& b) {
+  return a.dot(b) / (a.norm() * b.norm());
+}
+
+}  // namespace
+
+TEST_GROUP(ThrustAllocation){};
+
+TEST(ThrustAllocation, DefaultLayoutGeometryMatchesItsDescription) {
+  const Alloc a = make(100);
+  const auto& t = a.configuration();
+  // Surge pair: X = 1 each, yaw moment -y: +0.3 (port, y = -0.3) and -0.3 (starboard).
+  DOUBLES_EQUAL(1.0, t(0, 0), 0);
+  DOUBLES_EQUAL(0.30, t(4, 0), 1e-15);
+  DOUBLES_EQUAL(-0.30, t(4, 1), 1e-15);
+  // Sway pair: Y = 1, yaw moment +x: +0.6 (bow), -0.6 (stern).
+  DOUBLES_EQUAL(0.60, t(4, 2), 1e-15);
+  DOUBLES_EQUAL(-0.60, t(4, 3), 1e-15);
+  // Heave pair: Z = 1, pitch moment -x: -0.6 (bow), +0.6 (stern).
+  DOUBLES_EQUAL(-0.60, t(3, 4), 1e-15);
+  DOUBLES_EQUAL(0.60, t(3, 5), 1e-15);
+}
+
+TEST(ThrustAllocation, PseudoInverseIsARightInverse) {
+  const Alloc a = make(100);
+  const Eigen::Matrix<double, 5, 5> p = a.configuration() * a.pseudoInverse();
+  CHECK_TRUE((p - Eigen::Matrix<double, 5, 5>::Identity()).cwiseAbs().maxCoeff() < 1e-12);
+}
+
+TEST(ThrustAllocation, UnsaturatedTauIsReproducedExactly) {
+  const Alloc a = make(1e6);
+  Vec5<double> tau;
+  tau << 120, -35, 18, 4.5, -9;
+  const Alloc::Result r = a.allocate(tau);
+  DOUBLES_EQUAL(1.0, r.scale, 0);
+  CHECK_TRUE((r.tau_applied - tau).cwiseAbs().maxCoeff() < 1e-9);
+}
+
+TEST(ThrustAllocation, SaturationHoldsLimitsAndKeepsDirection) {
+  const Alloc a = make(100);
+  for (int k = 0; k < 50; ++k) {
+    Vec5<double> tau;
+    tau << 900 * std::sin(k), 700 * std::cos(2.0 * k), 300 * std::sin(3.0 * k + 1), 80 * std::cos(k + 2.0),
+        150 * std::sin(0.5 * k);
+    const Alloc::Result r = a.allocate(tau);
+    CHECK_TRUE(r.force_n.cwiseAbs().maxCoeff() <= 100.0);
+    CHECK_TRUE(r.scale <= 1.0);
+    DOUBLES_EQUAL(1.0, cosAngle(r.tau_applied, tau), 1e-12);
+    CHECK_TRUE((a.produced(r.force_n) - r.tau_applied).cwiseAbs().maxCoeff() < 1e-9);
+  }
+}
+
+TEST(ThrustAllocation, SaturationActsOnlyWhenALimitIsExceeded) {
+  const Alloc a = make(100);
+  Vec5<double> tau;
+  tau << 150, 0, 0, 0, 0;  // two surge thrusters at 75 N each
+  CHECK_EQUAL(1.0, a.allocate(tau).scale);
+  tau << 250, 0, 0, 0, 0;  // 125 N each: scaled to 100 N, 200 N total
+  const Alloc::Result r = a.allocate(tau);
+  DOUBLES_EQUAL(0.8, r.scale, 1e-12);
+  DOUBLES_EQUAL(200.0, r.tau_applied(0), 1e-9);
+}
+
+TEST(ThrustAllocation, NonFiniteTauGivesZeroForce) {
+  const Alloc a = make(100);
+  Vec5<double> tau;
+  tau << 1, 2, 3, 4, HUGE_VAL;
+  const Alloc::Result r = a.allocate(tau);
+  CHECK_EQUAL(0.0, r.force_n.cwiseAbs().maxCoeff());
+  CHECK_EQUAL(0.0, r.tau_applied.cwiseAbs().maxCoeff());
+}
+
+TEST(ThrustAllocation, RejectsBadSpecAndRankDeficientLayouts) {
+  ThrusterSpec<double> spec[kNumThrusters];
+  defaultThrusterLayout(spec, 100);
+  spec[2].max_force_n = 0;
+  Alloc a;
+  CHECK_TRUE(a.configure(spec) == AllocStatus::kBadSpec);
+  defaultThrusterLayout(spec, 100);
+  spec[0].dir_x = 0.5;  // not unit
+  CHECK_TRUE(a.configure(spec) == AllocStatus::kBadSpec);
+  defaultThrusterLayout(spec, 100);
+  // Both heave thrusters at the same place: no pitch moment can be made.
+  spec[4].pos_x_m = 0;
+  spec[5].pos_x_m = 0;
+  CHECK_TRUE(a.configure(spec) == AllocStatus::kNotFullRank);
+  CHECK_FALSE(a.configured());
+  Vec5<double> tau;
+  tau << 1, 1, 1, 1, 1;
+  CHECK_EQUAL(0.0, a.allocate(tau).force_n.cwiseAbs().maxCoeff());
+}
+
+TEST(ThrustAllocation, FloatAllocatorAgreesWithDouble) {
+  ThrusterSpec<float> spec[kNumThrusters];
+  defaultThrusterLayout(spec, 100);
+  ThrustAllocator<float, kNumThrusters> af;
+  CHECK_TRUE(af.configure(spec) == AllocStatus::kOk);
+  const Alloc ad = make(100);
+  Vec5<double> tau;
+  tau << 300, -120, 40, 10, -25;
+  const auto rd = ad.allocate(tau);
+  const auto rf = af.allocate(tau.cast<float>());
+  for (Eigen::Index i = 0; i < 6; ++i) DOUBLES_EQUAL(rd.force_n(i), double(rf.force_n(i)), 1e-4);
+}

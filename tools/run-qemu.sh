@@ -7,7 +7,7 @@
 #   --board an385   mps2-an385, Cortex-M3  (images of the m3 preset)
 #   --timeout S     wall-clock limit, default 60 s; on expiry QEMU is killed and the exit code is 124
 #   --expect-exit N exit 0 if the image exits with N, else 1 (for CTest checks of failure paths)
-#   --insn-count    load tools/qemu-insn-plugin (built on demand) and count the guest instructions
+#   --insn-count    load tools/qemu-insn-plugin (built on demand into build/qemu-insn-plugin) and count the guest instructions
 #                   between each auv_bench_mark_begin() and the next auv_bench_mark_end() of the
 #                   image; the summary goes to stderr, prefixed "insn_count:"
 #   --insn-out FILE also write every interval, one count per line, to FILE
@@ -52,8 +52,9 @@ qemu=${QEMU:-qemu-system-arm}
 args=(-M "$machine" -nographic -monitor none -serial stdio
       -semihosting-config enable=on,target=native -icount shift=0 -kernel "$image")
 if [[ $insn -eq 1 ]]; then
-  plugin_dir="$here/qemu-insn-plugin"
-  make -s -C "$plugin_dir" >&2 || { echo "run-qemu.sh: cannot build the plugin" >&2; exit 2; }
+  plugin_dir=$(cd "$here/.." && pwd)/build/qemu-insn-plugin
+  make -s -C "$here/qemu-insn-plugin" O="$plugin_dir" >&2 ||
+    { echo "run-qemu.sh: cannot build the plugin" >&2; exit 2; }
   sym() { arm-none-eabi-nm "$image" | awk -v s="$1" '$3==s{print $1}'; }
   begin=$(sym auv_bench_mark_begin) end=$(sym auv_bench_mark_end)
   if [[ -z "$begin" || -z "$end" ]]; then

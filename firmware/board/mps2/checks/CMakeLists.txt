@@ -47,3 +47,9 @@ set_tests_properties(mps2.check_image_rejects_double PROPERTIES
 # The three build checks share the build tree with each other.
 set_tests_properties(mps2.link_rejects_malloc mps2.link_rejects_operator_new
   mps2.check_image_rejects_double PROPERTIES RESOURCE_LOCK auv_build_tree)
+
+add_test(NAME mps2.insn_count_is_deterministic_and_linear
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/insn_count_check.sh ${_run} ${_qboard}
+          $<TARGET_FILE:auv-hello> ${CMAKE_CURRENT_BINARY_DIR}/insn_count)
+set_tests_properties(mps2.insn_count_is_deterministic_and_linear PROPERTIES
+  PASS_REGULAR_EXPRESSION "PASS: deterministic and linear")

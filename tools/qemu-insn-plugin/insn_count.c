@@ -1,0 +1,199 @@
+/* insn_count: a QEMU TCG plugin that counts the guest instructions executed between two marker
+ * addresses, for deterministic benchmarks of firmware images under qemu-system-arm.
+ *
+ *   qemu-system-arm ... -plugin insn_count.so,begin=0xADDR,end=0xADDR[,out=FILE] -d plugin
+ *
+ * An interval opens when the instruction at `begin` executes and closes when the instruction at
+ * `end` next executes; its length is the number of instructions executed from `begin`
+ * (inclusive) to `end` (exclusive), exceptions and interrupt handlers included. A second `begin`
+ * before `end` restarts the interval; an `end` without `begin` is counted as unmatched. The
+ * addresses are those of the image's auv_bench_mark_begin()/auv_bench_mark_end() (the Thumb bit
+ * may be set; it is ignored). tools/run-qemu.sh --insn-count fills them in from the ELF.
+ *
+ * At exit it prints, through qemu_plugin_outs() (visible with -d plugin, on stderr):
+ *   insn_count: intervals=N min=A max=B mean=M unmatched_end=U total_insns=T
+ *   insn_count: interval 0 = C0   (the first 64 intervals)
+ * and with out=FILE it writes every interval count, one per line, to FILE.
+ *
+ * Debian's qemu 7.2 ships no qemu-plugin.h, so the few API declarations used are written out
+ * below from the documented plugin API (version 1, which 7.2 implements). One vCPU is assumed
+ * (M-profile boards); counters are plain globals. */
+#include <inttypes.h>
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* ---- The subset of the QEMU plugin API (qemu-plugin.h, API version 1) used here. ---- */
+#define QEMU_PLUGIN_EXPORT __attribute__((visibility("default")))
+#define QEMU_PLUGIN_VERSION 1
+
+typedef uint64_t qemu_plugin_id_t;
+struct qemu_plugin_tb;
+struct qemu_plugin_insn;
+
+typedef struct qemu_info_t {
+  const char* target_name;
+  struct {
+    int min;
+    int cur;
+  } version;
+  bool system_emulation;
+  /* further members (vCPU counts) are not used */
+} qemu_info_t;
+
+enum qemu_plugin_cb_flags {
+  QEMU_PLUGIN_CB_NO_REGS,
+  QEMU_PLUGIN_CB_R_REGS,
+  QEMU_PLUGIN_CB_RW_REGS,
+};
+
+enum qemu_plugin_op {
+  QEMU_PLUGIN_INLINE_ADD_U64,
+};
+
+typedef void (*qemu_plugin_udata_cb_t)(qemu_plugin_id_t id, void* userdata);
+typedef void (*qemu_plugin_vcpu_udata_cb_t)(unsigned int vcpu_index, void* userdata);
+typedef void (*qemu_plugin_vcpu_tb_trans_cb_t)(qemu_plugin_id_t id, struct qemu_plugin_tb* tb);
+
+void qemu_plugin_register_vcpu_tb_trans_cb(qemu_plugin_id_t id, qemu_plugin_vcpu_tb_trans_cb_t cb);
+size_t qemu_plugin_tb_n_insns(const struct qemu_plugin_tb* tb);
+struct qemu_plugin_insn* qemu_plugin_tb_get_insn(const struct qemu_plugin_tb* tb, size_t idx);
+uint64_t qemu_plugin_insn_vaddr(const struct qemu_plugin_insn* insn);
+void qemu_plugin_register_vcpu_insn_exec_inline(struct qemu_plugin_insn* insn,
+                                                enum qemu_plugin_op op, void* ptr, uint64_t imm);
+void qemu_plugin_register_vcpu_insn_exec_cb(struct qemu_plugin_insn* insn,
+                                            qemu_plugin_vcpu_udata_cb_t cb,
+                                            enum qemu_plugin_cb_flags flags, void* userdata);
+void qemu_plugin_register_atexit_cb(qemu_plugin_id_t id, qemu_plugin_udata_cb_t cb,
+                                    void* userdata);
+void qemu_plugin_outs(const char* string);
+
+QEMU_PLUGIN_EXPORT int qemu_plugin_version = QEMU_PLUGIN_VERSION;
+QEMU_PLUGIN_EXPORT int qemu_plugin_install(qemu_plugin_id_t id, const qemu_info_t* info, int argc,
+                                           char** argv);
+
+/* ---- The plugin. ---- */
+#define kPrintedIntervals 64
+
+static uint64_t g_begin_addr;
+static uint64_t g_end_addr;
+static FILE* g_out;
+
+static uint64_t g_executed; /* every guest instruction, by inline add */
+static uint64_t g_open_at;
+static bool g_open;
+static uint64_t g_intervals;
+static uint64_t g_min = UINT64_MAX;
+static uint64_t g_max;
+static uint64_t g_sum;
+static uint64_t g_unmatched_end;
+static uint64_t g_first[kPrintedIntervals];
+
+static void onBegin(unsigned int vcpu_index, void* userdata) {
+  (void)vcpu_index;
+  (void)userdata;
+  g_open_at = g_executed;
+  g_open = true;
+}
+
+static void onEnd(unsigned int vcpu_index, void* userdata) {
+  (void)vcpu_index;
+  (void)userdata;
+  if (!g_open) {
+    ++g_unmatched_end;
+    return;
+  }
+  /* The inline add and this callback are attached to both marker instructions in the same
+   * order, so the difference counts [begin, end) whichever of the two QEMU emits first. */
+  const uint64_t n = g_executed - g_open_at;
+  g_open = false;
+  if (g_intervals < kPrintedIntervals) g_first[g_intervals] = n;
+  ++g_intervals;
+  g_sum += n;
+  if (n < g_min) g_min = n;
+  if (n > g_max) g_max = n;
+  if (g_out != NULL) fprintf(g_out, "%" PRIu64 "\n", n);
+}
+
+static void onTranslate(qemu_plugin_id_t id, struct qemu_plugin_tb* tb) {
+  (void)id;
+  const size_t n = qemu_plugin_tb_n_insns(tb);
+  for (size_t i = 0; i < n; ++i) {
+    struct qemu_plugin_insn* insn = qemu_plugin_tb_get_insn(tb, i);
+    qemu_plugin_register_vcpu_insn_exec_inline(insn, QEMU_PLUGIN_INLINE_ADD_U64, &g_executed, 1);
+    const uint64_t pc = qemu_plugin_insn_vaddr(insn);
+    if (pc == g_begin_addr) {
+      qemu_plugin_register_vcpu_insn_exec_cb(insn, onBegin, QEMU_PLUGIN_CB_NO_REGS, NULL);
+    } else if (pc == g_end_addr) {
+      qemu_plugin_register_vcpu_insn_exec_cb(insn, onEnd, QEMU_PLUGIN_CB_NO_REGS, NULL);
+    }
+  }
+}
+
+static void onExit(qemu_plugin_id_t id, void* userdata) {
+  (void)id;
+  (void)userdata;
+  char line[256];
+  snprintf(line, sizeof line,
+           "insn_count: intervals=%" PRIu64 " min=%" PRIu64 " max=%" PRIu64 " mean=%" PRIu64
+           " unmatched_end=%" PRIu64 " total_insns=%" PRIu64 "\n",
+           g_intervals, g_intervals ? g_min : 0, g_max, g_intervals ? g_sum / g_intervals : 0,
+           g_unmatched_end, g_executed);
+  qemu_plugin_outs(line);
+  for (uint64_t i = 0; i < g_intervals && i < kPrintedIntervals; ++i) {
+    snprintf(line, sizeof line, "insn_count: interval %" PRIu64 " = %" PRIu64 "\n", i, g_first[i]);
+    qemu_plugin_outs(line);
+  }
+  if (g_out != NULL) {
+    fclose(g_out);
+    g_out = NULL;
+  }
+}
+
+static bool parseAddress(const char* text, uint64_t* out) {
+  char* endp = NULL;
+  const unsigned long long v = strtoull(text, &endp, 0);
+  if (endp == text || *endp != '\0') return false;
+  *out = (uint64_t)v & ~(uint64_t)1; /* Thumb bit */
+  return true;
+}
+
+QEMU_PLUGIN_EXPORT int qemu_plugin_install(qemu_plugin_id_t id, const qemu_info_t* info, int argc,
+                                           char** argv) {
+  bool have_begin = false;
+  bool have_end = false;
+  const char* out_path = NULL;
+  (void)info;
+  for (int i = 0; i < argc; ++i) {
+    const char* a = argv[i];
+    if (strncmp(a, "begin=", 6) == 0) {
+      have_begin = parseAddress(a + 6, &g_begin_addr);
+      if (!have_begin) break;
+    } else if (strncmp(a, "end=", 4) == 0) {
+      have_end = parseAddress(a + 4, &g_end_addr);
+      if (!have_end) break;
+    } else if (strncmp(a, "out=", 4) == 0) {
+      out_path = a + 4;
+    } else {
+      fprintf(stderr, "insn_count: unknown argument '%s'\n", a);
+      return -1;
+    }
+  }
+  if (!have_begin || !have_end || g_begin_addr == g_end_addr) {
+    fprintf(stderr, "insn_count: need begin=ADDR,end=ADDR (two different addresses)\n");
+    return -1;
+  }
+  if (out_path != NULL) {
+    g_out = fopen(out_path, "w");
+    if (g_out == NULL) {
+      fprintf(stderr, "insn_count: cannot write '%s'\n", out_path);
+      return -1;
+    }
+  }
+  qemu_plugin_register_vcpu_tb_trans_cb(id, onTranslate);
+  qemu_plugin_register_atexit_cb(id, onExit, NULL);
+  return 0;
+}

@@ -67,8 +67,11 @@ for i in "${ifaces[@]}"; do
     fi
   fi
   if ! privileged ip link add dev "$i" type vcan; then
-    if [[ ! -d /sys/module/vcan ]] && ! grep -qs '^CONFIG_CAN_VCAN=[ym]' "/boot/config-$(uname -r)"; then
+    if grep -qi 'unknown device type' "$err_file"; then
       cannot "this kernel ($(uname -r)) has no vcan support: $(reason) (tools/vcan-vm.sh runs CAN tests in a VM)"
+    fi
+    if grep -qi 'not permitted' "$err_file"; then
+      cannot "no permission to create $i (needs root or CAP_NET_ADMIN): $(reason)"
     fi
     cannot "cannot create $i: $(reason)"
   fi

@@ -43,6 +43,7 @@ DIR carries files back to the host. A working directory under /run is not visibl
 cache: ${AUV_VCAN_VM_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/auv-vcan-vm} holds the kernel
 package (fetched once with apt-get download) and the initramfs. The kernel is the package that
 linux-image-amd64 depends on, or $AUV_VCAN_VM_KERNEL_PKG; once cached it is reused offline.
+$AUV_VCAN_VM_QEMU names another qemu-system-x86_64 binary.
 
 exit status: COMMAND's exit status; 77 if something needed is missing (one line says what);
 124 on timeout; 125 if the VM failed before COMMAND's status came back; 2 on bad usage.
@@ -86,8 +87,8 @@ if [[ $prepare_only -eq 0 && $# -eq 0 ]]; then
 fi
 
 # --- prerequisites -------------------------------------------------------------------------------
-qemu=$(command -v qemu-system-x86_64 || true)
-[[ -n $qemu ]] || skip "qemu-system-x86_64 not found (apt-get install qemu-system-x86)"
+qemu=$(command -v "${AUV_VCAN_VM_QEMU:-qemu-system-x86_64}" || true)
+[[ -n $qemu ]] || skip "${AUV_VCAN_VM_QEMU:-qemu-system-x86_64} not found (apt-get install qemu-system-x86)"
 # A dynamically linked busybox cannot run in the initramfs, which has no libc: look for an ELF
 # program header of type PT_INTERP (3) in a 64-bit little-endian executable.
 is_static_elf() {
@@ -126,6 +127,7 @@ unpack_kernel() {  # $1 = .deb, $2 = target dir
   cp "$x/boot/vmlinuz-$kver" "$dst.tmp/vmlinuz"
   cp "$mdir/modules.builtin" "$dst.tmp/modules.builtin" 2>/dev/null || : >"$dst.tmp/modules.builtin"
   echo "$kver" >"$dst.tmp/kver"
+  basename "$deb" .deb >"$dst.tmp/package"
   # Index every module of the subsystems we care about: name<TAB>deps.
   local f base name
   while IFS= read -r -d '' f; do
@@ -169,8 +171,9 @@ if [[ ! -f $kdir/vmlinuz ]]; then
     echo "$me: downloading $kpkg into $cache (once)" >&2
     dl=$(mktemp -d "$cache/download.XXXXXX")
     if ! (cd "$dl" && apt-get download -q "$kpkg" >"$dl.log" 2>&1); then
-      rm -rf "$dl"
-      skip "apt-get download $kpkg failed: $(grep -m1 -E '^(E|Err):' "$dl.log" || tail -n 1 "$dl.log")"
+      why=$(grep -m1 -E '^(E|Err):' "$dl.log" || tail -n 1 "$dl.log")
+      rm -rf "$dl" "$dl.log"
+      skip "apt-get download $kpkg failed: $why"
     fi
     mv "$dl"/*.deb "$cache/"
     rm -rf "$dl" "$dl.log"
@@ -180,7 +183,7 @@ if [[ ! -f $kdir/vmlinuz ]]; then
   echo "$kpkg" >"$cache/kernel-pkg"
 fi
 kver=$(<"$kdir/kver")
-kpkg_version=$(basename "$(cached_deb)" .deb)
+kpkg_version=$(cat "$kdir/package" 2>/dev/null || echo "$kpkg")
 
 # --- initramfs -----------------------------------------------------------------------------------
 # Resolves module load order from the "depends=" field of each module's .modinfo section.

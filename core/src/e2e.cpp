@@ -1,0 +1,95 @@
+#include "auv/core/e2e.hpp"
+
+namespace auv::e2e {
+namespace {
+
+constexpr std::uint8_t crcStep(std::uint8_t crc, std::uint8_t byte) {
+  crc = static_cast<std::uint8_t>(crc ^ byte);
+  for (int bit = 0; bit < 8; ++bit) {
+    crc = (crc & 0x80U) != 0U ? static_cast<std::uint8_t>((crc << 1U) ^ kCrcPoly)
+                              : static_cast<std::uint8_t>(crc << 1U);
+  }
+  return crc;
+}
+
+struct CrcTable {
+  std::uint8_t v[256];
+};
+
+constexpr CrcTable makeTable() {
+  CrcTable t{};
+  for (unsigned i = 0; i < 256U; ++i) {
+    t.v[i] = crcStep(0U, static_cast<std::uint8_t>(i));
+  }
+  return t;
+}
+
+// 256 bytes of flash; a table step costs one load per byte instead of eight shifts.
+constexpr CrcTable kTable = makeTable();
+static_assert(kTable.v[1] == kCrcPoly, "table generator");
+
+constexpr std::uint8_t crcUpdate(std::uint8_t crc, std::uint8_t byte) {
+  return kTable.v[static_cast<std::uint8_t>(crc ^ byte)];
+}
+
+}  // namespace
+
+std::uint8_t crc8SaeJ1850(const std::uint8_t* data, std::size_t n) noexcept {
+  std::uint8_t crc = kCrcInit;
+  for (std::size_t i = 0; i < n; ++i) {
+    crc = crcUpdate(crc, data[i]);
+  }
+  return static_cast<std::uint8_t>(crc ^ kCrcXorOut);
+}
+
+std::uint8_t frameCrc(std::uint16_t data_id, const CanFrame& frame) noexcept {
+  std::uint8_t crc = kCrcInit;
+  crc = crcUpdate(crc, static_cast<std::uint8_t>(data_id & 0xFFU));
+  crc = crcUpdate(crc, static_cast<std::uint8_t>(data_id >> 8U));
+  for (std::size_t i = 1; i < kProtectedLen; ++i) {
+    crc = crcUpdate(crc, frame.data[i]);
+  }
+  return static_cast<std::uint8_t>(crc ^ kCrcXorOut);
+}
+
+void protect(const Config& config, ProtectState& state, CanFrame& frame) noexcept {
+  const std::uint8_t counter = state.counter <= kCounterMax ? state.counter : 0U;
+  frame.len = static_cast<std::uint8_t>(kProtectedLen);
+  frame.data[1] = static_cast<std::uint8_t>((frame.data[1] & 0xF0U) | counter);
+  frame.data[0] = frameCrc(config.data_id, frame);
+  state.counter = static_cast<std::uint8_t>((counter + 1U) % kCounterModulo);
+}
+
+Status check(const Config& config, CheckState& state, const CanFrame& frame) noexcept {
+  if (frame.len != kProtectedLen || (frame.flags & (kCanFlagRemote | kCanFlagError)) != 0U) {
+    return Status::WrongLength;
+  }
+  if (frameCrc(config.data_id, frame) != frame.data[0]) {
+    return Status::BadCrc;
+  }
+  const std::uint8_t counter = static_cast<std::uint8_t>(frame.data[1] & 0x0FU);
+  if (counter > kCounterMax) {
+    return Status::BadCounter;
+  }
+  if (!state.synced) {
+    state.synced = true;
+    state.last_counter = counter;
+    return Status::Initial;
+  }
+  const unsigned delta =
+      (static_cast<unsigned>(counter) + kCounterModulo - static_cast<unsigned>(state.last_counter)) %
+      kCounterModulo;
+  unsigned max_delta = config.max_delta_counter;
+  if (max_delta == 0U) max_delta = 1U;
+  if (max_delta > kCounterMax) max_delta = kCounterMax;
+  if (delta == 0U) {
+    return Status::Repeated;
+  }
+  state.last_counter = counter;
+  if (delta == 1U) {
+    return Status::Ok;
+  }
+  return delta <= max_delta ? Status::OkSomeLost : Status::Skipped;
+}
+
+}  // namespace auv::e2e

@@ -1,0 +1,401 @@
+#include "auv/core/protocol.hpp"
+
+namespace auv::proto {
+
+template ValueStatus toRaw<float>(const NavSample<float>&, NavSampleRaw&) noexcept;
+template ValueStatus toRaw<double>(const NavSample<double>&, NavSampleRaw&) noexcept;
+template NavSample<float> toPhysical<float>(const NavSampleRaw&, const NavOriginRaw&) noexcept;
+template NavSample<double> toPhysical<double>(const NavSampleRaw&, const NavOriginRaw&) noexcept;
+template ValueStatus thrusterToRaw<float>(float, std::int16_t&) noexcept;
+template ValueStatus thrusterToRaw<double>(double, std::int16_t&) noexcept;
+
+namespace {
+
+constexpr std::size_t kNavFirst = static_cast<std::size_t>(Message::NavPosX);
+constexpr std::size_t kThrFirst = static_cast<std::size_t>(Message::ThrCmd01);
+constexpr std::uint8_t kNavFullMask = 0x0FU;
+
+template <class I>
+constexpr I clampRaw(I v, I lo, I hi) {
+  return v < lo ? lo : (hi < v ? hi : v);
+}
+
+void saturatingIncrement(std::uint8_t& c) {
+  if (c < 0xFFU) ++c;
+}
+
+/// A fresh frame for message m: id, len 8, all data 0.
+CanFrame blankFrame(Message m) {
+  CanFrame f;
+  f.id = info(m).can_id;
+  f.len = static_cast<std::uint8_t>(e2e::kProtectedLen);
+  return f;
+}
+
+void protectAs(Message m, e2e::ProtectState& st, CanFrame& f) {
+  const e2e::Config cfg{info(m).data_id, 1U};
+  e2e::protect(cfg, st, f);
+}
+
+/// Common receive path: id lookup in [first, first + n), extended/error frames not ours.
+/// Returns NotHandled or the slot index through slot.
+bool slotFor(const CanFrame& f, std::size_t first, std::size_t n, std::size_t& slot) {
+  if ((f.flags & (kCanFlagExtended | kCanFlagError)) != 0U) return false;
+  Message m{};
+  if (!messageForId(f.id, m)) return false;
+  const auto idx = static_cast<std::size_t>(m);
+  if (idx < first || idx >= first + n) return false;
+  slot = idx - first;
+  return true;
+}
+
+bool inRange(std::int32_t v, std::int32_t lo, std::int32_t hi) { return v >= lo && v <= hi; }
+
+}  // namespace
+
+void countError(ErrorCounters& c, FrameStatus st) noexcept {
+  switch (st) {
+    case FrameStatus::Accepted:
+    case FrameStatus::NotHandled:
+      break;
+    case FrameStatus::WrongLength:
+      saturatingIncrement(c.length);
+      break;
+    case FrameStatus::BadCrc:
+      saturatingIncrement(c.crc);
+      break;
+    case FrameStatus::BadCounter:
+    case FrameStatus::Repeated:
+    case FrameStatus::Skipped:
+      saturatingIncrement(c.counter);
+      break;
+    case FrameStatus::OutOfRange:
+      saturatingIncrement(c.range);
+      break;
+    case FrameStatus::Mismatch:
+      saturatingIncrement(c.mismatch);
+      break;
+  }
+}
+
+FrameStatus fromE2e(e2e::Status st) noexcept {
+  switch (st) {
+    case e2e::Status::Ok:
+    case e2e::Status::OkSomeLost:
+    case e2e::Status::Initial:
+      return FrameStatus::Accepted;
+    case e2e::Status::WrongLength:
+      return FrameStatus::WrongLength;
+    case e2e::Status::BadCrc:
+      return FrameStatus::BadCrc;
+    case e2e::Status::BadCounter:
+      return FrameStatus::BadCounter;
+    case e2e::Status::Repeated:
+      return FrameStatus::Repeated;
+    case e2e::Status::Skipped:
+      return FrameStatus::Skipped;
+  }
+  return FrameStatus::BadCounter;
+}
+
+// ---------------------------------------------------------------------------------------------
+
+void NavEncoder::encode(const NavSampleRaw& s, CanFrame (&frames)[kNavFrameCount]) noexcept {
+  const std::int32_t x = clampRaw(s.x, -kPositionRawMax, kPositionRawMax);
+  const std::int32_t y = clampRaw(s.y, -kPositionRawMax, kPositionRawMax);
+  const std::int32_t z = clampRaw(s.z, kDepthRawMin, kDepthRawMax);
+  const std::int16_t th = clampRaw(s.theta, static_cast<std::int16_t>(-kPitchRawMax), kPitchRawMax);
+  const std::int16_t ps = clampRaw(s.psi, static_cast<std::int16_t>(-kHeadingRawMax), kHeadingRawMax);
+  for (std::size_t i = 0; i < kNavFrameCount; ++i) {
+    const auto m = static_cast<Message>(kNavFirst + i);
+    CanFrame& f = frames[i];
+    f = blankFrame(m);
+    switch (m) {
+      case Message::NavPosX: le::storeI32(&f.data[2], x); break;
+      case Message::NavPosY: le::storeI32(&f.data[2], y); break;
+      case Message::NavDepth: le::storeI32(&f.data[2], z); break;
+      default:
+        le::storeI16(&f.data[2], th);
+        le::storeI16(&f.data[4], ps);
+        break;
+    }
+    le::storeU16(&f.data[6], s.sample_index);
+    protectAs(m, state_[i], f);
+  }
+}
+
+std::size_t ThrusterCommandEncoder::encode(const ThrusterCommandRaw& cmd,
+                                           CanFrame (&frames)[kThrusterFrameMax]) noexcept {
+  const std::size_t count = cmd.count < kMaxThrusters ? cmd.count : kMaxThrusters;
+  const std::size_t n = (count + 1U) / 2U;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto m = static_cast<Message>(kThrFirst + i);
+    CanFrame& f = frames[i];
+    f = blankFrame(m);
+    for (std::size_t k = 0; k < 2U; ++k) {
+      const std::size_t t = 2U * i + k;
+      const std::int16_t v = t < count ? clampRaw(cmd.cmd[t], kThrusterRawMin, kThrusterRawMax)
+                                       : static_cast<std::int16_t>(0);
+      le::storeI16(&f.data[2U + 2U * k], v);
+    }
+    le::storeU16(&f.data[6], cmd.sample_index);
+    protectAs(m, state_[i], f);
+  }
+  return n;
+}
+
+void StatusEncoder::encodeStatus(const ControllerStatus& s, CanFrame& f) noexcept {
+  f = blankFrame(Message::CtrlStatus);
+  const auto mode = static_cast<std::uint8_t>(s.mode);
+  f.data[2] = mode <= kModeMax ? mode : static_cast<std::uint8_t>(Mode::Failsafe);
+  le::storeU16(&f.data[3], static_cast<std::uint16_t>(s.faults & fault::kDefinedMask));
+  le::storeU16(&f.data[5], s.sample_index);
+  f.data[7] = s.sample_age;
+  protectAs(Message::CtrlStatus, status_state_, f);
+}
+
+void StatusEncoder::encodeErrors(const ErrorCounters& c, CanFrame& f) noexcept {
+  f = blankFrame(Message::CtrlErrors);
+  f.data[2] = c.crc;
+  f.data[3] = c.counter;
+  f.data[4] = c.length;
+  f.data[5] = c.range;
+  f.data[6] = c.mismatch;
+  f.data[7] = c.incomplete;
+  protectAs(Message::CtrlErrors, errors_state_, f);
+}
+
+// ---------------------------------------------------------------------------------------------
+
+namespace detail {
+
+SampleTracker::Result SampleTracker::add(std::uint16_t index, std::uint8_t bit, std::uint8_t full,
+                                         ErrorCounters& counters) noexcept {
+  if (have_newest_) {
+    // Sequence arithmetic: the step from newest_ to index, in -32768..32767.
+    const auto step = static_cast<std::int16_t>(static_cast<std::uint16_t>(index - newest_));
+    if (step == 0) {
+      if (completed_ || (mask_ & bit) != 0U) return Result::Mismatch;
+      mask_ = static_cast<std::uint8_t>(mask_ | bit);
+    } else if (step < 0 && step >= -static_cast<std::int16_t>(kStaleWindow)) {
+      return Result::Mismatch;
+    } else {
+      if (!completed_ && mask_ != 0U) saturatingIncrement(counters.incomplete);
+      newest_ = index;
+      mask_ = bit;
+      completed_ = false;
+    }
+  } else {
+    have_newest_ = true;
+    newest_ = index;
+    mask_ = bit;
+    completed_ = false;
+  }
+  if (mask_ == full) {
+    completed_ = true;
+    return Result::Completed;
+  }
+  return Result::Added;
+}
+
+void SampleTracker::reset() noexcept { *this = SampleTracker{}; }
+
+}  // namespace detail
+
+SensorSampleAssembler::SensorSampleAssembler(std::uint8_t max_delta_counter) noexcept {
+  for (std::size_t i = 0; i < kNavFrameCount; ++i) {
+    config_[i] = e2e::Config{kMessages[kNavFirst + i].data_id, max_delta_counter};
+  }
+}
+
+FrameStatus SensorSampleAssembler::push(const CanFrame& f) noexcept {
+  std::size_t slot = 0;
+  if (!slotFor(f, kNavFirst, kNavFrameCount, slot)) return FrameStatus::NotHandled;
+  FrameStatus st = fromE2e(e2e::check(config_[slot], e2e_[slot], f));
+  if (st != FrameStatus::Accepted) {
+    countError(counters_, st);
+    return st;
+  }
+  NavSampleRaw fields = partial_;
+  bool ok = true;
+  switch (static_cast<Message>(kNavFirst + slot)) {
+    case Message::NavPosX:
+      fields.x = le::loadI32(&f.data[2]);
+      ok = fields.x >= -kPositionRawMax;
+      break;
+    case Message::NavPosY:
+      fields.y = le::loadI32(&f.data[2]);
+      ok = fields.y >= -kPositionRawMax;
+      break;
+    case Message::NavDepth:
+      fields.z = le::loadI32(&f.data[2]);
+      ok = inRange(fields.z, kDepthRawMin, kDepthRawMax);
+      break;
+    default:
+      fields.theta = le::loadI16(&f.data[2]);
+      fields.psi = le::loadI16(&f.data[4]);
+      ok = inRange(fields.theta, -kPitchRawMax, kPitchRawMax) &&
+           inRange(fields.psi, -kHeadingRawMax, kHeadingRawMax);
+      break;
+  }
+  if (!ok) {
+    st = FrameStatus::OutOfRange;
+    countError(counters_, st);
+    return st;
+  }
+  const std::uint16_t index = le::loadU16(&f.data[6]);
+  const auto bit = static_cast<std::uint8_t>(1U << slot);
+  switch (tracker_.add(index, bit, kNavFullMask, counters_)) {
+    case detail::SampleTracker::Result::Mismatch:
+      countError(counters_, FrameStatus::Mismatch);
+      return FrameStatus::Mismatch;
+    case detail::SampleTracker::Result::Added:
+      partial_ = fields;
+      partial_.sample_index = index;
+      break;
+    case detail::SampleTracker::Result::Completed:
+      latest_ = fields;
+      latest_.sample_index = index;
+      fresh_ = true;
+      break;
+  }
+  return FrameStatus::Accepted;
+}
+
+bool SensorSampleAssembler::popSample(NavSampleRaw& out) noexcept {
+  if (!fresh_) return false;
+  out = latest_;
+  fresh_ = false;
+  return true;
+}
+
+void SensorSampleAssembler::reset() noexcept {
+  for (auto& s : e2e_) s = e2e::CheckState{};
+  tracker_.reset();
+  partial_ = NavSampleRaw{};
+  fresh_ = false;
+}
+
+ThrusterCommandAssembler::ThrusterCommandAssembler(std::uint8_t thruster_count,
+                                                   std::uint8_t max_delta_counter) noexcept
+    : count_(thruster_count == 0U ? 1U
+                                  : (thruster_count > kMaxThrusters ? static_cast<std::uint8_t>(kMaxThrusters)
+                                                                    : thruster_count)),
+      frames_(static_cast<std::uint8_t>((count_ + 1U) / 2U)) {
+  for (std::size_t i = 0; i < kThrusterFrameMax; ++i) {
+    config_[i] = e2e::Config{kMessages[kThrFirst + i].data_id, max_delta_counter};
+  }
+}
+
+FrameStatus ThrusterCommandAssembler::push(const CanFrame& f) noexcept {
+  std::size_t slot = 0;
+  if (!slotFor(f, kThrFirst, frames_, slot)) return FrameStatus::NotHandled;
+  FrameStatus st = fromE2e(e2e::check(config_[slot], e2e_[slot], f));
+  if (st != FrameStatus::Accepted) {
+    countError(counters_, st);
+    return st;
+  }
+  const std::int16_t a = le::loadI16(&f.data[2]);
+  const std::int16_t b = le::loadI16(&f.data[4]);
+  if (!inRange(a, kThrusterRawMin, kThrusterRawMax) || !inRange(b, kThrusterRawMin, kThrusterRawMax)) {
+    countError(counters_, FrameStatus::OutOfRange);
+    return FrameStatus::OutOfRange;
+  }
+  const std::uint16_t index = le::loadU16(&f.data[6]);
+  const auto bit = static_cast<std::uint8_t>(1U << slot);
+  const auto full = static_cast<std::uint8_t>((1U << frames_) - 1U);
+  ThrusterCommandRaw fields = partial_;
+  fields.cmd[2U * slot] = a;
+  fields.cmd[2U * slot + 1U] = b;
+  fields.sample_index = index;
+  fields.count = count_;
+  switch (tracker_.add(index, bit, full, counters_)) {
+    case detail::SampleTracker::Result::Mismatch:
+      countError(counters_, FrameStatus::Mismatch);
+      return FrameStatus::Mismatch;
+    case detail::SampleTracker::Result::Added:
+      partial_ = fields;
+      break;
+    case detail::SampleTracker::Result::Completed:
+      latest_ = fields;
+      for (std::size_t t = count_; t < kMaxThrusters; ++t) latest_.cmd[t] = 0;
+      fresh_ = true;
+      break;
+  }
+  return FrameStatus::Accepted;
+}
+
+bool ThrusterCommandAssembler::popCommand(ThrusterCommandRaw& out) noexcept {
+  if (!fresh_) return false;
+  out = latest_;
+  fresh_ = false;
+  return true;
+}
+
+void ThrusterCommandAssembler::reset() noexcept {
+  for (auto& s : e2e_) s = e2e::CheckState{};
+  tracker_.reset();
+  partial_ = ThrusterCommandRaw{};
+  fresh_ = false;
+}
+
+StatusReceiver::StatusReceiver(std::uint8_t max_delta_counter) noexcept
+    : max_delta_counter_(max_delta_counter) {}
+
+FrameStatus StatusReceiver::push(const CanFrame& f) noexcept {
+  std::size_t slot = 0;
+  if (!slotFor(f, static_cast<std::size_t>(Message::CtrlStatus), 2U, slot)) return FrameStatus::NotHandled;
+  const Message m = slot == 0U ? Message::CtrlStatus : Message::CtrlErrors;
+  const e2e::Config cfg{info(m).data_id, max_delta_counter_};
+  FrameStatus st = fromE2e(e2e::check(cfg, slot == 0U ? status_e2e_ : errors_e2e_, f));
+  if (st != FrameStatus::Accepted) {
+    countError(counters_, st);
+    return st;
+  }
+  if (m == Message::CtrlStatus) {
+    // Reserved bits (mode bits 4..7, fault bits 12..15) are ignored, not rejected.
+    const auto mode = static_cast<std::uint8_t>(f.data[2] & 0x0FU);
+    const auto faults = static_cast<std::uint16_t>(le::loadU16(&f.data[3]) & fault::kDefinedMask);
+    if (mode > kModeMax) {
+      countError(counters_, FrameStatus::OutOfRange);
+      return FrameStatus::OutOfRange;
+    }
+    status_.mode = static_cast<Mode>(mode);
+    status_.faults = faults;
+    status_.sample_index = le::loadU16(&f.data[5]);
+    status_.sample_age = f.data[7];
+    status_fresh_ = true;
+  } else {
+    errors_.crc = f.data[2];
+    errors_.counter = f.data[3];
+    errors_.length = f.data[4];
+    errors_.range = f.data[5];
+    errors_.mismatch = f.data[6];
+    errors_.incomplete = f.data[7];
+    errors_fresh_ = true;
+  }
+  return FrameStatus::Accepted;
+}
+
+bool StatusReceiver::popStatus(ControllerStatus& out) noexcept {
+  if (!status_fresh_) return false;
+  out = status_;
+  status_fresh_ = false;
+  return true;
+}
+
+bool StatusReceiver::popErrors(ErrorCounters& out) noexcept {
+  if (!errors_fresh_) return false;
+  out = errors_;
+  errors_fresh_ = false;
+  return true;
+}
+
+void StatusReceiver::reset() noexcept {
+  status_e2e_ = e2e::CheckState{};
+  errors_e2e_ = e2e::CheckState{};
+  status_fresh_ = false;
+  errors_fresh_ = false;
+}
+
+}  // namespace auv::proto

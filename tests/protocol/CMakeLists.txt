@@ -1,0 +1,30 @@
+# Protocol codec, E2E and assembler unit tests, and the DBC agreement test (dbc_check).
+auv_add_cpputest(NAME test_protocol
+  SOURCES test_e2e.cpp test_protocol.cpp
+  LABELS protocol)
+
+# Host program that prints frames encoded by our codec and decodes frames given to it; the
+# python script compares both directions with the DBC parsed by canmatrix.
+add_executable(auv-dbc-vectors dbc_vectors.cpp)
+target_link_libraries(auv-dbc-vectors PRIVATE auv_core)
+auv_host_flags(auv-dbc-vectors)
+
+# Debian's python3-canmatrix lives in /usr/lib/python3/dist-packages: prefer the system python
+# over a pyenv or venv one that cannot see it.
+find_program(AUV_SYSTEM_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT AUV_SYSTEM_PYTHON3)
+  find_program(AUV_SYSTEM_PYTHON3 NAMES python3 REQUIRED)
+endif()
+set(_auv_dbc ${PROJECT_SOURCE_DIR}/firmware/protocol/auv.dbc)
+if(NOT EXISTS ${_auv_dbc})
+  set(_auv_dbc ${CMAKE_CURRENT_LIST_DIR}/../../firmware/protocol/auv.dbc)
+endif()
+add_test(NAME dbc_check
+  COMMAND ${AUV_SYSTEM_PYTHON3} ${CMAKE_CURRENT_LIST_DIR}/../../tools/dbc_check.py
+          --dbc ${_auv_dbc} --vectors $<TARGET_FILE:auv-dbc-vectors>)
+# 77: canmatrix missing, reported with the reason; any other non-zero exit is a failure.
+set_tests_properties(dbc_check PROPERTIES LABELS "unit;protocol" SKIP_RETURN_CODE 77)
+add_test(NAME busload
+  COMMAND ${AUV_SYSTEM_PYTHON3} ${CMAKE_CURRENT_LIST_DIR}/../../tools/busload.py --dbc ${_auv_dbc}
+          --check-max-load 0.5)
+set_tests_properties(busload PROPERTIES LABELS "unit;protocol")

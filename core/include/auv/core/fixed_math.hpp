@@ -179,19 +179,22 @@ struct Math<Fixed<F>> {
   static constexpr double toDouble(T v) { return v.toDouble(); }
 
   /// sin(x), x in radians, any value of the format (to +-32768 rad in Q16.16).
-  /// Bound (Q16.16): |sin(x) - std::sin(x)| <= 1 LSB for every input (measured 0.50 LSB).
+  /// Bound (Q16.16): |sin(x) - std::sin(x)| <= 1 LSB for every input (measured 0.5001 LSB on
+  /// every input in [-2 pi, 2 pi], on every 7th to +-100 rad and every 4099th to +-32768 rad:
+  /// the result is the correctly rounded value except within 1e-4 LSB of a tie).
   /// Cost: two 64-bit multiplies for the reduction, 7 Q1.31 multiplies.
   static constexpr T sin(T x) {
     return T::fromRaw(toF(fixed_detail::sinCos<F>(x.raw()).sin));
   }
-  /// cos(x), as sin. Bound (Q16.16): <= 1 LSB for every input (measured 0.50 LSB).
+  /// cos(x), as sin. Bound (Q16.16): <= 1 LSB for every input (measured 0.5001 LSB).
   static constexpr T cos(T x) {
     return T::fromRaw(toF(fixed_detail::sinCos<F>(x.raw()).cos));
   }
 
   /// tanh(x); exactly +-1 for |x| >= (F + 2) / 2 (9 in Q16.16), where the rounded value is 1.
   /// Computed as (1 - e^-2|x|) / (1 + e^-2|x|) with e^-2|x| in Q32 and one 64-bit division.
-  /// Bound (Q16.16): |tanh(x) - std::tanh(x)| <= 1 LSB for every input (measured 0.50 LSB).
+  /// Bound (Q16.16): |tanh(x) - std::tanh(x)| <= 1 LSB for every input (measured 0.5000 LSB
+  /// on every input in [-12, 12]).
   static constexpr T tanh(T x) {
     const uint64_t a = fixed_detail::magnitude32(x.raw());
     if (a >= (uint64_t{F + 2} << (F - 1))) return x.raw() < 0 ? -T(1) : T(1);
@@ -208,8 +211,10 @@ struct Math<Fixed<F>> {
 
   /// e^x, saturating to max() above ln(max()) (10.397 in Q16.16) and 0 below half an LSB.
   /// Meant for start-up (observer gains). Computed as 2^(x log2 e), 2^frac by polynomial.
-  /// Bound (Q16.16): |exp(x) - std::exp(x)| <= 1 LSB + 2e-9 * e^x for x below the saturation
-  /// point (measured 0.50 LSB + 4e-10 e^x; at most 0.55 LSB over the range).
+  /// Bound (Q16.16): |exp(x) - std::exp(x)| <= 1 LSB + 2e-9 e^x (e^x clipped to max()), for
+  /// every input (measured 0.5 LSB + 4.6e-10 e^x on every input in [-12, 11]: 1.41 LSB at the
+  /// top of the range, x = 10.39, below 0.51 LSB for x <= 3). The relative part is the Q0.32
+  /// polynomial for 2^frac; for F = 20 it reaches 1.05 LSB near e^7.6.
   static constexpr T exp(T x) {
     const int64_t r = x.raw();
     if (r >= (int64_t{32} << F)) return T::max();
@@ -217,7 +222,9 @@ struct Math<Fixed<F>> {
     return T::fromRaw(fixed_detail::exp2ToRaw<F>(fixed_detail::mulLog2e<F>(r)));
   }
 
-  /// sqrt(x), correctly rounded (error <= 0.5 LSB, exact integer algorithm); x <= 0 gives 0.
+  /// sqrt(x), correctly rounded (error <= 0.5 LSB, exact integer algorithm, checked against the
+  /// correctly rounded double root on every input below 32 and every 257th above); x <= 0
+  /// gives 0. Cost: a 64-bit bit-by-bit root, up to 24 iterations.
   static constexpr T sqrt(T x) {
     if (x.raw() <= 0) return T();
     const uint64_t n = static_cast<uint64_t>(x.raw()) << F;
@@ -225,7 +232,8 @@ struct Math<Fixed<F>> {
   }
 
   /// log2(x) for x > 0; x <= 0 gives min() (the format's "minus infinity").
-  /// Bound (Q16.16): |log2(x) - std::log2(x)| <= 1 LSB (measured 0.50 LSB).
+  /// Bound (Q16.16): |log2(x) - std::log2(x)| <= 1 LSB (measured 0.5000 LSB on every input in
+  /// (0, 16] and every 1021st above).
   static constexpr T log2(T x) {
     if (x.raw() <= 0) return T::min();
     const int64_t l = fixed_detail::log2Q32(static_cast<uint32_t>(x.raw())) - (int64_t{F} << 32);
@@ -235,9 +243,10 @@ struct Math<Fixed<F>> {
   /// sgn(x) |x|^a, computed as sgn(x) 2^(a log2|x|) in integer arithmetic. Exactly 0 at x = 0
   /// (no logarithm is taken); results below half an LSB are 0; results beyond the range
   /// saturate to +-max(). Defined for every a (a <= 0 included); the bound is for 0 < a < 2.
-  /// Bound (Q16.16), against std::pow(|x|, a.toDouble()):
-  ///   |err| <= 1 LSB + 1e-8 |x|^a   (measured 0.50 LSB + 2.5e-9 |x|^a; for |x| <= 10 and the
-  ///   NTSM exponents the error is below 0.51 LSB).
+  /// Bound (Q16.16), against std::pow(|x|, a.toDouble()) clipped to the range:
+  ///   |err| <= 1 LSB + 2e-9 |x|^a
+  /// (measured 0.5 LSB + 4.9e-10 |x|^a for the 8 NTSM exponents of SPEC.md and a = 0.01, 0.5,
+  /// 1, 1.5, 1.99: at most 0.51 LSB for |x| <= 20, 1.51 LSB where |x|^a is near 32768).
   /// Cost: 32 squarings for log2, 11 multiplies for exp2.
   static constexpr T signedPow(T x, T a) {
     const int32_t xr = x.raw();

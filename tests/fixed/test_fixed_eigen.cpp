@@ -1,0 +1,109 @@
+// Fixed-size Eigen over Fixed<16>: products, sums, transpose products and norms against the same
+// expressions in double on the exact input values. A 3-term dot product rounds 3 products:
+// within 1.5 LSB of exact; sums are exact (or saturate).
+#include <cmath>
+
+#include <Eigen/Core>
+
+#include "auv/core/fixed_eigen.hpp"
+#include "auv/core/fixed_math.hpp"
+#include "fixed_test_support.hpp"
+
+#include <CppUTest/TestHarness.h>
+
+using Q = auv::Q16_16;
+using Mat3 = Eigen::Matrix<Q, 3, 3>;
+using Vec3 = Eigen::Matrix<Q, 3, 1>;
+using Vec5 = Eigen::Matrix<Q, 5, 1>;
+
+namespace {
+constexpr double kLsb = 1.0 / 65536.0;
+
+/// Raw values of magnitude below 2^(bits) LSB, so that products of two stay in range.
+Q smallRandom(auv_test::RawGen& g, int bits) {
+  const int32_t r = g.next();
+  return Q::fromRaw(r % (int32_t{1} << bits));
+}
+
+Eigen::Matrix3d toDouble(const Mat3& m) {
+  Eigen::Matrix3d d;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) d(i, j) = m(i, j).toDouble();
+  return d;
+}
+Eigen::Vector3d toDouble(const Vec3& v) {
+  return Eigen::Vector3d(v(0).toDouble(), v(1).toDouble(), v(2).toDouble());
+}
+}  // namespace
+
+TEST_GROUP(FixedEigen){};
+
+TEST(FixedEigen, TraitsDescribeTheFormat) {
+  using Tr = Eigen::NumTraits<Q>;
+  CHECK(Tr::epsilon() == Q::epsilon());
+  CHECK(Tr::highest() == Q::max());
+  CHECK(Tr::lowest() == Q::min());
+  CHECK(Tr::dummy_precision() == Q::fromRaw(16));
+  LONGS_EQUAL(4, Tr::digits10());
+  LONGS_EQUAL(0, Tr::IsComplex);
+  LONGS_EQUAL(0, Tr::IsInteger);
+  LONGS_EQUAL(1, Tr::IsSigned);
+  LONGS_EQUAL(0, Tr::RequireInitialization);
+}
+
+TEST(FixedEigen, MatrixVectorAndTransposeProductsWithinOneAndAHalfLsb) {
+  auv_test::RawGen g(21);
+  auv_test::MaxErr emv;
+  auv_test::MaxErr etp;
+  for (int trial = 0; trial < 20000; ++trial) {
+    Mat3 a;
+    Vec3 v;
+    for (int i = 0; i < 3; ++i) {
+      v(i) = smallRandom(g, 22);  // |v| < 64
+      for (int j = 0; j < 3; ++j) a(i, j) = smallRandom(g, 22);
+    }
+    const Vec3 av = a * v;
+    const Mat3 ata = a.transpose() * a;
+    const Eigen::Vector3d avd = toDouble(a) * toDouble(v);
+    const Eigen::Matrix3d atad = toDouble(a).transpose() * toDouble(a);
+    for (int i = 0; i < 3; ++i) {
+      emv.add(std::fabs(av(i).toDouble() - avd(i)) / kLsb, 0.0);
+      for (int j = 0; j < 3; ++j) etp.add(std::fabs(ata(i, j).toDouble() - atad(i, j)) / kLsb, 0.0);
+    }
+  }
+  emv.print("Eigen Matrix3 * Vector3 vs double");
+  etp.print("Eigen A^T A (3x3) vs double");
+  CHECK(emv.lsb <= 1.5);
+  CHECK(etp.lsb <= 1.5);
+}
+
+TEST(FixedEigen, SumsAreExactAndSaturate) {
+  auv_test::RawGen g(22);
+  Vec5 a;
+  Vec5 b;
+  for (int i = 0; i < 5; ++i) {
+    a(i) = smallRandom(g, 30);
+    b(i) = smallRandom(g, 30);
+  }
+  const Vec5 s = a + b;
+  const Vec5 d = a - b;
+  for (int i = 0; i < 5; ++i) {
+    CHECK(s(i) == a(i) + b(i));
+    CHECK(d(i) == a(i) - b(i));
+  }
+  const Vec3 big = Vec3::Constant(Q::max()) + Vec3::Constant(Q(1));
+  CHECK(big(0) == Q::max() && big(2) == Q::max());
+  const Mat3 id = Mat3::Identity();
+  CHECK(id(0, 0) == Q(1) && id(0, 1) == Q(0));
+  const Vec3 z = Vec3::Zero();
+  CHECK(z(1) == Q(0));
+}
+
+TEST(FixedEigen, NormUsesTheFixedSqrt) {
+  const Vec3 v(Q(3), Q(4), Q(0));
+  CHECK(v.squaredNorm() == Q(25));
+  CHECK(v.norm() == Q(5));
+  CHECK(v.dot(Vec3(Q(1), Q(1), Q(1))) == Q(7));
+  CHECK(v.isApprox(Vec3(Q(3), Q(4), Q(0))));
+  CHECK(v.cwiseAbs().maxCoeff() == Q(4));
+}

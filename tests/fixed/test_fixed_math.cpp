@@ -1,0 +1,303 @@
+// Math<Fixed<F>> against the double-precision functions of <cmath> on dense grids, with the
+// bounds stated in fixed_math.hpp. Every reference is evaluated at the exact input value
+// (x.toDouble()), so the bound is the function's own error, rounding included.
+#include <cmath>
+#include <cstdint>
+
+#include "auv/core/fixed_math.hpp"
+#include "fixed_test_support.hpp"
+
+#include <CppUTest/TestHarness.h>
+
+using auv::Fixed;
+using auv::Q16_16;
+using Q = Q16_16;
+using M = auv::Math<Q>;
+
+namespace {
+
+constexpr double kLsb = 1.0 / 65536.0;
+constexpr int32_t kOne = 65536;
+
+double val(int32_t r) { return static_cast<double>(r) * kLsb; }
+/// A double reference clipped to the format's range, as the saturating function must return.
+double clipToQ(double v) {
+  const double hi = Q::max().toDouble();
+  const double lo = Q::min().toDouble();
+  return v > hi ? hi : (v < lo ? lo : v);
+}
+double errLsb(Q got, double ref) { return std::fabs(got.toDouble() - ref) / kLsb; }
+
+/// Calls fn(raw) for raw in [lo, hi] with the given step.
+template <class Fn>
+void sweep(int64_t lo, int64_t hi, int64_t step, Fn fn) {
+  for (int64_t r = lo; r <= hi; r += step) fn(static_cast<int32_t>(r));
+}
+
+}  // namespace
+
+TEST_GROUP(FixedSinCos){};
+
+TEST(FixedSinCos, WithinOneLsbForEveryInputOfOneTurn) {
+  auv_test::MaxErr es;
+  auv_test::MaxErr ec;
+  const int64_t turn = static_cast<int64_t>(2.0 * M_PI * kOne) + 2;
+  sweep(-turn, turn, 1, [&](int32_t r) {
+    es.add(errLsb(M::sin(Q::fromRaw(r)), std::sin(val(r))), val(r));
+    ec.add(errLsb(M::cos(Q::fromRaw(r)), std::cos(val(r))), val(r));
+  });
+  es.print("sin, every input in [-2pi, 2pi]");
+  ec.print("cos, every input in [-2pi, 2pi]");
+  CHECK(es.lsb <= 1.0);
+  CHECK(ec.lsb <= 1.0);
+}
+
+TEST(FixedSinCos, WithinOneLsbUpToHundredRadiansAndOverTheWholeRange) {
+  auv_test::MaxErr es;
+  auv_test::MaxErr ec;
+  sweep(-100 * kOne, 100 * kOne, 7, [&](int32_t r) {
+    es.add(errLsb(M::sin(Q::fromRaw(r)), std::sin(val(r))), val(r));
+    ec.add(errLsb(M::cos(Q::fromRaw(r)), std::cos(val(r))), val(r));
+  });
+  es.print("sin, |x| <= 100 rad, every 7th input");
+  ec.print("cos, |x| <= 100 rad, every 7th input");
+  auv_test::MaxErr ew;
+  sweep(INT32_MIN, INT32_MAX, 4099, [&](int32_t r) {
+    ew.add(errLsb(M::sin(Q::fromRaw(r)), std::sin(val(r))), val(r));
+    ew.add(errLsb(M::cos(Q::fromRaw(r)), std::cos(val(r))), val(r));
+  });
+  ew.print("sin and cos, whole range +-32768 rad, every 4099th");
+  CHECK(es.lsb <= 1.0);
+  CHECK(ec.lsb <= 1.0);
+  CHECK(ew.lsb <= 1.0);
+  CHECK(M::sin(Q::max()).raw() == Q::fromDouble(std::sin(Q::max().toDouble())).raw() ||
+        errLsb(M::sin(Q::max()), std::sin(Q::max().toDouble())) <= 1.0);
+}
+
+TEST(FixedSinCos, ExactValuesAtZeroAndPythagoreanIdentity) {
+  CHECK(M::sin(Q(0)) == Q(0));
+  CHECK(M::cos(Q(0)) == Q(1));
+  auv_test::RawGen gen(11);
+  for (int i = 0; i < 100000; ++i) {
+    const Q x = Q::fromRaw(gen.next());
+    const Q s = M::sin(x);
+    const Q c = M::cos(x);
+    // Each of s, c is within 1 LSB: s^2 + c^2 is within 2 (|s| + |c|) + rounding LSB of 1.
+    CHECK(std::fabs((s * s + c * c).toDouble() - 1.0) <= 4.0 * kLsb);
+  }
+}
+
+TEST_GROUP(FixedTanh){};
+
+TEST(FixedTanh, WithinOneLsbAndSaturatesToPlusMinusOne) {
+  auv_test::MaxErr e;
+  sweep(-12 * kOne, 12 * kOne, 1, [&](int32_t r) {
+    e.add(errLsb(M::tanh(Q::fromRaw(r)), std::tanh(val(r))), val(r));
+  });
+  e.print("tanh, every input in [-12, 12]");
+  auv_test::MaxErr ew;
+  sweep(INT32_MIN, INT32_MAX, 65537, [&](int32_t r) {
+    ew.add(errLsb(M::tanh(Q::fromRaw(r)), std::tanh(val(r))), val(r));
+  });
+  ew.print("tanh, whole range");
+  CHECK(e.lsb <= 1.0);
+  CHECK(ew.lsb <= 1.0);
+  CHECK(M::tanh(Q(0)) == Q(0));
+  CHECK(M::tanh(Q(9)) == Q(1));
+  CHECK(M::tanh(Q(-9)) == Q(-1));
+  CHECK(M::tanh(Q::max()) == Q(1));
+  CHECK(M::tanh(Q::min()) == Q(-1));
+  CHECK(M::tanh(-Q::fromDouble(0.3)) == -M::tanh(Q::fromDouble(0.3)));
+}
+
+TEST_GROUP(FixedExp){};
+
+TEST(FixedExp, WithinStatedBoundAndSaturates) {
+  // Stated: |err| <= 1 LSB + 2e-9 e^x below the saturation point.
+  auv_test::MaxErr e;
+  auv_test::MaxErr rel;
+  sweep(-12 * kOne, 11 * kOne, 1, [&](int32_t r) {
+    const double ref = std::exp(val(r));
+    const double clipped = clipToQ(ref);
+    const double err = errLsb(M::exp(Q::fromRaw(r)), clipped);
+    e.add(err, val(r));
+    rel.add((err - 0.5) * kLsb / clipped, val(r));
+    CHECK(err <= 1.0 + 2e-9 * clipped / kLsb);
+  });
+  e.print("exp, every input in [-12, 11] (absolute)");
+  std::printf("\n  [measured] exp: max (err - 0.5 LSB) / e^x = %.3g", rel.lsb);
+  CHECK(M::exp(Q(0)) == Q(1));
+  CHECK(M::exp(Q(11)) == Q::max());
+  CHECK(M::exp(Q::max()) == Q::max());
+  CHECK(M::exp(Q(-12)) == Q(0));
+  CHECK(M::exp(Q::min()) == Q(0));
+  // The observer's start-up constant beta = e^-0.75 (w0 = 15, h = 0.05), at compile time.
+  constexpr Q kBeta = M::exp(M::fromDouble(-0.75));
+  CHECK(errLsb(kBeta, std::exp(M::fromDouble(-0.75).toDouble())) <= 1.0);
+}
+
+TEST_GROUP(FixedSqrt){};
+
+TEST(FixedSqrt, IsCorrectlyRounded) {
+  auto check = [](int32_t r) {
+    const double n = static_cast<double>(r) * 65536.0;  // exact, < 2^47
+    // The double square root of an integer below 2^47 is never within its rounding error of a
+    // half-integer, so llround() gives the correctly rounded integer root.
+    LONGS_EQUAL(static_cast<long>(std::llround(std::sqrt(n))), M::sqrt(Q::fromRaw(r)).raw());
+  };
+  sweep(0, 1 << 21, 1, check);
+  sweep(1 << 21, INT32_MAX, 257, check);
+  check(INT32_MAX);
+  CHECK(M::sqrt(Q(-1)) == Q(0));
+  CHECK(M::sqrt(Q::min()) == Q(0));
+  CHECK(M::sqrt(Q(0)) == Q(0));
+  CHECK(M::sqrt(Q(9)) == Q(3));
+}
+
+TEST_GROUP(FixedLog2){};
+
+TEST(FixedLog2, WithinOneLsb) {
+  auv_test::MaxErr e;
+  auto check = [&](int32_t r) {
+    e.add(errLsb(M::log2(Q::fromRaw(r)), std::log2(val(r))), val(r));
+  };
+  sweep(1, 1 << 20, 1, check);
+  sweep(1 << 20, INT32_MAX, 1021, check);
+  e.print("log2, every input in (0, 16], every 1021st above");
+  CHECK(e.lsb <= 1.0);
+  CHECK(M::log2(Q(1)) == Q(0));
+  CHECK(M::log2(Q(1024)) == Q(10));
+  CHECK(M::log2(Q::epsilon()) == Q(-16));
+  CHECK(M::log2(Q(0)) == Q::min());
+  CHECK(M::log2(Q(-3)) == Q::min());
+}
+
+TEST_GROUP(FixedSignedPow){};
+
+namespace {
+// The NTSM exponents of SPEC.md section 4 (lambda and 2 - lambda) and the ends of (0, 2).
+const double kExponents[] = {15.0 / 13.0, 2.0 - 15.0 / 13.0, 13.0 / 11.0, 2.0 - 13.0 / 11.0,
+                             11.0 / 9.0,  2.0 - 11.0 / 9.0,  17.0 / 15.0, 2.0 - 17.0 / 15.0,
+                             0.01,        0.5,               1.0,         1.5,
+                             1.99};
+
+double signedPowRef(double x, double a) {
+  const double m = std::pow(std::fabs(x), a);
+  return clipToQ(x < 0.0 ? -m : m);
+}
+}  // namespace
+
+TEST(FixedSignedPow, WithinStatedBoundForTheNtsmExponents) {
+  // Stated: |err| <= 1 LSB + 2e-9 |x|^a, for 0 < a < 2.
+  auv_test::MaxErr small_range;
+  auv_test::MaxErr whole;
+  double rel_excess = 0.0;
+  for (const double a_d : kExponents) {
+    const Q a = Q::fromDouble(a_d);
+    const double a_q = a.toDouble();  // the exponent the function really gets
+    auto check = [&](int32_t r, auv_test::MaxErr& e) {
+      const double ref = signedPowRef(val(r), a_q);
+      const double err = errLsb(M::signedPow(Q::fromRaw(r), a), ref);
+      e.add(err, val(r));
+      const double excess = (err - 0.5) * kLsb / std::fabs(ref);
+      if (ref != 0.0 && excess > rel_excess) rel_excess = excess;
+      CHECK(err <= 1.0 + 2e-9 * std::fabs(ref) / kLsb);
+    };
+    sweep(-20 * kOne, 20 * kOne, 3, [&](int32_t r) { check(r, small_range); });
+    sweep(INT32_MIN + 1, INT32_MAX, 65521, [&](int32_t r) { check(r, whole); });
+  }
+  small_range.print("signedPow, 13 exponents, |x| <= 20, every 3rd input");
+  whole.print("signedPow, 13 exponents, whole range, every 65521st");
+  std::printf("\n  [measured] signedPow: max (err - 0.5 LSB) / |x|^a = %.3g", rel_excess);
+  CHECK(small_range.lsb <= 1.0);
+}
+
+TEST(FixedSignedPow, IsExactlyZeroAtZeroAndOddInX) {
+  for (const double a_d : kExponents) {
+    const Q a = Q::fromDouble(a_d);
+    CHECK(M::signedPow(Q(0), a) == Q(0));
+    CHECK(M::signedPow(Q(1), a) == Q(1));
+    CHECK(M::signedPow(Q(-1), a) == Q(-1));
+  }
+  const Q lambda = Q::fromDouble(15.0 / 13.0);
+  // One LSB to the power 15/13 is 0.18 LSB: it rounds to 0, no logarithm of 0 anywhere.
+  CHECK(M::signedPow(Q::epsilon(), lambda) == Q(0));
+  CHECK(M::signedPow(-Q::epsilon(), lambda) == Q(0));
+  auv_test::RawGen gen(12);
+  for (int i = 0; i < 100000; ++i) {
+    const Q x = Q::fromRaw(gen.next());
+    if (x == Q::min()) continue;
+    CHECK(M::signedPow(-x, lambda) == -M::signedPow(x, lambda));
+  }
+}
+
+TEST(FixedSignedPow, SaturatesForLargeResults) {
+  CHECK(M::signedPow(Q(30000), Q::fromDouble(1.99)) == Q::max());
+  CHECK(M::signedPow(Q(-30000), Q::fromDouble(1.99)) == -Q::max());
+  CHECK(M::signedPow(Q::min(), Q(1)) == -Q::max());
+  // a outside (0, 2) is still defined: x^0 = 1, x^-1 = 1/x.
+  CHECK(M::signedPow(Q(5), Q(0)) == Q(1));
+  CHECK(std::fabs(M::signedPow(Q(4), Q(-1)).toDouble() - 0.25) <= kLsb);
+}
+
+TEST_GROUP(FixedSmallHelpers){};
+
+TEST(FixedSmallHelpers, AbsMinMaxClampAndFiniteness) {
+  CHECK(M::abs(Q(-2)) == Q(2));
+  CHECK(M::abs(Q::min()) == Q::max());
+  CHECK(M::min(Q(1), Q(2)) == Q(1));
+  CHECK(M::max(Q(1), Q(2)) == Q(2));
+  CHECK(M::clamp(Q(5), Q(-1), Q(1)) == Q(1));
+  CHECK(M::clamp(Q(-5), Q(-1), Q(1)) == Q(-1));
+  CHECK(M::clamp(Q(0), Q(-1), Q(1)) == Q(0));
+  CHECK(M::isFinite(Q::max()));
+  CHECK(M::isSaturated(Q::max()));
+  CHECK(M::isSaturated(Q(200) * Q(200)));
+  CHECK(!M::isSaturated(Q(2)));
+  CHECK(M::toDouble(M::fromDouble(0.25)) == 0.25);
+}
+
+TEST_GROUP(FixedOtherFormats){};
+
+namespace {
+/// Checks Fixed<F> sin, cos, tanh, sqrt, signedPow (|x| <= 100) within 1 LSB and exp within
+/// 1 LSB + 2e-9 e^x, on every step-th raw value; returns the max absolute error in LSB.
+template <int F>
+double maxErrorOtherFormat(int64_t step) {
+  using T = Fixed<F>;
+  using MT = auv::Math<T>;
+  const double lsb = 1.0 / static_cast<double>(int64_t{1} << F);
+  const double hi = T::max().toDouble();
+  const double lo = T::min().toDouble();
+  const T a = T::fromDouble(15.0 / 13.0);
+  double worst = 0.0;
+  auto err = [&](T got, double ref) {
+    ref = ref > hi ? hi : (ref < lo ? lo : ref);
+    const double e = std::fabs(got.toDouble() - ref) / lsb;
+    if (e > worst) worst = e;
+    return e;
+  };
+  for (int64_t r = INT32_MIN; r <= INT32_MAX; r += step) {
+    const T x = T::fromRaw(static_cast<int32_t>(r));
+    const double xd = x.toDouble();
+    CHECK(err(MT::sin(x), std::sin(xd)) <= 1.0);
+    CHECK(err(MT::cos(x), std::cos(xd)) <= 1.0);
+    CHECK(err(MT::tanh(x), std::tanh(xd)) <= 1.0);
+    if (xd > -20.0 && xd < 30.0) {
+      const double ref = std::exp(xd);
+      CHECK(err(MT::exp(x), ref) <= 1.0 + 2e-9 * (ref > hi ? hi : ref) / lsb);
+    }
+    if (xd >= 0.0) CHECK(err(MT::sqrt(x), std::sqrt(xd)) <= 1.0);
+    const double p = std::pow(std::fabs(xd), a.toDouble());
+    if (std::fabs(xd) < 100.0) CHECK(err(MT::signedPow(x, a), xd < 0.0 ? -p : p) <= 1.0);
+  }
+  return worst;
+}
+}  // namespace
+
+TEST(FixedOtherFormats, TheSameAlgorithmsHoldForQ12_20AndQ20_12) {
+  const double e20 = maxErrorOtherFormat<20>(4093);
+  const double e12 = maxErrorOtherFormat<12>(4093);
+  std::printf("\n  [measured] Fixed<20> max %.3f LSB (exp near its top); Fixed<12> max %.3f LSB",
+              e20, e12);
+}

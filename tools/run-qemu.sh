@@ -13,7 +13,8 @@
 #   --insn-out FILE also write every interval, one count per line, to FILE
 #
 # The image's console (CMSDK UART0) is this script's stdout. The exit code is the one the image
-# passed to boardExit()/returned from main() (semihosting SYS_EXIT_EXTENDED), or 124 on timeout.
+# passed to boardExit()/returned from main() (semihosting SYS_EXIT_EXTENDED), or 124 on timeout
+# (so images should not use 124 themselves); 2 on usage errors.
 # Timing is deterministic: -icount shift=0 makes QEMU's virtual clock advance 1 ns per
 # instruction. Set QEMU=... to use another qemu-system-arm.
 set -uo pipefail
@@ -26,7 +27,7 @@ board="" image="" timeout_s=60 insn=0 insn_out="" expect=""
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --board) [[ $# -ge 2 ]] || usage; board=$2; shift 2 ;;
-    --timeout) [[ $# -ge 2 && "$2" =~ ^[0-9]+$ ]] || usage; timeout_s=$2; shift 2 ;;
+    --timeout) [[ $# -ge 2 && "$2" =~ ^[1-9][0-9]*$ ]] || usage; timeout_s=$2; shift 2 ;;
     --expect-exit) [[ $# -ge 2 && "$2" =~ ^[0-9]+$ ]] || usage; expect=$2; shift 2 ;;
     --insn-count) insn=1; shift ;;
     --insn-out) [[ $# -ge 2 ]] || usage; insn=1; insn_out=$2; shift 2 ;;
@@ -65,7 +66,7 @@ if [[ $insn -eq 1 ]]; then
   args+=(-plugin "$plugin" -d plugin)
 fi
 
-# stdin from /dev/null: QEMU must not steal the terminal (and -nographic's mux ignores EOF).
+# stdin from /dev/null: QEMU must not put an interactive terminal into raw mode.
 timeout --kill-after=5 "$timeout_s" "$qemu" "${args[@]}" </dev/null
 rc=$?
 if [[ $rc -eq 124 || $rc -eq 137 ]]; then

@@ -1,0 +1,137 @@
+// An in-memory CAN bus: kEndpoints ICanBus endpoints wired like one bus. A frame pushed on one
+// endpoint is delivered to every other endpoint whose filters accept it (never back to the
+// sender), into that endpoint's fixed-capacity receive ring; a full ring drops the frame and
+// counts it in that endpoint's stats().rx_dropped (as a CAN controller's FIFO overrun would). No
+// heap: all storage is inside the object, sized by the template parameters.
+//
+// Timing: with a clock, push() refuses frames whose deadline has passed and stamps delivered
+// frames with nowUs(); without one (nullptr), deadlines are not checked and timestamps are 0.
+// Delivery is immediate, so waitReadable()/waitWritable() never block: they report the state.
+//
+// Fault injection for tests (not part of ICanBus): setTxBlocked() makes push() return
+// WouldBlock; injectErrorFrame() queues an error frame on one endpoint.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "auv/core/can_frame.hpp"
+#include "auv/hal/can.hpp"
+#include "auv/hal/clock.hpp"
+
+namespace auv::hal {
+
+template <std::size_t kEndpoints, std::size_t kQueueDepth>
+class MemoryCanBus {
+  static_assert(kEndpoints >= 2, "a bus needs at least two endpoints");
+  static_assert(kQueueDepth >= 1, "receive rings need at least one slot");
+
+ public:
+  class Endpoint final : public ICanBus {
+   public:
+    Endpoint() noexcept = default;
+    ~Endpoint() = default;
+
+    [[nodiscard]] PushResult push(std::uint64_t deadline_us, const CanFrame& frame) noexcept override {
+      if (!canFrameValid(frame)) return PushResult::InvalidFrame;
+      if (bus_->clock_ != nullptr && bus_->clock_->nowUs() > deadline_us) return PushResult::DeadlinePassed;
+      if (tx_blocked_) {
+        ++stats_.tx_would_block;
+        return PushResult::WouldBlock;
+      }
+      ++stats_.tx_frames;
+      bus_->deliver(*this, frame);
+      return PushResult::Accepted;
+    }
+
+    [[nodiscard]] PopResult pop(CanFrame& out) noexcept override {
+      if (count_ == 0U) return PopResult::Empty;
+      out = ring_[head_];
+      head_ = (head_ + 1U) % kQueueDepth;
+      --count_;
+      return PopResult::Received;
+    }
+
+    [[nodiscard]] FilterResult setFilters(const CanFilter* filters, std::size_t n) noexcept override {
+      if (n > kMaxCanFilters) return FilterResult::TooMany;
+      for (std::size_t i = 0; i < n; ++i) filters_[i] = filters[i];
+      n_filters_ = n;
+      accept_all_ = false;
+      return FilterResult::Ok;
+    }
+
+    [[nodiscard]] bool waitReadable(std::uint64_t /*deadline_us*/) noexcept override { return count_ != 0U; }
+    [[nodiscard]] bool waitWritable(std::uint64_t /*deadline_us*/) noexcept override { return !tx_blocked_; }
+    [[nodiscard]] CanBusStats stats() const noexcept override { return stats_; }
+
+    /// Frames waiting in the receive ring.
+    [[nodiscard]] std::size_t pending() const noexcept { return count_; }
+    void setTxBlocked(bool blocked) noexcept { tx_blocked_ = blocked; }
+    /// Queues an error frame (kCanFlagError, id = error_class) on this endpoint.
+    void injectErrorFrame(std::uint32_t error_class) noexcept {
+      CanFrame f;
+      f.id = error_class;
+      f.flags = kCanFlagError;
+      f.len = 8;
+      ++stats_.error_frames;
+      enqueue(f);
+    }
+
+   private:
+    friend class MemoryCanBus;
+
+    bool accepts(const CanFrame& f) const noexcept {
+      return accept_all_ || canFilterAccepts(filters_, n_filters_, f);
+    }
+    void enqueue(const CanFrame& f) noexcept {
+      if (count_ == kQueueDepth) {
+        ++stats_.rx_dropped;
+        return;
+      }
+      ring_[(head_ + count_) % kQueueDepth] = f;
+      ++count_;
+      ++stats_.rx_frames;
+    }
+
+    MemoryCanBus* bus_ = nullptr;
+    CanFrame ring_[kQueueDepth]{};
+    std::size_t head_ = 0;
+    std::size_t count_ = 0;
+    CanFilter filters_[kMaxCanFilters]{};
+    std::size_t n_filters_ = 0;
+    bool accept_all_ = true;
+    bool tx_blocked_ = false;
+    CanBusStats stats_{};
+  };
+
+  /// clock: for deadlines and receive timestamps; may be null. Must outlive the bus.
+  explicit MemoryCanBus(const IMonotonicClock* clock = nullptr) noexcept : clock_(clock) {
+    for (Endpoint& e : endpoints_) e.bus_ = this;
+  }
+  ~MemoryCanBus() = default;
+  MemoryCanBus(const MemoryCanBus&) = delete;
+  MemoryCanBus& operator=(const MemoryCanBus&) = delete;
+  MemoryCanBus(MemoryCanBus&&) = delete;
+  MemoryCanBus& operator=(MemoryCanBus&&) = delete;
+
+  /// Endpoint i, 0 <= i < kEndpoints (an index out of range gives the last endpoint).
+  [[nodiscard]] Endpoint& endpoint(std::size_t i) noexcept {
+    return endpoints_[i < kEndpoints ? i : kEndpoints - 1U];
+  }
+  static constexpr std::size_t endpointCount() { return kEndpoints; }
+  static constexpr std::size_t queueDepth() { return kQueueDepth; }
+
+ private:
+  void deliver(const Endpoint& from, const CanFrame& frame) noexcept {
+    CanFrame f = frame;
+    f.timestamp_us = clock_ != nullptr ? clock_->nowUs() : 0U;
+    for (Endpoint& e : endpoints_) {
+      if (&e != &from && e.accepts(f)) e.enqueue(f);
+    }
+  }
+
+  const IMonotonicClock* clock_;
+  Endpoint endpoints_[kEndpoints];
+};
+
+}  // namespace auv::hal

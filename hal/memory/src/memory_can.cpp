@@ -1,0 +1,9 @@
+// Compiles the in-memory bus under the firmware warning set for the configurations the project
+// uses (controller + plant simulator, and a three-node bus with a monitor).
+#include "auv/hal/manual_clock.hpp"
+#include "auv/hal/memory_can.hpp"
+
+namespace auv::hal {
+template class MemoryCanBus<2, 32>;
+template class MemoryCanBus<3, 32>;
+}  // namespace auv::hal

@@ -1,0 +1,22 @@
+# HAL port tests: the in-memory bus (every target), the POSIX clock and the SocketCAN port
+# (host only; against the real kernel's error paths, against a fake kernel made by wrapping
+# the port's system calls at link time, and against vcan0 when the kernel has it).
+auv_add_cpputest(NAME test_hal_memory
+  SOURCES test_memory_can.cpp
+  LIBS auv_hal_memory
+  LABELS hal)
+
+if(TARGET auv_hal_posix)
+  auv_add_cpputest(NAME test_hal_posix SOURCES test_posix_clock.cpp LIBS auv_hal_posix LABELS hal)
+endif()
+
+if(TARGET auv_hal_socketcan)
+  auv_add_cpputest(NAME test_hal_socketcan SOURCES test_socketcan.cpp LIBS auv_hal_socketcan LABELS hal)
+  auv_add_cpputest(NAME test_hal_socketcan_fake SOURCES test_socketcan_fake.cpp LIBS auv_hal_socketcan
+    LABELS hal)
+  target_link_options(test_hal_socketcan_fake PRIVATE
+    "LINKER:--wrap=socket,--wrap=ioctl,--wrap=setsockopt,--wrap=bind,--wrap=send")
+  # Real vcan0: passes on a kernel with vcan0 up (the VM runner), skipped (77) elsewhere.
+  add_test(NAME can_selftest_vcan0 COMMAND auv-can-selftest --can vcan0)
+  set_tests_properties(can_selftest_vcan0 PROPERTIES LABELS "hal;vcan" SKIP_RETURN_CODE 77)
+endif()

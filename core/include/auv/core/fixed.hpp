@@ -184,7 +184,15 @@ class Fixed {
   int32_t raw_;
 };
 
-/// The default format of the controller's signals (see the report in tests/fixed for the ranges).
+/// The default format of the controller's signals. Ranges it must hold (SPEC.md): positions to
+/// +-1000 m, velocities +-10 m/s, unwrapped heading +-100 rad, disturbance estimates +-100 m/s^2,
+/// virtual controls +-50, thrust m U to +-20000 N (the largest: 1.6x headroom), time to a few
+/// thousand s. Resolution 1.5e-5 m is 1 % of the 1.5 mm tracking-error budget. Squares of large
+/// signals (a 1000 m position squared) do not fit: they saturate.
+/// Two traps for the reference generator: form t = k h from the integer step count k (adding
+/// h = 0.05, stored as 3277 LSB, drifts by 6e-5 s per s), and multiply t by small rates such as
+/// 0.03 rad/s as a Q3.28 coefficient with mulMixed() (in Q16.16, 0.03 is 4e-5 off: 3.7 mrad of
+/// phase, 37 mm on the 10 m helix, after 3000 s).
 using Q16_16 = Fixed<16>;
 /// Format for small constant coefficients (|c| < 8) such as h, h^2/2 and observer gains below 8.
 using Q3_28 = Fixed<28>;

@@ -14,9 +14,9 @@ include(FirmwareImage)
 # must not sit in an archive the linker may skip. --gc-sections drops what an image does not use.
 add_library(auv_board_mps2 OBJECT
   startup.c board_mps2.cpp console_format.cpp runtime.cpp)
-target_include_directories(auv_board_mps2
-  PUBLIC ${PROJECT_SOURCE_DIR}/hal/include
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/core/include)
+# auv_hal: the interface headers (hal/include) and, through it, auv_core's config.hpp.
+target_link_libraries(auv_board_mps2 PUBLIC auv_hal)
+target_include_directories(auv_board_mps2 PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(auv_board_mps2 PRIVATE AUV_MPS2_BOARD_NAME="${AUV_BOARD}")
 auv_firmware_flags(auv_board_mps2)
 

@@ -3,5 +3,9 @@ auv_add_cpputest(
   NAME test_core
   SOURCES
     test_leso.cpp
+    test_decoupling.cpp
+    test_control_laws.cpp
+    test_heading.cpp
+    test_trajectory.cpp
   LIBS auv_core
   LABELS core)

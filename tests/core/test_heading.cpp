@@ -1,0 +1,161 @@
+// Heading unwrapping and wrapPi (core/include/auv/core/heading.hpp). Oracle: the true
+// continuous heading in double, wrapped by std::remainder to produce the compass samples.
+#include <cmath>
+#include <vector>
+
+#include "auv/core/heading.hpp"
+#include "scalar_tolerance.hpp"
+
+#include <CppUTest/TestHarness.h>
+
+namespace {
+
+using auv::HeadingUnwrapper;
+using auv::wrapPi;
+using auv::test::ScalarInfo;
+
+constexpr double kPi = 3.14159265358979323846;
+
+// The compass: wrapped to (-pi, pi].
+double compass(double psi) {
+  double w = std::remainder(psi, 2 * kPi);
+  if (w <= -kPi) w += 2 * kPi;
+  return w;
+}
+
+// Feeds compass(true_psi[k]) and checks the output follows true_psi[k] (the first sample's
+// branch is chosen near true_psi[0]).
+template <class T>
+void checkFollows(const std::vector<double>& true_psi, double tol) {
+  HeadingUnwrapper<T> u;
+  for (std::size_t k = 0; k < true_psi.size(); ++k) {
+    const double out = static_cast<double>(
+        u.update(static_cast<T>(compass(true_psi[k])), static_cast<T>(true_psi[0])));
+    DOUBLES_EQUAL_TEXT(true_psi[k], out, tol, ScalarInfo<T>::kName);
+  }
+}
+
+template <class T>
+void checkCrossingPlusPiUpwards(double tol) {
+  // 3.10, 3.13, then past pi: the compass reads -3.1532 + ..., i.e. -3.13 and -3.10 wrapped.
+  HeadingUnwrapper<T> u;
+  const double seq[] = {3.10, 3.13, -3.13, -3.10, -3.0};
+  const double expected[] = {3.10, 3.13, 2 * kPi - 3.13, 2 * kPi - 3.10, 2 * kPi - 3.0};
+  for (int k = 0; k < 5; ++k) {
+    const double out =
+        static_cast<double>(u.update(static_cast<T>(seq[k]), static_cast<T>(3.1)));
+    DOUBLES_EQUAL_TEXT(expected[k], out, tol, ScalarInfo<T>::kName);
+  }
+}
+
+template <class T>
+void checkCrossingMinusPiDownwards(double tol) {
+  HeadingUnwrapper<T> u;
+  const double seq[] = {-3.10, -3.13, 3.13, 3.10, 3.0};
+  const double expected[] = {-3.10, -3.13, 3.13 - 2 * kPi, 3.10 - 2 * kPi, 3.0 - 2 * kPi};
+  for (int k = 0; k < 5; ++k) {
+    const double out =
+        static_cast<double>(u.update(static_cast<T>(seq[k]), static_cast<T>(-3.1)));
+    DOUBLES_EQUAL_TEXT(expected[k], out, tol, ScalarInfo<T>::kName);
+  }
+}
+
+std::vector<double> turns(double start, double step, double total) {
+  std::vector<double> v;
+  const long n = std::lround(std::fabs(total / step));
+  for (long k = 0; k <= n; ++k) v.push_back(start + static_cast<double>(k) * step);
+  return v;
+}
+
+}  // namespace
+
+TEST_GROUP(Heading){};
+
+// Double: each step adds (wrapped difference +- 2 pi), a few ulp of pi each; exact to 1e-12.
+TEST(Heading, CrossingPlusPiUpwardsUnwrapsContinuouslyDouble) {
+  checkCrossingPlusPiUpwards<double>(1e-12);
+}
+
+// Float: 2 pi in float is off by 1.7e-7 and the inputs by 1.2e-7 each: 1e-6.
+TEST(Heading, CrossingPlusPiUpwardsUnwrapsContinuouslyFloat) {
+  checkCrossingPlusPiUpwards<float>(1e-6);
+}
+
+TEST(Heading, CrossingMinusPiDownwardsUnwrapsContinuouslyDouble) {
+  checkCrossingMinusPiDownwards<double>(1e-12);
+}
+
+TEST(Heading, CrossingMinusPiDownwardsUnwrapsContinuouslyFloat) {
+  checkCrossingMinusPiDownwards<float>(1e-6);
+}
+
+// Ten full turns at 1 rad per sample (< pi, the unwrapper's assumption), both directions, and
+// a slow 0.03 rad/sample turn. Accumulated rounding: ~63 additions of a few ulp of 2 pi:
+// double 1e-11; float: the output grows to 63 rad (ulp 3.8e-6) and each step carries ~2 ulp
+// of pi (5e-7): 1e-4.
+TEST(Heading, TenFullTurnsEachWayAreFollowedWithoutSlipDouble) {
+  checkFollows<double>(turns(0.2, 1.0, 20 * kPi), 1e-11);
+  checkFollows<double>(turns(-0.2, -1.0, 20 * kPi), 1e-11);
+  checkFollows<double>(turns(3.0, 0.03, 4 * kPi), 1e-11);
+}
+
+TEST(Heading, TenFullTurnsEachWayAreFollowedWithoutSlipFloat) {
+  checkFollows<float>(turns(0.2, 1.0, 20 * kPi), 1e-4);
+  checkFollows<float>(turns(-0.2, -1.0, 20 * kPi), 1e-4);
+  checkFollows<float>(turns(3.0, 0.03, 4 * kPi), 1e-4);
+}
+
+// A start at -179 deg with the reference at +179 deg sees 181 deg (a 2 deg error, not 358).
+TEST(Heading, FirstSamplePicksBranchNearestTheReference) {
+  const double d = kPi / 180;
+  HeadingUnwrapper<double> u;
+  DOUBLES_EQUAL(181 * d, u.update(-179 * d, 179 * d), 1e-12);
+  u.reset();
+  DOUBLES_EQUAL(-181 * d, u.update(179 * d, -179 * d), 1e-12);
+  // Every hint from -10 to 10 rad by 0.13 and far away (100 rad into a run): the output is
+  // the measurement plus whole turns, within pi of the hint.
+  std::vector<double> hints = {100.0, -100.0, 999.0};
+  for (double n = -10.0; n <= 10.0; n += 0.13) hints.push_back(n);
+  for (double psi : {-3.0, -1.7, -0.5, 0.0, 0.5, 2.2, 3.0}) {
+    for (double near : hints) {
+      u.reset();
+      const double out = u.update(psi, near);
+      CHECK(std::fabs(out - near) <= kPi);
+      const double turns_k = (out - psi) / (2 * kPi);
+      DOUBLES_EQUAL(std::round(turns_k), turns_k, 1e-12);
+    }
+  }
+  // And after the first sample, the hint no longer matters.
+  u.reset();
+  u.update(0.1, 0.0);
+  DOUBLES_EQUAL(0.2, u.update(0.2, 50.0), 1e-12);
+}
+
+TEST(Heading, FirstSampleBranchChoiceFloat) {
+  const float d = static_cast<float>(kPi / 180);
+  HeadingUnwrapper<float> u;
+  DOUBLES_EQUAL(181 * kPi / 180, static_cast<double>(u.update(-179 * d, 179 * d)), 1e-6);
+}
+
+TEST(Heading, WrapPiMapsIntoHalfOpenIntervalAndKeepsTheAngle) {
+  DOUBLES_EQUAL(kPi, wrapPi(kPi), 0);
+  DOUBLES_EQUAL(kPi, wrapPi(-kPi), 1e-15);  // -pi is outside (-pi, pi]
+  DOUBLES_EQUAL(0.0, wrapPi(2 * kPi), 1e-15);
+  DOUBLES_EQUAL(kPi - 0.1, wrapPi(3 * kPi - 0.1), 1e-14);
+  for (double x = -200.0; x <= 200.0; x += 0.37) {
+    const double w = wrapPi(x);
+    CHECK(w > -kPi && w <= kPi);
+    const double k = (x - w) / (2 * kPi);
+    DOUBLES_EQUAL(std::round(k), k, 1e-12);
+    DOUBLES_EQUAL(compass(x), w, 1e-12);
+  }
+  for (float x = -200.0f; x <= 200.0f; x += 0.37f) {
+    const float w = wrapPi(x);
+    CHECK(w > -static_cast<float>(kPi) && w <= static_cast<float>(kPi));
+    // wrapPi subtracts 2 pi n times (n = |x| / 2 pi); each subtraction is off by the float
+    // error of 2 pi (1.7e-7) plus a rounding of the running value (<= ulp(|x|) / 2).
+    const double n = std::ceil(std::fabs(static_cast<double>(x)) / (2 * kPi));
+    const double bound = n * (1.75e-7 + auv::test::epsOf<float>() * std::fabs(x)) + 1e-6;
+    DOUBLES_EQUAL(compass(static_cast<double>(x)), static_cast<double>(w), bound);
+  }
+}

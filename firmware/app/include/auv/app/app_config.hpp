@@ -1,0 +1,25 @@
+// The control application's numeric choices, in one place.
+#pragma once
+
+#include <cstdint>
+
+namespace auv::app {
+
+struct AppDefaults {
+  /// Control period: the paper's h = 0.05 s (20 Hz).
+  static constexpr std::uint32_t kPeriodUs = 50000;
+  /// Failsafe after this many control periods without a complete navigation sample (150 ms at
+  /// 20 Hz): long enough to ride out one lost frame, short enough that the vehicle has moved
+  /// less than 5 cm at the paper's 0.3 m/s.
+  static constexpr std::uint16_t kSensorTimeoutPeriods = 3;
+  /// Status frame and error-counter frame periods (DBC GenMsgCycleTime of CtrlStatus and
+  /// CtrlErrors).
+  static constexpr std::uint32_t kStatusPeriodUs = 100000;
+  static constexpr std::uint32_t kErrorsPeriodUs = 500000;
+  /// Thruster limit of the default vehicle: high enough that the paper's cases never saturate
+  /// (their peak demand per thruster is about 1.8 kN), so they give the paper's figures. The
+  /// int16 command spans +-limit, so this also sets the command resolution (0.49 N per LSB).
+  static constexpr double kDefaultMaxForceN = 4000.0;
+};
+
+}  // namespace auv::app

@@ -443,9 +443,23 @@ NavSample<T> toPhysical(const NavSampleRaw& in, const NavOriginRaw& origin) noex
 
 template <class T>
 ValueStatus thrusterToRaw(T u, std::int16_t& raw) noexcept {
-  const auto q = detail::quantize(u, kThrusterLsb, kThrusterRawMin, kThrusterRawMax);
-  raw = static_cast<std::int16_t>(q.raw);
-  return q.status;
+  // In T, not double: the controller calls this every period, and a Cortex-M4F has no double
+  // FPU. Exact for float: u * 8192 is a power-of-two scaling and |raw| <= 8192 < 2^24.
+  if (!std::isfinite(u)) {
+    raw = 0;
+    return ValueStatus::NotFinite;
+  }
+  const T r = std::round(u * static_cast<T>(8192));
+  if (r < static_cast<T>(kThrusterRawMin)) {
+    raw = kThrusterRawMin;
+    return ValueStatus::Clamped;
+  }
+  if (r > static_cast<T>(kThrusterRawMax)) {
+    raw = kThrusterRawMax;
+    return ValueStatus::Clamped;
+  }
+  raw = static_cast<std::int16_t>(r);
+  return ValueStatus::Ok;
 }
 
 extern template ValueStatus toRaw<float>(const NavSample<float>&, NavSampleRaw&) noexcept;

@@ -115,6 +115,28 @@ cache=${AUV_VCAN_VM_CACHE:-${XDG_CACHE_HOME:-${HOME:-/tmp}/.cache}/auv-vcan-vm}
 mkdir -p "$cache" || skip "cannot create cache directory $cache"
 
 # --- kernel: download once, keep vmlinuz and the modules we need ---------------------------------
+# Bump when the layout of an unpacked kernel directory changes, so caches are unpacked again.
+readonly kKernelLayout=2
+
+# Under TCG, decompressing an xz bzImage and SeaBIOS's real-mode boot take seconds; a kernel
+# built with CONFIG_PVH boots straight from its uncompressed ELF. $1 = bzImage, $2 = output.
+extract_vmlinux() {
+  local img=$1 dst=$2 off magic tool
+  for magic in 'xz:\xfd7zXZ\x00' 'zstd:\x28\xb5\x2f\xfd' 'gzip:\x1f\x8b\x08'; do
+    tool=${magic%%:*}
+    command -v "$tool" >/dev/null || continue
+    while IFS=: read -r off _; do
+      case "$tool" in
+        xz) tail -c +$((off + 1)) "$img" | xz -dc --single-stream >"$dst" 2>/dev/null ;;
+        zstd) tail -c +$((off + 1)) "$img" | zstd -qdc >"$dst" 2>/dev/null ;;
+        gzip) tail -c +$((off + 1)) "$img" | gzip -dc >"$dst" 2>/dev/null ;;
+      esac
+      [[ $(od -An -tx1 -N4 "$dst" 2>/dev/null | tr -d ' \n') == 7f454c46 ]] && return 0
+    done < <(LC_ALL=C grep -obUaP "${magic#*:}" "$img" 2>/dev/null | head -n 5)
+  done
+  rm -f "$dst"
+  return 1
+}
 # Modules as shipped may be .ko.xz/.ko.zst; busybox insmod wants plain .ko, so decompress here.
 unpack_kernel() {  # $1 = .deb, $2 = target dir
   local deb=$1 dst=$2 x kver mdir
@@ -125,6 +147,10 @@ unpack_kernel() {  # $1 = .deb, $2 = target dir
   mdir=$x/lib/modules/$kver
   rm -rf "$dst.tmp"; mkdir -p "$dst.tmp/modules"
   cp "$x/boot/vmlinuz-$kver" "$dst.tmp/vmlinuz"
+  if grep -qs '^CONFIG_PVH=y' "$x/boot/config-$kver"; then
+    extract_vmlinux "$x/boot/vmlinuz-$kver" "$dst.tmp/vmlinux" || true
+  fi
+  echo "$kKernelLayout" >"$dst.tmp/layout"
   cp "$mdir/modules.builtin" "$dst.tmp/modules.builtin" 2>/dev/null || : >"$dst.tmp/modules.builtin"
   echo "$kver" >"$dst.tmp/kver"
   basename "$deb" .deb >"$dst.tmp/package"
@@ -164,7 +190,7 @@ fi
 [[ $kpkg =~ ^linux-image-[A-Za-z0-9.+~-]+$ ]] || die "$kUsage" "bad kernel package name '$kpkg'"
 kdir=$cache/$kpkg
 cached_deb() { compgen -G "$cache/${kpkg}_*.deb" | head -n 1 || true; }
-if [[ ! -f $kdir/vmlinuz ]]; then
+if [[ ! -f $kdir/vmlinuz || $(cat "$kdir/layout" 2>/dev/null) != "$kKernelLayout" ]]; then
   deb=$(cached_deb)
   if [[ -z $deb ]]; then
     command -v apt-get >/dev/null || skip "apt-get not found, cannot download $kpkg"
@@ -184,6 +210,8 @@ if [[ ! -f $kdir/vmlinuz ]]; then
 fi
 kver=$(<"$kdir/kver")
 kpkg_version=$(cat "$kdir/package" 2>/dev/null || echo "$kpkg")
+kernel_image=$kdir/vmlinuz
+if [[ -f $kdir/vmlinux ]]; then kernel_image=$kdir/vmlinux; fi
 
 # --- initramfs -----------------------------------------------------------------------------------
 # Resolves module load order from the "depends=" field of each module's .modinfo section.
@@ -206,8 +234,16 @@ add_module() {  # $1 = name, $2 = required (1) or optional (0)
   for d in $(mod_deps "$m"); do add_module "$d" "$2"; done
   mod_order+=("$m")
 }
-for m in "${kRequiredModules[@]}"; do add_module "$m" 1; done
-for m in "${kOptionalModules[@]}"; do add_module "$m" 0; done
+# The resolved order is cached per module list; resolving costs a second on a loaded machine.
+order_file=$kdir/modules.load-$(echo "${kRequiredModules[*]} / ${kOptionalModules[*]}" | sha256sum | cut -c1-12)
+if [[ -f $order_file ]]; then
+  mapfile -t mod_order <"$order_file"
+else
+  for m in "${kRequiredModules[@]}"; do add_module "$m" 1; done
+  for m in "${kOptionalModules[@]}"; do add_module "$m" 0; done
+  printf '%s\n' "${mod_order[@]}" >"$order_file.tmp"
+  mv "$order_file.tmp" "$order_file"
+fi
 
 # The init script, PID 1 in the guest. Per-run parameters come from the "auvctl" 9p share.
 init_script=$(cat <<'INIT'
@@ -335,7 +371,7 @@ esac
 qemu_args=(
   -machine pc -accel tcg -cpu max -smp "$cpus" -m "$memory_mb"
   -nodefaults -no-user-config -display none -no-reboot
-  -kernel "$kdir/vmlinuz" -initrd "$initrd"
+  -kernel "$kernel_image" -initrd "$initrd"
   -append "console=ttyS0 quiet loglevel=4 panic=-1 rdinit=/init"
   -chardev "file,id=con,path=$run/console.log" -serial chardev:con
   -chardev "file,id=cout,path=$run/stdout.fifo" -serial chardev:cout
@@ -344,7 +380,7 @@ qemu_args=(
   -virtfs "local,path=$run/ctl,mount_tag=auvctl,security_model=none,multidevs=remap"
   -virtfs "local,path=$out_dir,mount_tag=auvout,security_model=none,multidevs=remap"
 )
-log "kernel $kpkg_version, ifaces ${ifaces[*]}, out $out_dir, timeout ${timeout_s}s"
+log "kernel $kpkg_version (${kernel_image##*/}), ifaces ${ifaces[*]}, out $out_dir, timeout ${timeout_s}s"
 # qemu writes COMMAND's output into FIFOs that cat copies to our own stdout/stderr: a chardev
 # that reopened /dev/fd/1 would get its own file offset and overwrite a log file's contents.
 mkfifo "$run/stdout.fifo" "$run/stderr.fifo"

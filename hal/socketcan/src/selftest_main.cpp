@@ -242,11 +242,16 @@ int main(int argc, char** argv) {
     f.id = 0x300;
     f.len = 8;
     std::uint32_t sent = 0;
+    std::uint32_t received = 0;
+    // Drain every 16 frames: SO_RXQ_OVFL reports drops as of the last frame queued, so drops
+    // after the final received frame would go unseen if the receiver fell behind at the end.
     for (std::uint32_t i = 0; i < kBurst; ++i) {
       f.data[0] = static_cast<std::uint8_t>(i);
       if (auv::hal::pushUntil(a, nowUs() + 1000000U, f) == auv::hal::PushResult::Accepted) ++sent;
+      if (i % 16U == 15U) {
+        while (b.pop(got) == auv::hal::PopResult::Received) ++received;
+      }
     }
-    std::uint32_t received = 0;
     while (popWithin(b, got, 200000U)) ++received;
     const std::uint32_t dropped = b.stats().rx_dropped - dropped0;
     char why[160];

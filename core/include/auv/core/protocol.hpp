@@ -10,7 +10,7 @@
 //   0x103 NavAtt     NAV->CTRL  theta int16 2..3, psi int16 4..5, 1e-4 rad, sample index 6..7
 //   0x120..0x123 ThrCmd01/23/45/67  CTRL->ESC  two commands int16 2..3, 4..5 (raw -8192..8191 =
 //                    -100 %..+100 %, DroneCAN esc.RawCommand scale), sample index answered 6..7
-//   0x180 CtrlStatus CTRL->all  mode bits 16..19, fault flags uint16 3..4, sample index 5..6,
+//   0x180 CtrlStatus CTRL->all  mode byte 2 bits 0..3, fault flags uint16 3..4, sample index 5..6,
 //                    sample age uint8 7
 //   0x181 CtrlErrors CTRL->all  saturating uint8 counters: crc, counter, length, range,
 //                    mismatch, incomplete (bytes 2..7)

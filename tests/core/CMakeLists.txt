@@ -7,5 +7,6 @@ auv_add_cpputest(
     test_control_laws.cpp
     test_heading.cpp
     test_trajectory.cpp
+    test_tracking_controller.cpp
   LIBS auv_core
   LABELS core)

@@ -1,0 +1,354 @@
+// TrackingController (core/include/auv/core/tracking_controller.hpp) through its public API:
+// closed loop on an ideal decoupled plant, non-finite input, applied-thrust feedback, reset.
+//
+// The ideal plant: eta'' = B(theta_k, psi_k) tau_k + d per period, with B written out from
+// SPEC.md section 2 in the test and d constant, integrated exactly (constant acceleration over
+// each period). It is what the decoupling promises the controller: five double integrators.
+#include <cfenv>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Dense>
+
+#include "auv/core/paper_params.hpp"
+#include "auv/core/tracking_controller.hpp"
+#include "scalar_tolerance.hpp"
+
+#include <CppUTest/TestHarness.h>
+
+namespace {
+
+using auv::ControlOutput;
+using auv::ControllerConfig;
+using auv::HelixParams;
+using auv::HelixTrajectory;
+using auv::LawKind;
+using auv::Measurement;
+using auv::ReferenceSample;
+using auv::TrackingController;
+using auv::Vec5;
+using auv::VehicleInertia;
+using auv::test::ScalarInfo;
+
+constexpr double kPi = 3.14159265358979323846;
+
+using Mat5d = Eigen::Matrix<double, 5, 5>;
+using Vec5d = Eigen::Matrix<double, 5, 1>;
+
+Mat5d specB(double th, double ps, const VehicleInertia<double>& m) {
+  const double ct = std::cos(th), st = std::sin(th), cp = std::cos(ps), sp = std::sin(ps);
+  Mat5d b;
+  b << cp * ct / m.m11, -sp / m.m22, cp * st / m.m33, 0, 0,  //
+      sp * ct / m.m11, cp / m.m22, sp * st / m.m33, 0, 0,    //
+      -st / m.m11, 0, ct / m.m33, 0, 0,                       //
+      0, 0, 0, 1 / m.m55, 0,                                  //
+      0, 0, 0, 0, 1 / (ct * m.m66);
+  return b;
+}
+
+double compass(double psi) {
+  double w = std::remainder(psi, 2 * kPi);
+  if (w <= -kPi) w += 2 * kPi;
+  return w;
+}
+
+template <class T>
+Measurement<T> measure(const Vec5d& eta) {
+  return {static_cast<T>(eta(0)), static_cast<T>(eta(1)), static_cast<T>(eta(2)),
+          static_cast<T>(eta(3)), static_cast<T>(compass(eta(4)))};
+}
+
+struct IdealPlant {
+  Vec5d eta = Vec5d::Zero(), rate = Vec5d::Zero(), d = Vec5d::Zero();
+  VehicleInertia<double> m = auv::paperInertia<double>();
+  void step(double h, const Vec5d& tau) {
+    const Vec5d a = specB(eta(3), eta(4), m) * tau + d;
+    eta += h * rate + h * h / 2 * a;
+    rate += h * a;
+  }
+};
+
+template <class T>
+HelixTrajectory<T> paperHelix() {
+  return HelixTrajectory<T>(HelixParams<T>{T(5), T(5), T(10), T(0.03), T(0), T(0.05), T(0.03),
+                                           T(0), T(0.03)});
+}
+
+template <class T>
+Vec5d toD(const Vec5<T>& v) {
+  return v.template cast<double>();
+}
+
+template <class T>
+ReferenceSample<T> hold(const Vec5d& r) {
+  ReferenceSample<T> s;
+  s.r = r.cast<T>();
+  s.rd.setZero();
+  s.rdd.setZero();
+  return s;
+}
+
+const Vec5d kDisturbance = (Vec5d() << 0.3, -0.2, 0.1, 0.05, -0.04).finished();
+
+// NTSM on the paper's helix from eta = 0 (15 m away): worst tracking error after t_check.
+template <class T>
+Vec5d runNtsmOnHelix(double t_end, double t_check) {
+  const ControllerConfig<T> cfg = auv::paperControllerConfig<T>(LawKind::kNtsm);
+  TrackingController<T> ctl(cfg);
+  const HelixTrajectory<T> traj = paperHelix<T>();
+  const HelixTrajectory<double> truth = paperHelix<double>();
+  IdealPlant plant;
+  plant.d = kDisturbance;
+  const double h = static_cast<double>(cfg.period_s);
+  Vec5d worst = Vec5d::Zero();
+  const long n = std::lround(t_end / h);
+  for (long k = 0; k <= n; ++k) {
+    const double t = static_cast<double>(k) * h;
+    const ControlOutput<T> out = ctl.update(measure<T>(plant.eta), traj.sample(static_cast<T>(t)));
+    CHECK_EQUAL(0, out.status);
+    if (t >= t_check)
+      worst = worst.cwiseMax((plant.eta - truth.sample(t).r).cwiseAbs());
+    plant.step(h, toD(out.tau));
+  }
+  return worst;
+}
+
+// LADRC to a fixed setpoint from rest at eta = 0.
+template <class T>
+Vec5d runLadrcToSetpoint(double wc, double t_end, double t_check) {
+  ControllerConfig<T> cfg = auv::paperControllerConfig<T>(LawKind::kLadrc);
+  for (auto& g : cfg.ladrc) g.wc_rad_s = static_cast<T>(wc);
+  TrackingController<T> ctl(cfg);
+  const Vec5d target = (Vec5d() << 2.0, -1.5, 1.0, 0.1, 2.5).finished();
+  IdealPlant plant;
+  plant.d = kDisturbance;
+  const double h = static_cast<double>(cfg.period_s);
+  Vec5d worst = Vec5d::Zero();
+  const long n = std::lround(t_end / h);
+  for (long k = 0; k <= n; ++k) {
+    const double t = static_cast<double>(k) * h;
+    const ControlOutput<T> out = ctl.update(measure<T>(plant.eta), hold<T>(target));
+    if (t >= t_check) worst = worst.cwiseMax((plant.eta - target).cwiseAbs());
+    plant.step(h, toD(out.tau));
+  }
+  return worst;
+}
+
+template <class T>
+void checkNonFiniteMeasurementZeroesOutputAndFlags() {
+  const ControllerConfig<T> cfg = auv::paperControllerConfig<T>(LawKind::kNtsm);
+  TrackingController<T> ctl(cfg);
+  const HelixTrajectory<T> traj = paperHelix<T>();
+  IdealPlant plant;
+  for (int k = 0; k < 20; ++k) {
+    const ControlOutput<T> out = ctl.update(measure<T>(plant.eta), traj.sample(T(0.05) * T(k)));
+    plant.step(0.05, toD(out.tau));
+  }
+  // Nothing so far raised a flag; the plugin would catch it, but the clearing below must not
+  // hide anything but the injected NaN's own FE_INVALID.
+  CHECK_EQUAL(0, std::fetestexcept(FE_INVALID | FE_DIVBYZERO | FE_OVERFLOW | FE_UNDERFLOW));
+  for (int channel = 0; channel < 5; ++channel) {
+    TrackingController<T> c2 = ctl;
+    Measurement<T> m = measure<T>(plant.eta);
+    T* fields[5] = {&m.x_m, &m.y_m, &m.z_m, &m.theta_rad, &m.psi_rad};
+    *fields[channel] = std::numeric_limits<T>::quiet_NaN();
+    const ControlOutput<T> out = c2.update(m, traj.sample(T(1)));
+    CHECK_TRUE((out.status & auv::kStatusNonFinite) != 0);
+    for (int i = 0; i < 5; ++i) {
+      CHECK_EQUAL(T(0), out.tau(i));
+      CHECK_EQUAL(T(0), out.u_virtual(i));
+      CHECK_EQUAL(T(0), c2.appliedVirtualControl()(i));
+    }
+  }
+  // Infinity too.
+  {
+    TrackingController<T> c2 = ctl;
+    Measurement<T> m = measure<T>(plant.eta);
+    m.y_m = std::numeric_limits<T>::infinity();
+    const ControlOutput<T> out = c2.update(m, traj.sample(T(1)));
+    CHECK_TRUE((out.status & auv::kStatusNonFinite) != 0);
+    for (int i = 0; i < 5; ++i) CHECK_EQUAL(T(0), out.tau(i));
+  }
+  // IEEE 754 makes an ordered comparison (<, >) with a NaN signal FE_INVALID; the core
+  // compares its inputs (clamps, heading unwrap, signedPow) and whether the compiler emits
+  // a signalling or quiet compare depends on the optimisation level (at -O0 GCC's comisd
+  // signals, at -O2 it does not). The NaN here is injected on purpose, so its FE_INVALID is
+  // expected; a division by zero or an overflow would still be a failure.
+  CHECK_EQUAL(0, std::fetestexcept(FE_DIVBYZERO | FE_OVERFLOW));
+  std::feclearexcept(FE_INVALID);
+}
+
+template <class T>
+void checkResetRecoversFromNonFiniteMeasurement() {
+  TrackingController<T> ctl(auv::paperControllerConfig<T>(LawKind::kNtsm));
+  const Vec5d r = (Vec5d() << 1.0, 2.0, 3.0, 0.05, 0.4).finished();
+  ctl.update(measure<T>(r), hold<T>(r));
+  Measurement<T> bad = measure<T>(r);
+  bad.z_m = std::numeric_limits<T>::quiet_NaN();
+  CHECK_TRUE((ctl.update(bad, hold<T>(r)).status & auv::kStatusNonFinite) != 0);
+  ctl.reset();
+  const ControlOutput<T> out = ctl.update(measure<T>(r), hold<T>(r));
+  CHECK_EQUAL(0, out.status);
+  for (int i = 0; i < 5; ++i) CHECK_EQUAL(T(0), out.tau(i));
+  CHECK_EQUAL(0, std::fetestexcept(FE_DIVBYZERO | FE_OVERFLOW));
+  std::feclearexcept(FE_INVALID);  // see checkNonFiniteMeasurementZeroesOutputAndFlags
+}
+
+// Two controllers with the same history; one is told that only part of its thrust was
+// applied. After the next update their observers differ by the ZOH prediction with the
+// different input, corrected once:
+//   dz1 = (1 - l1) h^2/2 du,  dz2 = h (1 - l2 h / 2) du,  dz3 = -l3 h^2/2 du,
+// with du = B(theta, psi) tau_applied - U (B from SPEC.md, attitude of the last update).
+template <class T>
+void checkAppliedThrustFeedsObserverPrediction(double rel_tol) {
+  const ControllerConfig<T> cfg = auv::paperControllerConfig<T>(LawKind::kNtsm);
+  TrackingController<T> a(cfg), b(cfg);
+  const HelixTrajectory<T> traj = paperHelix<T>();
+  IdealPlant plant;
+  plant.eta << 4.0, 14.0, 0.5, 0.2, 0.7;  // attitude away from zero, so B mixes channels
+  ControlOutput<T> out{};
+  for (int k = 0; k < 30; ++k) {
+    const T t = T(0.05) * T(k);
+    out = a.update(measure<T>(plant.eta), traj.sample(t));
+    const ControlOutput<T> out_b = b.update(measure<T>(plant.eta), traj.sample(t));
+    for (int i = 0; i < 5; ++i) CHECK_EQUAL(out.tau(i), out_b.tau(i));
+    if (k < 29) plant.step(0.05, toD(out.tau));
+  }
+  const Vec5d tau_applied = 0.5 * toD(out.tau) + (Vec5d() << 3.0, -2.0, 1.0, 0.5, -0.5).finished();
+  const Measurement<T> m_last = measure<T>(plant.eta);
+  a.setAppliedThrust(tau_applied.cast<T>());
+  const Vec5d u_expected =
+      specB(static_cast<double>(m_last.theta_rad), static_cast<double>(m_last.psi_rad),
+            auv::paperInertia<double>()) *
+      tau_applied.cast<T>().template cast<double>();
+  for (int i = 0; i < 5; ++i)
+    DOUBLES_EQUAL_TEXT(u_expected(i), static_cast<double>(a.appliedVirtualControl()(i)),
+                       rel_tol * (std::fabs(u_expected(i)) + 1e-3), ScalarInfo<T>::kName);
+  // b applied everything: its recorded control is the U it produced.
+  for (int i = 0; i < 5; ++i) CHECK_EQUAL(out.u_virtual(i), b.appliedVirtualControl()(i));
+
+  plant.step(0.05, tau_applied);
+  const T t1 = T(0.05) * T(30);
+  a.update(measure<T>(plant.eta), traj.sample(t1));
+  b.update(measure<T>(plant.eta), traj.sample(t1));
+  const auto& g = a.observer(0).gains();
+  const double h = static_cast<double>(g.h_s), l1 = static_cast<double>(g.l1),
+               l2 = static_cast<double>(g.l2), l3 = static_cast<double>(g.l3);
+  for (std::size_t i = 0; i < 5; ++i) {
+    const double du = u_expected(Eigen::Index(i)) - static_cast<double>(out.u_virtual(Eigen::Index(i)));
+    CHECK(std::fabs(du) > 1e-4);  // the two inputs really differ
+    const double dz1 = static_cast<double>(a.observer(i).z1()) - static_cast<double>(b.observer(i).z1());
+    const double dz2 = static_cast<double>(a.observer(i).z2()) - static_cast<double>(b.observer(i).z2());
+    const double dz3 = static_cast<double>(a.observer(i).z3()) - static_cast<double>(b.observer(i).z3());
+    // Absolute slack: the z's themselves (up to ~15 m, 1 m/s, 10 m/s^2) round at eps of their size.
+    const double slack = 64 * auv::test::epsOf<T>() * 20;
+    DOUBLES_EQUAL_TEXT((1 - l1) * h * h / 2 * du, dz1, rel_tol * std::fabs(du) * h * h + slack,
+                       ScalarInfo<T>::kName);
+    DOUBLES_EQUAL_TEXT(h * (1 - l2 * h / 2) * du, dz2, rel_tol * std::fabs(du) * h + slack,
+                       ScalarInfo<T>::kName);
+    DOUBLES_EQUAL_TEXT(-l3 * h * h / 2 * du, dz3, rel_tol * std::fabs(du) * l3 * h * h + slack,
+                       ScalarInfo<T>::kName);
+  }
+}
+
+// After a history that leaves large estimates (15 m transient, disturbances), reset() and an
+// update whose measurement equals a hold reference (rd = rdd = 0) gives U = 0: every observer
+// restarts at [y, 0, 0] and the applied control is forgotten. The heading, 3 turns into the
+// run, is matched to the reference branch. Without the reset the same update kicks.
+template <class T>
+void checkResetReinitialisesWithoutKick(double tol) {
+  const ControllerConfig<T> cfg = auv::paperControllerConfig<T>(LawKind::kNtsm);
+  TrackingController<T> a(cfg), b(cfg);
+  const HelixTrajectory<T> traj = paperHelix<T>();
+  IdealPlant plant;
+  plant.d = kDisturbance;
+  for (int k = 0; k < 200; ++k) {
+    const T t = T(0.05) * T(k);
+    const ControlOutput<T> out = a.update(measure<T>(plant.eta), traj.sample(t));
+    b.update(measure<T>(plant.eta), traj.sample(t));
+    plant.step(0.05, toD(out.tau));
+  }
+  const Vec5d r = (Vec5d() << 1.0, 2.0, 3.0, 0.05, 0.4 + 6 * kPi).finished();
+  a.reset();
+  const ControlOutput<T> out_a = a.update(measure<T>(r), hold<T>(r));
+  const ControlOutput<T> out_b = b.update(measure<T>(r), hold<T>(r));
+  CHECK_EQUAL(0, out_a.status);
+  for (int i = 0; i < 5; ++i) {
+    DOUBLES_EQUAL_TEXT(0.0, static_cast<double>(out_a.u_virtual(i)), tol, ScalarInfo<T>::kName);
+    DOUBLES_EQUAL_TEXT(0.0, static_cast<double>(out_a.tau(i)), 300 * tol, ScalarInfo<T>::kName);
+  }
+  DOUBLES_EQUAL_TEXT(r(4), static_cast<double>(a.observer(auv::kChPsi).z1()), 1e-5,
+                     ScalarInfo<T>::kName);
+  // Contrast: the stale controller pushes hard.
+  CHECK(toD(out_b.u_virtual).cwiseAbs().maxCoeff() > 1.0);
+  // The next step after the reset is still quiet: U = 0 was applied, nothing moved.
+  const ControlOutput<T> out_a2 = a.update(measure<T>(r), hold<T>(r));
+  for (int i = 0; i < 5; ++i)
+    DOUBLES_EQUAL_TEXT(0.0, static_cast<double>(out_a2.u_virtual(i)), tol, ScalarInfo<T>::kName);
+}
+
+}  // namespace
+
+TEST_GROUP(TrackingController){};
+
+// NTSM-ADRDC on five exact double integrators with constant disturbances, from 15 m away:
+// the LESO is exact for constant x3, so the only residual is the ZOH of U against a
+// reference whose acceleration changes by R w^3 h ~ 1.4e-5 m/s^2 per period. Bound after
+// 40 s: 1e-4 (m or rad) in every channel, 15x below the paper's steady error on the full
+// plant (1.5e-3 m) and 150x below the |rd| h = 1.5e-2 m a one-period lag would cost.
+// (Measured: 4e-6 in double, 2e-5 in float.)
+TEST(TrackingController, NtsmClosedLoopOnIdealPlantConvergesToHelixDouble) {
+  const Vec5d worst = runNtsmOnHelix<double>(80.0, 40.0);
+  for (int i = 0; i < 5; ++i) CHECK_TEXT(worst(i) < 1e-4, "double");
+}
+
+TEST(TrackingController, NtsmClosedLoopOnIdealPlantConvergesToHelixFloat) {
+  const Vec5d worst = runNtsmOnHelix<float>(80.0, 40.0);
+  for (int i = 0; i < 5; ++i) CHECK_TEXT(worst(i) < 1e-4, "float");
+}
+
+// LADRC, wc = 1 rad/s: closed-loop poles (s + 1)^2, so after 30 s the transient is
+// (1 + 30) e^-30 ~ 3e-12 of the initial 2.5; the observer removes the constant d exactly.
+// Bound 1e-6 (float: ~10 ulp of 2.5 and the rounding noise of z3 through 1/wc^2: 1e-4).
+TEST(TrackingController, LadrcClosedLoopOnIdealPlantSettlesAtSetpointDouble) {
+  const Vec5d worst = runLadrcToSetpoint<double>(1.0, 40.0, 30.0);
+  for (int i = 0; i < 5; ++i) CHECK_TEXT(worst(i) < 1e-6, "double");
+}
+
+TEST(TrackingController, LadrcClosedLoopOnIdealPlantSettlesAtSetpointFloat) {
+  const Vec5d worst = runLadrcToSetpoint<float>(1.0, 40.0, 30.0);
+  for (int i = 0; i < 5; ++i) CHECK_TEXT(worst(i) < 1e-4, "float");
+}
+
+TEST(TrackingController, NonFiniteMeasurementGivesZeroThrustAndNonFiniteStatusDouble) {
+  checkNonFiniteMeasurementZeroesOutputAndFlags<double>();
+}
+
+TEST(TrackingController, NonFiniteMeasurementGivesZeroThrustAndNonFiniteStatusFloat) {
+  checkNonFiniteMeasurementZeroesOutputAndFlags<float>();
+}
+
+TEST(TrackingController, ResetRecoversAfterNonFiniteMeasurementDouble) {
+  checkResetRecoversFromNonFiniteMeasurement<double>();
+}
+
+TEST(TrackingController, ResetRecoversAfterNonFiniteMeasurementFloat) {
+  checkResetRecoversFromNonFiniteMeasurement<float>();
+}
+
+TEST(TrackingController, AppliedThrustFeedsObserversNextPredictionDouble) {
+  checkAppliedThrustFeedsObserverPrediction<double>(1e-9);
+}
+
+// Float: B tau in float (1e-6 relative) and z differences of O(1e-3) out of z's of O(10).
+TEST(TrackingController, AppliedThrustFeedsObserversNextPredictionFloat) {
+  checkAppliedThrustFeedsObserverPrediction<float>(1e-5);
+}
+
+TEST(TrackingController, ResetReinitialisesObserversWithoutThrustKickDouble) {
+  checkResetReinitialisesWithoutKick<double>(1e-12);
+}
+
+TEST(TrackingController, ResetReinitialisesObserversWithoutThrustKickFloat) {
+  checkResetReinitialisesWithoutKick<float>(1e-5);
+}

@@ -64,11 +64,17 @@ if [[ $mode != vm ]]; then
     if [[ -z $out_dir ]]; then out_dir=$(mktemp -d "${TMPDIR:-/tmp}/can-run.XXXXXX"); own_out=1; fi
     mkdir -p "$out_dir"
     out_dir=$(cd -- "$out_dir" && pwd -P)
-    set +e
+    # timeout(1) runs COMMAND in its own process group; forward Ctrl-C and kills to it.
     AUV_VM_OUT=$out_dir AUV_VM_IFACE=${ifaces[0]} AUV_CAN_RUN_MODE=native \
-      timeout -k 5 "$timeout_s" "$@" </dev/null
+      timeout -k 5 "$timeout_s" "$@" </dev/null &
+    child=$!
+    trap 'kill -TERM "$child" 2>/dev/null' INT TERM HUP
+    set +e
+    wait "$child"
     rc=$?
+    while kill -0 "$child" 2>/dev/null; do wait "$child"; rc=$?; done
     set -e
+    trap - INT TERM HUP
     if [[ $own_out -eq 1 ]]; then rm -rf "$out_dir"; fi
     if [[ $rc -eq 124 ]]; then die "$kTimeout" "timed out after ${timeout_s}s"; fi
     exit "$rc"

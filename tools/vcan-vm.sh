@@ -389,10 +389,18 @@ cat_out=$!
 cat "$run/stderr.fifo" >&2 &
 cat_err=$!
 t0=$(date +%s.%N)
+# timeout(1) puts qemu in its own process group, out of reach of Ctrl-C and of a kill aimed at
+# ours: forward those signals so that qemu never outlives this script.
+timeout -k 5 "$timeout_s" "$qemu" "${qemu_args[@]}" </dev/null &
+qemu_pid=$!
+trap 'kill -TERM "$qemu_pid" 2>/dev/null; interrupted=1' INT TERM HUP
+interrupted=0
 set +e
-timeout -k 5 "$timeout_s" "$qemu" "${qemu_args[@]}" </dev/null
+wait "$qemu_pid"
 qemu_rc=$?
+while kill -0 "$qemu_pid" 2>/dev/null; do wait "$qemu_pid"; qemu_rc=$?; done
 set -e
+trap - INT TERM HUP
 # If qemu never opened a FIFO (it failed early), a read-write open, which does not block,
 # and its close give that reader its end of file.
 for f in stdout stderr; do exec 3<>"$run/$f.fifo"; exec 3>&-; done
@@ -405,6 +413,9 @@ fi
 if [[ -f $run/ctl/boot_s && -f $run/ctl/end_s ]]; then
   log "$(awk -v b="$(<"$run/ctl/boot_s")" -v e="$(<"$run/ctl/end_s")" -v t0="$t0" -v t1="$t1" \
     'BEGIN { printf "guest boot %.2f s, command %.2f s, wall %.2f s", b, e - b, t1 - t0 }')"
+fi
+if [[ $interrupted -eq 1 ]]; then
+  die 130 "interrupted; VM stopped"
 fi
 if [[ $qemu_rc -eq 124 || $qemu_rc -eq 137 ]]; then
   die "$kTimeout" "timed out after ${timeout_s}s (boot + command); raise --timeout"

@@ -1,7 +1,7 @@
 # Host-only: the plant simulator, scenarios, metrics and the auv-sim main program.
-add_library(auv_sim STATIC src/plant.cpp src/scenario.cpp src/metrics.cpp src/run.cpp)
+add_library(auv_sim STATIC src/plant.cpp src/scenario.cpp src/metrics.cpp src/run.cpp src/plant_node.cpp)
 target_include_directories(auv_sim PUBLIC include)
-target_link_libraries(auv_sim PUBLIC auv_core)
+target_link_libraries(auv_sim PUBLIC auv_core auv_app auv_hal_memory)
 auv_host_flags(auv_sim)
 
 add_library(auv_assert_abort OBJECT src/assert_abort.cpp)

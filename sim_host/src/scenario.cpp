@@ -38,7 +38,7 @@ bool parseNumber(const std::string& v, double& out) {
   return true;
 }
 
-enum class Range { kAny, kPositive, kNonNegative, kPitch, kLambda, kBool };
+enum class Range { kAny, kPositive, kNonNegative, kPitch, kLambda, kBool, kCount };
 
 // A static table (no allocation: the parser also runs inside leak-checked tests).
 struct Key {
@@ -96,6 +96,8 @@ constexpr Key kKeys[] = {
     {"ntsm.psi.lambda", Range::kLambda, [](Scenario& s) -> double& { return s.tuning.ntsm[4].lambda; }},
     {"ntsm.psi.j", Range::kPositive, [](Scenario& s) -> double& { return s.tuning.ntsm[4].j; }},
     {"ntsm.psi.sigma", Range::kPositive, [](Scenario& s) -> double& { return s.tuning.ntsm[4].sigma; }},
+    {"thrusters.max_force_n", Range::kPositive, [](Scenario& s) -> double& { return s.thruster_max_force_n; }},
+    {"controller.sensor_timeout_periods", Range::kCount, [](Scenario& s) -> double& { return s.sensor_timeout_periods; }},
     {"ladrc.bandwidth_rad_s", Range::kPositive, [](Scenario& s) -> double& { return s.tuning.ladrc_bandwidth_rad_s; }},
 };
 
@@ -132,6 +134,7 @@ const char* rangeText(Range r) {
     case Range::kPitch: return "must be within (-1.4, 1.4) rad (pitch guard)";
     case Range::kLambda: return "must be in (1, 2)";
     case Range::kBool: return "must be 0 or 1";
+    case Range::kCount: return "must be a whole number in [1, 1000]";
     case Range::kAny: break;
   }
   return "";
@@ -144,6 +147,7 @@ bool inRange(Range r, double v) {
     case Range::kPitch: return std::fabs(v) < 1.4;
     case Range::kLambda: return v > 1 && v < 2;
     case Range::kBool: return v == 0 || v == 1;
+    case Range::kCount: return v >= 1 && v <= 1000 && v == std::floor(v);
     case Range::kAny: break;
   }
   return true;
@@ -197,6 +201,9 @@ bool parseScenario(const std::string& text, const std::string& source, Scenario&
   lineno = 0;
   if (s.plant_step_s > s.control_period_s)
     return fail("plant_step_s must not exceed control_period_s");
+  const double period_us = s.control_period_s * 1e6;
+  if (std::fabs(period_us - std::round(period_us)) > 1e-6 || period_us > 4e9)
+    return fail("control_period_s must be a whole number of microseconds, at most 4000 s");
   const double ratio = s.control_period_s / s.plant_step_s;
   if (std::fabs(ratio - std::round(ratio)) > 1e-9 * ratio)
     return fail("control_period_s must be a whole multiple of plant_step_s");

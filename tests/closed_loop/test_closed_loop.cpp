@@ -74,7 +74,11 @@ TEST(PaperScenarios, FloatControllerTracksDoubleControllerClosely) {
       worst = diff > worst ? diff : (-diff > worst ? -diff : worst);
     }
   }
-  // float's 24-bit mantissa on ~15 m positions is ~1e-6 m per rounding; the loop does not
-  // amplify it beyond a fraction of a millimetre.
-  CHECK_COMPARE(worst, <, 2e-4);
+  // float's 24-bit mantissa on ~15 m positions is ~1e-6 m per rounding, but the thruster
+  // commands are int16 on the bus (0.49 N per LSB at the default 4 kN limit): where float and
+  // double round a command to different LSBs the runs part by a little. The loop must keep
+  // that difference well inside the tracking error itself: below 0.5 mm and a quarter of
+  // NTSM-ADRDC's maximum error.
+  CHECK_COMPARE(worst, <, 5e-4);
+  CHECK_COMPARE(worst, <, 0.25 * d.metrics.max_m);
 }

@@ -44,6 +44,12 @@ struct Scenario {
 
   Tuning tuning;
 
+  /// Per-thruster force limit of the default layout (core/vehicle.hpp), N. The default is set
+  /// high enough that the paper's cases never saturate (app::AppDefaults::kDefaultMaxForceN).
+  double thruster_max_force_n = 4000.0;
+  /// Controller failsafe after this many periods without a complete sample.
+  double sensor_timeout_periods = 3;
+
   PaperFigures paper_ntsm, paper_ladrc;
 };
 

@@ -1,0 +1,38 @@
+// The controller side of a scenario: the firmware's TaskConfig built from a scenario's
+// reference, tuning, period and vehicle limits. Shared by auv-sim and auv-ctl so that both run
+// the same controller.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+#include "auv/app/control_task.hpp"
+#include "auv/sim/scenario.hpp"
+
+namespace auv::sim {
+
+template <class T>
+app::TaskConfig<T> taskConfigFromScenario(const Scenario& sc, LawKind law) {
+  using M = Math<T>;
+  app::TaskConfig<T> cfg = app::defaultTaskConfig<T>(law, sc.thruster_max_force_n);
+  cfg.controller.period_s = M::fromDouble(sc.control_period_s);
+  cfg.controller.observer_bw_rad_s = M::fromDouble(sc.observer_bandwidth_rad_s);
+  for (std::size_t i = 0; i < kNumChannels; ++i) {
+    const Tuning::Ntsm& n = sc.tuning.ntsm[i];
+    cfg.controller.ntsm[i] = {M::fromDouble(n.beta), M::fromDouble(n.lambda), M::fromDouble(n.j),
+                              M::fromDouble(n.sigma)};
+    cfg.controller.ladrc[i] = {M::fromDouble(sc.tuning.ladrc_bandwidth_rad_s),
+                               sc.tuning.ladrc_feed_rate, sc.tuning.ladrc_feed_accel};
+  }
+  cfg.reference = HelixParams<T>{
+      M::fromDouble(sc.ref_center_x_m), M::fromDouble(sc.ref_center_y_m),
+      M::fromDouble(sc.ref_radius_m),   M::fromDouble(sc.ref_rate_rad_s),
+      M::fromDouble(sc.ref_z0_m),       M::fromDouble(sc.ref_descent_m_s),
+      M::fromDouble(sc.ref_pitch_rad),  M::fromDouble(sc.ref_yaw0_rad),
+      M::fromDouble(sc.ref_yaw_rate_rad_s)};
+  cfg.period_us = static_cast<std::uint32_t>(std::lround(sc.control_period_s * 1e6));
+  cfg.sensor_timeout_periods = static_cast<std::uint16_t>(sc.sensor_timeout_periods);
+  return cfg;
+}
+
+}  // namespace auv::sim

@@ -10,7 +10,7 @@ readonly kSkip=77 kUsage=2 kTimeout=124 kInfra=125
 readonly kRequiredModules=(can can-raw vcan virtio_pci 9pnet_virtio 9p)
 readonly kOptionalModules=(can-dev can-bcm can-gw can-isotp can-j1939 vxcan overlay)
 # Bump when the initramfs layout or init script changes, so cached images are rebuilt.
-readonly kInitVersion=3
+readonly kInitVersion=4
 
 me=vcan-vm
 
@@ -288,11 +288,25 @@ mount -t 9p -o "$o9p" auvout "$r$AUV_OUT" || { say "cannot mount out share"; hal
 stty -F /dev/ttyS1 -opost 2>/dev/null
 stty -F /dev/ttyS2 -opost 2>/dev/null
 cut -d' ' -f1 /proc/uptime >$r/run/auv-vm/ctl/boot_s
-chroot $r /bin/bash /run/auv-vm/ctl/run.sh </dev/null >/dev/ttyS1 2>/dev/ttyS2
+# COMMAND writes into pipes, as under CTest on the host, not into the serial ttys: a tty would
+# switch on colours and pagers. Two cats copy the pipes to the ports the host reads.
+mkfifo /out.fifo /err.fifo
+cat /out.fifo >/dev/ttyS1 &
+cat_out=$!
+cat /err.fifo >/dev/ttyS2 &
+cat_err=$!
+chroot $r /bin/bash /run/auv-vm/ctl/run.sh </dev/null >/out.fifo 2>/err.fifo
 rc=$?
+stop_others() {
+  for p in /proc/[0-9]*; do
+    p=${p#/proc/}
+    case " 1 $cat_out $cat_err " in *" $p "*) ;; *) kill "-$1" "$p" 2>/dev/null ;; esac
+  done
+}
+stop_others TERM; sleep 0.2; stop_others KILL
+wait $cat_out $cat_err
 cut -d' ' -f1 /proc/uptime >$r/run/auv-vm/ctl/end_s
 echo "$rc" >$r/run/auv-vm/ctl/rc
-kill -TERM -1 2>/dev/null; sleep 0.2; kill -KILL -1 2>/dev/null
 sync
 umount "$r$AUV_OUT" $r/run/auv-vm/ctl 2>/dev/null
 halt_now

@@ -1,0 +1,236 @@
+// Elementary functions in plain float operations (no libm): sin, cos, tanh, exp, exp2, log2 and
+// signedPow. Math<float> (scalar.hpp) uses them unless AUV_FLOAT_MATH_LIBM is defined.
+//
+// Why: newlib's powf/tanhf cost thousands of instructions per control step on a Cortex-M4F, and
+// a libm differs from one C library to the next, so a float run on the host and on the target
+// would not be bit-identical. Every function here is a fixed sequence of IEEE-754 single
+// operations (+, -, *, /, compares, exact bit moves): with -ffp-contract=off and no excess
+// precision (SSE on x86-64, the FPv4-SP on the M4F, soft-float on the M3) each gives the same
+// bits on every target. Each runs in constant time (no data-dependent loop), which bounds the
+// control step's WCET.
+//
+// Algorithms: Cody-Waite range reduction with a three-part pi/2 (sin, cos) or ln 2 (exp), then
+// Cephes' single-precision minimax polynomials (Moshier, "Methods and Programs for Mathematical
+// Functions", 1989). tanh is a polynomial below 0.625 and 1 - 2 / (exp(2|x|) + 1) above.
+// signedPow(x, a) = sgn(x) exp2(a log2|x|).
+//
+// Error bounds, measured against the double-precision function of the same float argument by
+// tests/target/test_portable_math.cpp on dense grids, stated with margin (ulp = unit in the last
+// place of the float result; "abs" = absolute error):
+//   sin, cos   |x| <= 1e4 rad: abs <= 1.5e-7 (about 1 ulp of 1); |x| <= 1e5 rad: abs <= 2e-6;
+//              beyond, the reduction loses accuracy, but any finite x gives a result within
+//              [-1.0001, 1.0001]; non-finite x gives NaN.
+//   exp        x in [-87, 88]: relative <= 2.5e-7 (2 ulp); x > 88.72 gives +inf; x below
+//              -87.33 (result below FLT_MIN) flushes to 0; NaN gives NaN.
+//   tanh       any x: abs <= 1.5e-7 and relative <= 2.5e-7; |x| >= 9 gives exactly +-1; NaN gives NaN.
+//   log2       x > 0 (also subnormal): abs <= 2e-7 + 1e-7 |log2 x|; x = 0 gives -inf;
+//              x < 0 or NaN gives NaN.
+//   signedPow  a in (0, 2), |x| in [1e-30, 1e30]: relative <= 4e-7 + 1.2e-7 |a log2|x||
+//              (the exp2 argument's own rounding); exactly 0 at x = 0 (never log 0);
+//              results below 2^-125.5 flush to 0; infinite x gives +-inf, NaN gives NaN.
+// None of the functions raises an IEEE exception flag other than inexact, for any argument:
+// infinities, zeros and NaNs are returned by construction, not produced by overflow, underflow
+// or invalid operations, and NaN is tested with != before any ordered comparison.
+#pragma once
+
+#include <cstdint>
+#include <cstring>
+#include <limits>
+
+namespace auv::portable {
+
+namespace detail {
+
+inline std::uint32_t bitsOf(float x) {
+  std::uint32_t u;
+  std::memcpy(&u, &x, sizeof u);
+  return u;
+}
+
+inline float fromBits(std::uint32_t u) {
+  float x;
+  std::memcpy(&x, &u, sizeof x);
+  return x;
+}
+
+inline float fabs(float x) { return fromBits(bitsOf(x) & 0x7FFFFFFFu); }
+
+inline bool isFinite(float x) { return (bitsOf(x) & 0x7F800000u) != 0x7F800000u; }
+
+/// x rounded to the nearest integer (ties to even), as a float; exact for every finite x.
+/// Adding and subtracting 1.5 * 2^23 rounds in the FPU's default mode; |x| >= 2^23 is already
+/// an integer.
+inline float roundToIntegral(float x) {
+  constexpr float kShift = 12582912.0f;  // 1.5 * 2^23
+  if (!(fabs(x) < 8388608.0f)) return x;
+  return (x + kShift) - kShift;
+}
+
+/// 2^n for integer n in [-126, 127], built from the exponent bits (exact, no rounding).
+inline float pow2i(std::int32_t n) {
+  return fromBits(static_cast<std::uint32_t>(n + 127) << 23);
+}
+
+/// sin(r) and cos(r) for |r| <= pi/4 + 1/32 (Cephes sinf/cosf polynomials; the margin covers
+/// the rounding of x * 2/pi in the range reduction).
+inline float sinPoly(float r) {
+  const float z = r * r;
+  return ((-1.9515295891e-4f * z + 8.3321608736e-3f) * z - 1.6666654611e-1f) * z * r + r;
+}
+
+inline float cosPoly(float r) {
+  const float z = r * r;
+  return ((2.443315711809948e-5f * z - 1.388731625493765e-3f) * z + 4.166664568298827e-2f) * z * z -
+         0.5f * z + 1.0f;
+}
+
+/// Range reduction x = k pi/2 + r; returns r and the quadrant k mod 4. k is the float rounding
+/// of x * 2/pi, so |r| may exceed pi/4 by |x| 2^-24; r is clamped to pi/4 + 1/32 so that a
+/// huge argument still gives a bounded result.
+inline float reduceHalfPi(float x, std::uint32_t& quadrant) {
+  // pi/2 = kC1 + kC2 + kC3: kC1 has 8 significant bits, so k * kC1 is exact for |k| < 2^16.
+  constexpr float kTwoOverPi = 0.636619772367581343076f;
+  constexpr float kC1 = 1.5703125f;
+  constexpr float kC2 = 4.837512969970703125e-4f;
+  constexpr float kC3 = 7.54978995489188216e-8f;
+  constexpr float kLimit = 0.785398163397448309616f + 0.03125f;
+  const float k = roundToIntegral(x * kTwoOverPi);
+  // k - 4 floor(k / 4), exact for every integral float k: the scalings by 4 are exact and the
+  // difference of two integers of the same magnitude is exact.
+  float k4 = roundToIntegral(k * 0.25f);
+  if (k4 > k * 0.25f) k4 = k4 - 1.0f;
+  quadrant = static_cast<std::uint32_t>(static_cast<std::int32_t>(k - 4.0f * k4));
+  float r = ((x - k * kC1) - k * kC2) - k * kC3;
+  if (r > kLimit) r = kLimit;
+  if (r < -kLimit) r = -kLimit;
+  return r;
+}
+
+/// e^r - 1 - r for |r| <= ln2 / 2, as r^2 P(r) (Cephes expf polynomial).
+inline float expPolyTail(float r) {
+  const float z = r * r;
+  const float p = (((((1.9875691500e-4f * r + 1.3981999507e-3f) * r + 8.3334519073e-3f) * r +
+                     4.1665795894e-2f) * r + 1.6666665459e-1f) * r + 5.0000001201e-1f);
+  return z * p;
+}
+
+/// 2^f - 1 for |f| <= 1/2 (Cephes exp2f polynomial).
+inline float exp2PolyMinusOne(float f) {
+  const float p = (((((1.535336188319500e-4f * f + 1.339887440266574e-3f) * f +
+                      9.618437357674640e-3f) * f + 5.550332471162809e-2f) * f +
+                    2.402264791363012e-1f) * f + 6.931472028550421e-1f);
+  return f * p;
+}
+
+}  // namespace detail
+
+/// sin(x), radians. See the file comment for the error bound.
+inline float sin(float x) {
+  if (!detail::isFinite(x)) return std::numeric_limits<float>::quiet_NaN();
+  std::uint32_t q = 0;
+  const float r = detail::reduceHalfPi(x, q);
+  const float v = (q & 1u) != 0u ? detail::cosPoly(r) : detail::sinPoly(r);
+  return (q & 2u) != 0u ? -v : v;
+}
+
+/// cos(x), radians. See the file comment for the error bound.
+inline float cos(float x) {
+  if (!detail::isFinite(x)) return std::numeric_limits<float>::quiet_NaN();
+  std::uint32_t q = 0;
+  const float r = detail::reduceHalfPi(x, q);
+  const float v = (q & 1u) != 0u ? detail::sinPoly(r) : detail::cosPoly(r);
+  return ((q + 1u) & 2u) != 0u ? -v : v;
+}
+
+/// e^x. See the file comment for the range and the error bound.
+inline float exp(float x) {
+  constexpr float kLog2e = 1.44269504088896341f;
+  // ln 2 = kLn2Hi + kLn2Lo; kLn2Hi has 9 significant bits, so n * kLn2Hi is exact.
+  constexpr float kLn2Hi = 0.693359375f;
+  constexpr float kLn2Lo = -2.12194440e-4f;
+  if (x != x) return x;
+  if (x > 88.72283f) return std::numeric_limits<float>::infinity();
+  if (x < -87.33654f) return 0.0f;
+  const float n = detail::roundToIntegral(x * kLog2e);
+  const float r = (x - n * kLn2Hi) - n * kLn2Lo;
+  const float er = 1.0f + r + detail::expPolyTail(r);
+  const std::int32_t ni = static_cast<std::int32_t>(n);
+  // n in [-126, 128]; 2^128 is split so that the scale factor stays a normal float.
+  if (ni > 127) return er * 2.0f * detail::pow2i(ni - 1);
+  if (ni < -126) return er * 0.5f * detail::pow2i(ni + 1);
+  return er * detail::pow2i(ni);
+}
+
+/// 2^y, relative error <= 2e-7. y >= 128 gives +inf; y < -125.5 flushes to 0 (no subnormal
+/// results, so no underflow flag); NaN gives NaN.
+inline float exp2(float y) {
+  if (y != y) return y;
+  if (y >= 128.0f) return std::numeric_limits<float>::infinity();
+  if (y < -125.5f) return 0.0f;
+  const float n = detail::roundToIntegral(y);
+  const float f = y - n;  // exact, |f| <= 1/2
+  const std::int32_t ni = static_cast<std::int32_t>(n);
+  const float m = 1.0f + detail::exp2PolyMinusOne(f);
+  if (ni > 127) return m * 2.0f * detail::pow2i(ni - 1);
+  return m * detail::pow2i(ni);
+}
+
+/// log2(x). See the file comment.
+inline float log2(float x) {
+  constexpr float kLog2e = 1.44269504088896341f;
+  constexpr float kSqrtHalf = 0.707106781186547524f;
+  if (x != x || x < 0.0f) return std::numeric_limits<float>::quiet_NaN();
+  if (x == 0.0f) return -std::numeric_limits<float>::infinity();
+  if (!detail::isFinite(x)) return x;
+  std::int32_t e = 0;
+  if (x < 1.17549435e-38f) {  // subnormal: scale into the normal range first (exact)
+    x = x * 16777216.0f;      // 2^24
+    e = -24;
+  }
+  const std::uint32_t u = detail::bitsOf(x);
+  e += static_cast<std::int32_t>((u >> 23) & 0xFFu) - 127;
+  float m = detail::fromBits((u & 0x007FFFFFu) | 0x3F800000u);  // [1, 2)
+  if (m > 2.0f * kSqrtHalf) {
+    m = m * 0.5f;
+    e += 1;
+  }
+  // ln(m) for m in [sqrt(1/2), sqrt(2)), f = m - 1 exact (Sterbenz); Cephes logf polynomial.
+  const float f = m - 1.0f;
+  const float z = f * f;
+  float p = 7.0376836292e-2f;
+  p = p * f - 1.1514610310e-1f;
+  p = p * f + 1.1676998740e-1f;
+  p = p * f - 1.2420140846e-1f;
+  p = p * f + 1.4249322787e-1f;
+  p = p * f - 1.6668057665e-1f;
+  p = p * f + 2.0000714765e-1f;
+  p = p * f - 2.4999993993e-1f;
+  p = p * f + 3.3333331174e-1f;
+  const float ln_m = f - 0.5f * z + f * z * p;
+  return static_cast<float>(e) + ln_m * kLog2e;
+}
+
+/// tanh(x). See the file comment.
+inline float tanh(float x) {
+  if (x != x) return x;
+  const float ax = detail::fabs(x);
+  if (ax >= 9.0f) return x > 0.0f ? 1.0f : -1.0f;
+  if (ax < 0.625f) {
+    const float z = x * x;
+    return ((((-5.70498872745e-3f * z + 2.06390887954e-2f) * z - 5.37397155531e-2f) * z +
+             1.33314422036e-1f) * z - 3.33332819422e-1f) * z * x + x;
+  }
+  const float t = 1.0f - 2.0f / (exp(2.0f * ax) + 1.0f);
+  return x > 0.0f ? t : -t;
+}
+
+/// sgn(x) |x|^a for a in (0, 2); exactly 0 at x = 0. See the file comment.
+inline float signedPow(float x, float a) {
+  if (x == 0.0f) return 0.0f;
+  const float ax = detail::fabs(x);
+  if (!detail::isFinite(ax)) return x;  // +-inf stays, NaN stays
+  const float m = exp2(a * log2(ax));
+  return x < 0.0f ? -m : m;
+}
+
+}  // namespace auv::portable

@@ -32,8 +32,8 @@ per-case CSV time series and PNG figures into the output folder.
 
 options:
   --controller ntsm|ladrc   run only this controller (default: both)
-  --scalar double|float     scalar type of the controller (default: double); the plant is
-                            always double
+  --scalar double|float|fixed  scalar of the controller (default: double; fixed =
+                            Q16.16); the plant is always double
   --out DIR                 output folder for CSV and PNG (default: out)
   --no-plots                write CSV only
   --json                    print one JSON object per case on stdout instead of the table
@@ -103,7 +103,7 @@ int main(int argc, char** argv) {
       laws = {l};
     } else if (a == "--scalar") {
       const std::string v = value("--scalar");
-      if (!parseScalar(v, scalar)) badInput("--scalar must be double or float, not '" + v + "'");
+      if (!parseScalar(v, scalar)) badInput("--scalar must be double, float or fixed, not '" + v + "'");
     } else if (a == "--out") {
       out_dir = value("--out");
       if (out_dir.empty()) badInput("--out needs a folder name");

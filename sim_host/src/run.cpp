@@ -4,18 +4,28 @@
 #include <cmath>
 #include <cstdio>
 
+#include "auv/core/fixed_eigen.hpp"
+#include "auv/core/fixed_math.hpp"
 #include "auv/hal/memory_can.hpp"
 #include "auv/sim/plant_node.hpp"
 #include "auv/sim/task_config.hpp"
 
 namespace auv::sim {
 
-const char* scalarName(ScalarKind s) { return s == ScalarKind::kDouble ? "double" : "float"; }
+const char* scalarName(ScalarKind s) {
+  switch (s) {
+    case ScalarKind::kDouble: return "double";
+    case ScalarKind::kFloat: return "float";
+    case ScalarKind::kFixed: return "fixed";
+  }
+  return "?";
+}
 const char* lawName(LawKind l) { return l == LawKind::kNtsm ? "ntsm" : "ladrc"; }
 
 bool parseScalar(const std::string& s, ScalarKind& out) {
   if (s == "double") out = ScalarKind::kDouble;
   else if (s == "float") out = ScalarKind::kFloat;
+  else if (s == "fixed") out = ScalarKind::kFixed;
   else return false;
   return true;
 }
@@ -57,8 +67,12 @@ CaseResult runTyped(const Scenario& sc, LawKind law, ScalarKind scalar) {
 }  // namespace
 
 CaseResult runCase(const Scenario& sc, LawKind law, ScalarKind scalar) {
-  return scalar == ScalarKind::kDouble ? runTyped<double>(sc, law, scalar)
-                                       : runTyped<float>(sc, law, scalar);
+  switch (scalar) {
+    case ScalarKind::kDouble: return runTyped<double>(sc, law, scalar);
+    case ScalarKind::kFloat: return runTyped<float>(sc, law, scalar);
+    case ScalarKind::kFixed: break;
+  }
+  return runTyped<Q16_16>(sc, law, scalar);
 }
 
 bool writeCsv(const CaseResult& r, const std::string& path) {

@@ -35,7 +35,7 @@ def main():
     os.makedirs(work, exist_ok=True)
     out = os.path.join(work, "out")
 
-    for scalar in ("double", "float"):
+    for scalar in ("double", "float", "fixed"):
         p = run(["--json", "--no-plots", "--scalar", scalar, "--out", out])
         expect(p.returncode == 0, f"--json --scalar {scalar} exits 0 (got {p.returncode})")
         cases = [json.loads(line) for line in p.stdout.splitlines() if line.strip()]

@@ -41,6 +41,24 @@ TEST(PaperScenarios, NtsmUndisturbedDoubleMeetsTable2) {
 TEST(PaperScenarios, NtsmUndisturbedFloatMeetsTable2) {
   checkNtsm("paper-undisturbed.scn", ScalarKind::kFloat, 0.00146, 0.0020, 8.0);
 }
+TEST(PaperScenarios, NtsmUndisturbedFixedMeetsTable2) {
+  checkNtsm("paper-undisturbed.scn", ScalarKind::kFixed, 0.00146, 0.0020, 8.0);
+}
+TEST(PaperScenarios, NtsmDisturbedFixedMeetsTable3) {
+  checkNtsm("paper-disturbed.scn", ScalarKind::kFixed, 0.00162, 0.0030, 10.0);
+}
+
+// Issue 3: the Q16.16 controller converges within 0.5 s of the double one in both cases.
+TEST(PaperScenarios, FixedConvergesWithinHalfASecondOfDouble) {
+  for (const char* f : {"paper-undisturbed.scn", "paper-disturbed.scn"}) {
+    const Scenario s = load(f);
+    const CaseResult d = runCase(s, LawKind::kNtsm, ScalarKind::kDouble);
+    const CaseResult q = runCase(s, LawKind::kNtsm, ScalarKind::kFixed);
+    CHECK_COMPARE(q.metrics.converge_s, >=, 0.0);
+    DOUBLES_EQUAL(d.metrics.converge_s, q.metrics.converge_s, 0.5);
+  }
+}
+
 TEST(PaperScenarios, NtsmDisturbedDoubleMeetsTable3) {
   checkNtsm("paper-disturbed.scn", ScalarKind::kDouble, 0.00162, 0.0030, 10.0);
 }

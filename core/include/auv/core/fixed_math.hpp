@@ -272,6 +272,17 @@ struct Math<Fixed<F>> {
   /// True if x sits on a range end (max() or min()), i.e. possibly clipped by a saturation.
   static constexpr bool isSaturated(T x) { return x.isSaturated(); }
 
+  /// Precise small constants (|c| < 8, LSB 3.7e-9): the helix's rates and the per-step
+  /// increments, whose Q16.16 representation error would grow into millimetres of phase.
+  using Coef = Fixed<28>;
+  static constexpr Coef coefFromDouble(double v) { return Coef::fromDouble(v); }
+  static constexpr Coef coefMul(Coef a, Coef b) { return mulMixed(a, b); }
+  static constexpr T mulCoef(T x, Coef c) { return mulMixed(x, c); }
+  /// k * c rounded once to Q.F, saturating; exact in k for any int32 k.
+  static constexpr T mulIntCoef(int32_t k, Coef c) {
+    return T::fromRaw(T::saturate(T::roundShift(int64_t{k} * c.raw(), 28 - F)));
+  }
+
  private:
   /// Q1.31 (int64, |v| <= 2^31) to raw Q.F, rounded.
   static constexpr int32_t toF(int64_t v) {

@@ -12,6 +12,12 @@
 //   T    signedPow(T x, T a)  sgn(x)|x|^a for a in (0, 2); exactly 0 at x = 0 (never log 0)
 //   T    abs(T), min, max, clamp
 //   bool isFinite(T)
+//   Coef                 type of precise small constants (rates, periods): T itself for
+//                        IEEE types, a finer Q format for fixed point
+//   Coef coefFromDouble(double)  constexpr
+//   Coef coefMul(Coef, Coef)     product of two coefficients (start-up)
+//   T    mulCoef(T x, Coef c)    x * c with one rounding
+//   T    mulIntCoef(int32_t k, Coef c)  k * c, exact k (a step count times a per-step increment)
 #pragma once
 
 #include <cmath>
@@ -44,6 +50,12 @@ struct IeeeMath {
   static constexpr T min(T a, T b) { return b < a ? b : a; }
   static constexpr T max(T a, T b) { return a < b ? b : a; }
   static constexpr T clamp(T x, T lo, T hi) { return x < lo ? lo : (hi < x ? hi : x); }
+
+  using Coef = T;
+  static constexpr Coef coefFromDouble(double v) { return static_cast<T>(v); }
+  static constexpr Coef coefMul(Coef a, Coef b) { return a * b; }
+  static constexpr T mulCoef(T x, Coef c) { return x * c; }
+  static constexpr T mulIntCoef(std::int32_t k, Coef c) { return static_cast<T>(k) * c; }
 };
 }  // namespace detail
 

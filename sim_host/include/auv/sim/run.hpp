@@ -11,7 +11,7 @@
 
 namespace auv::sim {
 
-enum class ScalarKind { kDouble, kFloat };
+enum class ScalarKind { kDouble, kFloat, kFixed };
 
 const char* scalarName(ScalarKind s);
 const char* lawName(LawKind l);

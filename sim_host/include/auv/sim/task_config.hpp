@@ -25,11 +25,12 @@ app::TaskConfig<T> taskConfigFromScenario(const Scenario& sc, LawKind law) {
                                sc.tuning.ladrc_feed_rate, sc.tuning.ladrc_feed_accel};
   }
   cfg.reference = HelixParams<T>{
-      M::fromDouble(sc.ref_center_x_m), M::fromDouble(sc.ref_center_y_m),
-      M::fromDouble(sc.ref_radius_m),   M::fromDouble(sc.ref_rate_rad_s),
-      M::fromDouble(sc.ref_z0_m),       M::fromDouble(sc.ref_descent_m_s),
-      M::fromDouble(sc.ref_pitch_rad),  M::fromDouble(sc.ref_yaw0_rad),
-      M::fromDouble(sc.ref_yaw_rate_rad_s)};
+      M::fromDouble(sc.ref_center_x_m),      M::fromDouble(sc.ref_center_y_m),
+      M::fromDouble(sc.ref_radius_m),        M::coefFromDouble(sc.ref_rate_rad_s),
+      M::fromDouble(sc.ref_z0_m),            M::coefFromDouble(sc.ref_descent_m_s),
+      M::fromDouble(sc.ref_pitch_rad),       M::fromDouble(sc.ref_yaw0_rad),
+      M::coefFromDouble(sc.ref_yaw_rate_rad_s)};
+  cfg.reference_period_s = M::coefFromDouble(sc.control_period_s);
   cfg.period_us = static_cast<std::uint32_t>(std::lround(sc.control_period_s * 1e6));
   cfg.sensor_timeout_periods = static_cast<std::uint16_t>(sc.sensor_timeout_periods);
   return cfg;

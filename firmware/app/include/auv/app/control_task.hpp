@@ -40,6 +40,8 @@ template <class T>
 struct TaskConfig {
   ControllerConfig<T> controller;
   HelixParams<T> reference;
+  /// The control period as a precise coefficient, for the reference's per-step increments.
+  typename Math<T>::Coef reference_period_s;
   ThrusterSpec<T> thrusters[kNumThrusters];
   std::uint32_t period_us;
   std::uint16_t sensor_timeout_periods;
@@ -52,8 +54,11 @@ template <class T>
 TaskConfig<T> defaultTaskConfig(LawKind law, double max_force_n = AppDefaults::kDefaultMaxForceN) {
   TaskConfig<T> c{};
   c.controller = paperControllerConfig<T>(law);
-  c.reference = HelixParams<T>{sc<T>(5), sc<T>(5), sc<T>(10), sc<T>(0.03), sc<T>(0),
-                               sc<T>(0.05), sc<T>(0.03), sc<T>(0), sc<T>(0.03)};
+  using M = Math<T>;
+  c.reference = HelixParams<T>{sc<T>(5),  sc<T>(5),    sc<T>(10),
+                               M::coefFromDouble(0.03), sc<T>(0), M::coefFromDouble(0.05),
+                               sc<T>(0.03), sc<T>(0), M::coefFromDouble(0.03)};
+  c.reference_period_s = M::coefFromDouble(AppDefaults::kPeriodUs * 1e-6);
   defaultThrusterLayout(c.thrusters, max_force_n);
   c.period_us = AppDefaults::kPeriodUs;
   c.sensor_timeout_periods = AppDefaults::kSensorTimeoutPeriods;
@@ -78,7 +83,7 @@ class ControlTask {
   using Allocator = ThrustAllocator<T, kNumThrusters>;
 
   ControlTask(hal::ICanBus& bus, const TaskConfig<T>& cfg)
-      : bus_(bus), cfg_(cfg), ctl_(cfg.controller), traj_(cfg.reference) {}
+      : bus_(bus), cfg_(cfg), ctl_(cfg.controller), traj_(cfg.reference, cfg.reference_period_s) {}
 
   ControlTask(const ControlTask&) = delete;
   ControlTask& operator=(const ControlTask&) = delete;
@@ -169,8 +174,7 @@ class ControlTask {
     const Measurement<T> m{Io::fromTenThousandths(s.x), Io::fromTenThousandths(s.y),
                            Io::fromTenThousandths(s.z), Io::fromTenThousandths(s.theta),
                            Io::fromTenThousandths(s.psi)};
-    const T t_s = Io::fromInt(static_cast<std::int32_t>(step_)) * cfg_.controller.period_s;
-    const ControlOutput<T> out = ctl_.update(m, traj_.sample(t_s));
+    const ControlOutput<T> out = ctl_.update(m, traj_.sampleStep(static_cast<std::int32_t>(step_)));
     const typename Allocator::Result a = alloc_.allocate(out.tau);
 
     proto::ThrusterCommandRaw cmd{};

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 
+#include "auv/core/fixed.hpp"
 #include "auv/core/scalar.hpp"
 
 namespace auv::app {
@@ -23,6 +24,23 @@ struct ScalarIo {
     return static_cast<std::int32_t>(x + h);
   }
   static T fromInt(std::int32_t v) { return static_cast<T>(v); }
+};
+
+/// Fixed point: integer paths only (the M3 image has no floating point at all).
+template <int F>
+struct ScalarIo<Fixed<F>> {
+  using T = Fixed<F>;
+  /// raw / 10^4 in Q.F, rounded to nearest, saturating.
+  static T fromTenThousandths(std::int32_t raw) {
+    const std::int64_t num = std::int64_t{raw} * (std::int64_t{1} << F);
+    const std::int64_t q = num >= 0 ? (num + 5000) / 10000 : -((-num + 5000) / 10000);
+    return T::fromRaw(T::saturate(q));
+  }
+  static std::int32_t roundClamp(T x, std::int32_t lo, std::int32_t hi) {
+    const std::int64_t r = T::roundShift(std::int64_t{x.raw()}, F);
+    return r < lo ? lo : (r > hi ? hi : static_cast<std::int32_t>(r));
+  }
+  static T fromInt(std::int32_t v) { return T(v); }
 };
 
 }  // namespace auv::app

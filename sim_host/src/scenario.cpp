@@ -1,9 +1,11 @@
 #include "auv/sim/scenario.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -159,7 +161,7 @@ bool parseScenario(const std::string& text, const std::string& source, Scenario&
                    std::string& error) {
   Scenario s;
   s.source = source;
-  std::set<std::string> seen;
+  std::map<std::string, int> seen;  // key -> line it was set on
   std::istringstream in(text);
   std::string line;
   int lineno = 0;
@@ -178,7 +180,7 @@ bool parseScenario(const std::string& text, const std::string& source, Scenario&
     const std::string key = trim(line.substr(0, eq));
     const std::string val = trim(line.substr(eq + 1));
     if (key.empty()) return fail("missing key before '='");
-    if (!seen.insert(key).second) return fail("duplicate key '" + key + "'");
+    if (!seen.emplace(key, lineno).second) return fail("duplicate key '" + key + "'");
     if (key == "name") {
       if (val.empty() || val.find_first_of(" /\\\t") != std::string::npos)
         return fail("name must be non-empty without spaces or slashes");
@@ -198,17 +200,26 @@ bool parseScenario(const std::string& text, const std::string& source, Scenario&
     if (!inRange(k->range, v)) return fail("'" + key + "' = " + val + ": " + rangeText(k->range));
     k->get(s) = v;
   }
-  lineno = 0;
+  // Checks across keys point at the line of whichever of the keys was set last (the one that
+  // made the combination invalid); with both at their defaults there is no line to name.
+  auto failKeys = [&](const char* a, const char* b, const std::string& what) {
+    const auto ia = seen.find(a), ib = seen.find(b);
+    lineno = std::max(ia == seen.end() ? 0 : ia->second, ib == seen.end() ? 0 : ib->second);
+    error = lineno > 0 ? source + ":" + std::to_string(lineno) + ": " + what : source + ": " + what;
+    return false;
+  };
   if (s.plant_step_s > s.control_period_s)
-    return fail("plant_step_s must not exceed control_period_s");
+    return failKeys("plant_step_s", "control_period_s", "plant_step_s must not exceed control_period_s");
   const double period_us = s.control_period_s * 1e6;
   if (std::fabs(period_us - std::round(period_us)) > 1e-6 || period_us > 4e9)
-    return fail("control_period_s must be a whole number of microseconds, at most 4000 s");
+    return failKeys("control_period_s", "control_period_s",
+                    "control_period_s must be a whole number of microseconds, at most 4000 s");
   const double ratio = s.control_period_s / s.plant_step_s;
   if (std::fabs(ratio - std::round(ratio)) > 1e-9 * ratio)
-    return fail("control_period_s must be a whole multiple of plant_step_s");
+    return failKeys("plant_step_s", "control_period_s",
+                    "control_period_s must be a whole multiple of plant_step_s");
   if (s.duration_s / s.control_period_s > 1e7)
-    return fail("duration_s / control_period_s exceeds 1e7 steps");
+    return failKeys("duration_s", "control_period_s", "duration_s / control_period_s exceeds 1e7 steps");
   out = s;
   return true;
 }

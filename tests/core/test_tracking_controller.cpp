@@ -194,6 +194,33 @@ void checkResetRecoversFromNonFiniteMeasurement() {
   std::feclearexcept(FE_INVALID);  // see checkNonFiniteMeasurementZeroesOutputAndFlags
 }
 
+// One bad navigation sample must not disable control: it is rejected before any state, so the
+// next good sample gives exactly what a controller that never saw it would give after a
+// period of zero applied control.
+template <class T>
+void checkNonFiniteSampleDoesNotLatch() {
+  TrackingController<T> seen_nan(auv::paperControllerConfig<T>(LawKind::kNtsm));
+  TrackingController<T> skipped(auv::paperControllerConfig<T>(LawKind::kNtsm));
+  const Vec5d r = (Vec5d() << 1.0, 2.0, 3.0, 0.05, 0.4).finished();
+  const Vec5d y = (Vec5d() << 1.2, 1.9, 3.1, 0.04, 0.5).finished();
+  seen_nan.update(measure<T>(y), hold<T>(r));
+  skipped.update(measure<T>(y), hold<T>(r));
+  Measurement<T> bad = measure<T>(y);
+  bad.psi_rad = std::numeric_limits<T>::quiet_NaN();
+  const ControlOutput<T> rejected = seen_nan.update(bad, hold<T>(r));
+  CHECK_EQUAL(auv::kStatusNonFinite, rejected.status);  // and not the pitch guard
+  skipped.setAppliedThrust(Vec5<T>::Zero());
+  const ControlOutput<T> a = seen_nan.update(measure<T>(y), hold<T>(r));
+  const ControlOutput<T> b = skipped.update(measure<T>(y), hold<T>(r));
+  CHECK_EQUAL(0, a.status);
+  for (int i = 0; i < 5; ++i) {
+    CHECK_TRUE(std::isfinite(static_cast<double>(a.tau(i))));
+    CHECK_EQUAL(b.tau(i), a.tau(i));
+  }
+  CHECK_EQUAL(0, std::fetestexcept(FE_DIVBYZERO | FE_OVERFLOW));
+  std::feclearexcept(FE_INVALID);  // see checkNonFiniteMeasurementZeroesOutputAndFlags
+}
+
 // Two controllers with the same history; one is told that only part of its thrust was
 // applied. After the next update their observers differ by the ZOH prediction with the
 // different input, corrected once:
@@ -326,6 +353,14 @@ TEST(TrackingController, NonFiniteMeasurementGivesZeroThrustAndNonFiniteStatusDo
 
 TEST(TrackingController, NonFiniteMeasurementGivesZeroThrustAndNonFiniteStatusFloat) {
   checkNonFiniteMeasurementZeroesOutputAndFlags<float>();
+}
+
+TEST(TrackingController, NonFiniteSampleIsRejectedWithoutLatchingDouble) {
+  checkNonFiniteSampleDoesNotLatch<double>();
+}
+
+TEST(TrackingController, NonFiniteSampleIsRejectedWithoutLatchingFloat) {
+  checkNonFiniteSampleDoesNotLatch<float>();
 }
 
 TEST(TrackingController, ResetRecoversAfterNonFiniteMeasurementDouble) {

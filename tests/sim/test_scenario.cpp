@@ -155,11 +155,9 @@ TEST(Scenario, PeriodNotAMultipleOfPlantStepIsRefusedNamingBothKeys) {
   CHECK_TRUE(parseScenario("control_period_s = 0.1\nplant_step_s = 0.1\n", "c", s, e));
 }
 
-// The cross-key errors are reported as "case.scn:0: ...": line 0 does not exist. They should
-// point at the line of the key that made the combination invalid (here plant_step_s on line
-// 2), as every other error does. Ignored until the parser records where each key was set;
-// see the test report.
-IGNORE_TEST(Scenario, PeriodNotAMultipleOfPlantStepNamesTheLineOfTheOffendingKey) {
+// A cross-key error points at the line of the key that made the combination invalid (here
+// plant_step_s on line 2), as every other error does.
+TEST(Scenario, PeriodNotAMultipleOfPlantStepNamesTheLineOfTheOffendingKey) {
   const std::string err = refused("control_period_s = 0.05\nplant_step_s = 0.003\n");
   STRCMP_CONTAINS("case.scn:2:", err.c_str());
 }

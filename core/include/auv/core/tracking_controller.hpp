@@ -80,10 +80,22 @@ class TrackingController {
     attitude_ = makeAttitude(T(0), T(0), cfg_.pitch_limit_rad);
   }
 
+  /// A measurement with a non-finite field is rejected before it reaches any state: the
+  /// output is zero with kStatusNonFinite, the observers and the heading keep their state (and
+  /// are told that zero control was applied), and the next good sample continues from there.
   ControlOutput<T> update(const Measurement<T>& m, const ReferenceSample<T>& ref) {
+    using M = Math<T>;
+    ControlOutput<T> out;
+    if (!(M::isFinite(m.x_m) && M::isFinite(m.y_m) && M::isFinite(m.z_m) &&
+          M::isFinite(m.theta_rad) && M::isFinite(m.psi_rad))) {
+      out.tau.setZero();
+      out.u_virtual.setZero();
+      out.status = kStatusNonFinite;
+      u_applied_.setZero();
+      return out;
+    }
     const T psi = heading_.update(m.psi_rad, ref.r(kChPsi));
     const T y[kNumChannels] = {m.x_m, m.y_m, m.z_m, m.theta_rad, psi};
-    ControlOutput<T> out;
     out.status = 0;
     for (std::size_t i = 0; i < kNumChannels; ++i) {
       const auto k = Eigen::Index(i);

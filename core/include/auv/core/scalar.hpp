@@ -24,6 +24,7 @@
 #include <cstdint>
 
 #include "auv/core/config.hpp"
+#include "auv/core/portable_math.hpp"
 
 namespace auv {
 
@@ -61,8 +62,23 @@ struct IeeeMath {
 
 template <>
 struct Math<double> : detail::IeeeMath<double> {};
+// Math<float>: by default sin, cos, tanh, exp and signedPow are the libm-free portable_math.hpp
+// functions (constant time, the same bits on the host and on every target; error bounds in that
+// header). With AUV_FLOAT_MATH_LIBM defined (the same in every translation unit of a program)
+// they are <cmath>'s, i.e. newlib's sinf, cosf, tanhf, expf and powf on the target.
+#if defined(AUV_FLOAT_MATH_LIBM)
 template <>
 struct Math<float> : detail::IeeeMath<float> {};
+#else
+template <>
+struct Math<float> : detail::IeeeMath<float> {
+  static float sin(float x) { return portable::sin(x); }
+  static float cos(float x) { return portable::cos(x); }
+  static float tanh(float x) { return portable::tanh(x); }
+  static float exp(float x) { return portable::exp(x); }
+  static float signedPow(float x, float a) { return portable::signedPow(x, a); }
+};
+#endif
 
 /// Shorthand for a compile-time constant in scalar T: kT<T>(0.6).
 template <class T>

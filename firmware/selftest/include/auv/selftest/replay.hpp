@@ -1,0 +1,96 @@
+// The firmware's whole control path, driven from a test bench: a navigation node encodes a raw
+// sample into its four E2E-protected frames (proto::NavEncoder) on endpoint 0 of an in-memory
+// bus; the ControlTask on endpoint 1 assembles them, runs the control step and sends the
+// ThrCmd frames back, which a ThrusterCommandAssembler on endpoint 0 decodes. This is the one
+// path from sensor frame to thruster frame that runs on the MCU.
+//
+// Used by the self-test images (digest of every command set, compared with the host) and by the
+// benchmark images (instruction count of each step). No heap; the object is large (the task
+// holds the controller, the allocator and the bus rings): give it static storage.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "auv/app/control_task.hpp"
+#include "auv/core/protocol.hpp"
+#include "auv/hal/memory_can.hpp"
+
+namespace auv::selftest {
+
+/// Runs no extra code around the step (the self-test).
+struct NoMark {
+  void begin() const noexcept {}
+  void end() const noexcept {}
+};
+
+template <class T>
+class Replay {
+ public:
+  using Bus = hal::MemoryCanBus<2, 8>;
+  static constexpr std::uint64_t kPeriodUs = app::AppDefaults::kPeriodUs;
+
+  Replay() : task_(bus_.endpoint(1), app::defaultTaskConfig<T>(LawKind::kNtsm)), thr_(6) {}
+  Replay(const Replay&) = delete;
+  Replay& operator=(const Replay&) = delete;
+
+  /// Starts the task at time 0. False if the task refuses its configuration.
+  [[nodiscard]] bool start() { return task_.start(0); }
+
+  /// Sends `sample` at now_us and lets the task run; `mark.begin()` / `mark.end()` bracket the
+  /// task's handling of the frame that completes the sample (the control step). Then calls
+  /// onTick(now_us). True if a command set came back (copied to cmd).
+  template <class Mark = NoMark>
+  bool step(const proto::NavSampleRaw& sample, std::uint64_t now_us, proto::ThrusterCommandRaw& cmd,
+            const Mark& mark = Mark{}) {
+    CanFrame frames[proto::kNavFrameCount];
+    nav_.encode(sample, frames);
+    for (const CanFrame& f : frames) {
+      if (bus_.endpoint(0).push(now_us + kPeriodUs, f) != hal::PushResult::Accepted) return false;
+    }
+    CanFrame rx;
+    std::size_t n = 0;
+    while (bus_.endpoint(1).pop(rx) == hal::PopResult::Received) {
+      ++n;
+      if (n == proto::kNavFrameCount) {
+        mark.begin();
+        (void)task_.onFrame(rx, now_us);
+        mark.end();
+      } else {
+        (void)task_.onFrame(rx, now_us);
+      }
+    }
+    task_.onTick(now_us);
+    return collect(cmd);
+  }
+
+  /// Housekeeping only (no sample this period): onTick(now_us), bracketed by mark. True if a
+  /// command set came back (the failsafe's zero commands).
+  template <class Mark = NoMark>
+  bool tick(std::uint64_t now_us, proto::ThrusterCommandRaw& cmd, const Mark& mark = Mark{}) {
+    mark.begin();
+    task_.onTick(now_us);
+    mark.end();
+    return collect(cmd);
+  }
+
+  app::ControlTask<T>& task() { return task_; }
+
+ private:
+  bool collect(proto::ThrusterCommandRaw& cmd) {
+    CanFrame rx;
+    bool got = false;
+    while (bus_.endpoint(0).pop(rx) == hal::PopResult::Received) {
+      (void)thr_.push(rx);
+      if (thr_.popCommand(cmd)) got = true;
+    }
+    return got;
+  }
+
+  Bus bus_;
+  app::ControlTask<T> task_;
+  proto::NavEncoder nav_;
+  proto::ThrusterCommandAssembler thr_;
+};
+
+}  // namespace auv::selftest

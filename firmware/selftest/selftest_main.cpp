@@ -1,0 +1,94 @@
+// auv-selftest: replays the recorded navigation samples (recorded.hpp) through the firmware's
+// control path (replay.hpp: NavEncoder -> in-memory bus -> ControlTask -> ThrCmd frames) and
+// prints, per step, the raw thruster commands and the bit patterns of tau, then FNV-1a digests
+// of both. The same source is built for the target (firmware_target_image) and for the host
+// (tests/target: host_board.cpp), and CTest compares the two outputs.
+//
+// Output lines: "s <k> <6 commands, 4 hex digits> <5 tau bit patterns, 8 hex digits> <status>",
+// then "digest: commands=<hex> tau=<hex> steps=<n>". Lines starting with "info:" differ between
+// host and target (sizes, stack) and are not compared. Exit 0 if every sample produced a command
+// set, 1 otherwise.
+//
+// Scalar: float by default; Q16.16 fixed point with AUV_SELFTEST_FIXED defined.
+#include <cstddef>
+#include <cstdint>
+
+#include "auv/hal/board.hpp"
+#include "auv/selftest/recorded.hpp"
+#include "auv/selftest/replay.hpp"
+#include "auv/selftest/report.hpp"
+
+#if defined(AUV_SELFTEST_FIXED)
+#include "auv/core/fixed.hpp"
+#include "auv/core/fixed_eigen.hpp"
+#include "auv/core/fixed_math.hpp"
+#endif
+
+namespace auv::selftest {
+
+#if defined(AUV_SELFTEST_FIXED)
+using Scalar = Q16_16;
+constexpr const char* kScalarName = "q16.16";
+inline std::uint32_t scalarBits(Q16_16 x) { return static_cast<std::uint32_t>(x.raw()); }
+#else
+using Scalar = float;
+constexpr const char* kScalarName = "float";
+#endif
+
+namespace {
+
+Replay<Scalar> g_replay;
+
+int run() {
+  Line line;
+  line.str("auv-selftest: scalar=").str(kScalarName).str(" board=").str(hal::boardName())
+      .str(" samples=").dec(static_cast<std::uint32_t>(kRecordedNavCount)).end();
+  line.str("info: sizeof TrackingController=")
+      .dec(static_cast<std::uint32_t>(sizeof(TrackingController<Scalar>)))
+      .str(" ControlTask=").dec(static_cast<std::uint32_t>(sizeof(app::ControlTask<Scalar>)))
+      .str(" Replay=").dec(static_cast<std::uint32_t>(sizeof(Replay<Scalar>))).end();
+  if (!g_replay.start()) {
+    line.str("auv-selftest: FAILED: the task refused its configuration").end();
+    return 1;
+  }
+  Fnv1a commands;
+  Fnv1a tau;
+  std::uint32_t steps = 0;
+  for (std::size_t k = 0; k < kRecordedNavCount; ++k) {
+    proto::ThrusterCommandRaw cmd;
+    const std::uint64_t now_us = static_cast<std::uint64_t>(k) * Replay<Scalar>::kPeriodUs;
+    if (!g_replay.step(recordedSample(k), now_us, cmd)) {
+      line.str("auv-selftest: FAILED: no command set for sample ").dec(static_cast<std::uint32_t>(k)).end();
+      return 1;
+    }
+    ++steps;
+    const auto& last = g_replay.task().lastStep();
+    line.str("s ").dec(static_cast<std::uint32_t>(k));
+    commands.u16(cmd.sample_index);
+    for (std::size_t i = 0; i < cmd.count; ++i) {
+      const auto raw = static_cast<std::uint16_t>(cmd.cmd[i]);
+      commands.u16(raw);
+      line.sp().hex(raw, 4);
+    }
+    for (Eigen::Index i = 0; i < 5; ++i) {
+      const std::uint32_t b = scalarBits(last.output.tau(i));
+      tau.u32(b);
+      line.sp().hex(b);
+    }
+    line.sp().hex(last.output.status, 2).end();
+  }
+  line.str("digest: commands=").hex(commands.value()).str(" tau=").hex(tau.value())
+      .str(" steps=").dec(steps).end();
+  line.str("info: stack used ").dec(hal::boardStackUsedBytes()).str(" of ")
+      .dec(hal::boardStackSizeBytes()).str(" bytes").end();
+  line.str("auv-selftest: OK").end();
+  return 0;
+}
+
+}  // namespace
+}  // namespace auv::selftest
+
+int main() {
+  auv::hal::boardInit();
+  return auv::selftest::run();
+}

@@ -190,6 +190,11 @@ bool parseScenario(const std::string& text, const std::string& source, Scenario&
     double v = 0;
     if (!parseNumber(val, v)) return fail("value of '" + key + "' is not a finite number: '" + val + "'");
     if (setPaperKey(key, v, s)) continue;
+    if (key == "controller.observe_applied_thrust") {
+      if (!inRange(Range::kBool, v)) return fail("'" + key + "' = " + val + ": " + rangeText(Range::kBool));
+      s.observe_applied_thrust = v != 0;
+      continue;
+    }
     if (key == "ladrc.feed_rate" || key == "ladrc.feed_accel") {
       if (!inRange(Range::kBool, v)) return fail("'" + key + "' = " + val + ": " + rangeText(Range::kBool));
       (key == "ladrc.feed_rate" ? s.tuning.ladrc_feed_rate : s.tuning.ladrc_feed_accel) = v != 0;

@@ -100,3 +100,19 @@ TEST(PaperScenarios, FloatControllerTracksDoubleControllerClosely) {
   CHECK_COMPARE(worst, <, 5e-4);
   CHECK_COMPARE(worst, <, 0.25 * d.metrics.max_m);
 }
+
+// Thrust saturation (README "Thrust saturation"): with 100 N thrusters the loop still converges
+// to the same steady error, later; fed the unsaturated demand instead of the applied thrust,
+// the observers wind up and the loop does not converge at all.
+TEST(PaperScenarios, SaturatedThrustersConvergeOnlyWhenObserversSeeAppliedThrust) {
+  Scenario s = load("paper-disturbed-saturated.scn");
+  const CaseResult good = runCase(s, LawKind::kNtsm, ScalarKind::kDouble);
+  const CaseResult ref = runCase(load("paper-disturbed.scn"), LawKind::kNtsm, ScalarKind::kDouble);
+  CHECK_COMPARE(good.metrics.converge_s, >, ref.metrics.converge_s);
+  CHECK_COMPARE(good.metrics.converge_s, <, 26.0);
+  CHECK_COMPARE(good.metrics.avg_m, <=, 0.00162);
+  s.observe_applied_thrust = false;
+  const CaseResult wound = runCase(s, LawKind::kNtsm, ScalarKind::kDouble);
+  CHECK_COMPARE(wound.metrics.converge_s, <, 0.0);
+  CHECK_COMPARE(wound.metrics.avg_m, >, 100.0 * good.metrics.avg_m);
+}

@@ -49,6 +49,8 @@ struct Scenario {
   double thruster_max_force_n = 4000.0;
   /// Controller failsafe after this many periods without a complete sample.
   double sensor_timeout_periods = 3;
+  /// 1: the observers see the thrust really applied (the design); 0: the unsaturated demand.
+  bool observe_applied_thrust = true;
 
   PaperFigures paper_ntsm, paper_ladrc;
 };

@@ -33,6 +33,7 @@ app::TaskConfig<T> taskConfigFromScenario(const Scenario& sc, LawKind law) {
   cfg.reference_period_s = M::coefFromDouble(sc.control_period_s);
   cfg.period_us = static_cast<std::uint32_t>(std::lround(sc.control_period_s * 1e6));
   cfg.sensor_timeout_periods = static_cast<std::uint16_t>(sc.sensor_timeout_periods);
+  cfg.observe_applied_thrust = sc.observe_applied_thrust;
   return cfg;
 }
 

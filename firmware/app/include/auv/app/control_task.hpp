@@ -47,6 +47,10 @@ struct TaskConfig {
   std::uint16_t sensor_timeout_periods;
   std::uint32_t status_period_us;
   std::uint32_t errors_period_us;
+  /// Feed the observers the thrust the quantised, saturated commands really produce (true,
+  /// the design) or the controller's own unsaturated demand (false: the observers then wind
+  /// up under saturation; kept to show the difference, see README "Thrust saturation").
+  bool observe_applied_thrust;
 };
 
 /// The paper's controller and helix, the default vehicle with limits max_force_n.
@@ -64,6 +68,7 @@ TaskConfig<T> defaultTaskConfig(LawKind law, double max_force_n = AppDefaults::k
   c.sensor_timeout_periods = AppDefaults::kSensorTimeoutPeriods;
   c.status_period_us = AppDefaults::kStatusPeriodUs;
   c.errors_period_us = AppDefaults::kErrorsPeriodUs;
+  c.observe_applied_thrust = true;
   return c;
 }
 
@@ -189,7 +194,7 @@ class ControlTask {
       applied(k) = Io::fromInt(raw) * from_raw_[i];
     }
     const Vec5<T> tau_applied = alloc_.produced(applied);
-    ctl_.setAppliedThrust(tau_applied);
+    if (cfg_.observe_applied_thrust) ctl_.setAppliedThrust(tau_applied);
 
     std::uint16_t f = faults_ & static_cast<std::uint16_t>(
                                     ~(proto::fault::kDecouplingGuard | proto::fault::kOutputSaturated |

@@ -8,6 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "auv/app/control_task.hpp"
+#include "auv/core/fixed_eigen.hpp"
+#include "auv/core/fixed_math.hpp"
 #include "auv/core/paper_params.hpp"
 #include "auv/sim/run.hpp"
 #include "auv/sim/scenario.hpp"
@@ -55,9 +58,9 @@ Recorded<T> record(const CaseResult& r) {
                         Math<T>::fromDouble(row.eta[2]), Math<T>::fromDouble(row.eta[3]),
                         Math<T>::fromDouble(std::remainder(row.eta[4], 2 * M_PI))});
   }
-  const HelixTrajectory<T> traj(HelixParams<T>{sc<T>(5), sc<T>(5), sc<T>(10), sc<T>(0.03), sc<T>(0),
-                                               sc<T>(0.05), sc<T>(0.03), sc<T>(0), sc<T>(0.03)});
-  for (const SampleRow& row : r.rows) out.ref.push_back(traj.sample(Math<T>::fromDouble(row.t_s)));
+  const app::TaskConfig<T> cfg = app::defaultTaskConfig<T>(LawKind::kNtsm);
+  const HelixTrajectory<T> traj(cfg.reference, cfg.reference_period_s);
+  for (std::size_t k = 0; k < r.rows.size(); ++k) out.ref.push_back(traj.sampleStep(static_cast<std::int32_t>(k)));
   return out;
 }
 
@@ -132,7 +135,7 @@ int main(int argc, char** argv) {
     const std::string a = argv[i];
     if (a == "-h" || a == "--help") {
       std::printf("usage: auv-bench [--repeats N]\n\nTimes the four paper cases (CPU s) and one "
-                  "controller step (ns: min, median, p99, max) for each scalar type.\n");
+                  "controller step (ns: min, median, p99, max) for double, float and fixed (Q16.16).\n");
       return 0;
     } else if (a == "--repeats" && i + 1 < argc) {
       repeats = std::atoi(argv[++i]);
@@ -157,7 +160,7 @@ int main(int argc, char** argv) {
   std::printf("## The main job's four cases (100 s simulated each, plant RK4 at 1 ms)\n\n");
   std::printf("| scalar | CPU s, four cases (best of 5) |\n|---|---|\n");
   CaseResult recorded{};
-  for (ScalarKind sk : {ScalarKind::kDouble, ScalarKind::kFloat}) {
+  for (ScalarKind sk : {ScalarKind::kDouble, ScalarKind::kFloat, ScalarKind::kFixed}) {
     double best = 1e9;
     for (int rep = 0; rep < 5; ++rep) {
       const double t0 = cpuSeconds();
@@ -176,5 +179,6 @@ int main(int argc, char** argv) {
   std::printf("|--------|------------------------|----------|----------|----------|----------|\n");
   benchStep<double>("double", recorded, repeats);
   benchStep<float>("float", recorded, repeats);
+  benchStep<Q16_16>("fixed", recorded, repeats);
   return 0;
 }

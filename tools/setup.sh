@@ -15,8 +15,19 @@ missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
-if [[ ${#missing[@]} -eq 0 ]]; then echo "setup: all ${#pkgs[@]} packages present"; exit 0; fi
-echo "setup: installing ${missing[*]}"
+# The VM runner of the CAN tests downloads Debian's kernel package with apt-get: it needs the
+# package lists even when every package above is already installed.
+need_lists=0
+if [[ "${1:-}" == "--all" ]] && ! compgen -G "/var/lib/apt/lists/*Packages*" >/dev/null; then
+  need_lists=1
+fi
+if [[ ${#missing[@]} -eq 0 && $need_lists -eq 0 ]]; then echo "setup: all ${#pkgs[@]} packages present"; exit 0; fi
 SUDO=""; [[ $(id -u) -ne 0 ]] && SUDO="sudo"
+if [[ ${#missing[@]} -eq 0 ]]; then
+  echo "setup: all packages present; fetching the package lists"
+  $SUDO apt-get update -q
+  exit 0
+fi
+echo "setup: installing ${missing[*]}"
 $SUDO apt-get update -q
 DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"

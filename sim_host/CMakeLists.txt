@@ -1,7 +1,8 @@
 # Host-only: the plant simulator, scenarios, metrics and the auv-sim main program.
-add_library(auv_sim STATIC src/plant.cpp src/scenario.cpp src/metrics.cpp src/run.cpp src/plant_node.cpp)
+add_library(auv_sim STATIC src/plant.cpp src/scenario.cpp src/metrics.cpp src/run.cpp src/plant_node.cpp
+                           src/report.cpp)
 target_include_directories(auv_sim PUBLIC include)
-target_link_libraries(auv_sim PUBLIC auv_core auv_app auv_hal_memory)
+target_link_libraries(auv_sim PUBLIC auv_core auv_app auv_hal_memory auv_host_candump)
 auv_host_flags(auv_sim)
 
 add_library(auv_assert_abort OBJECT src/assert_abort.cpp)
@@ -19,3 +20,10 @@ add_executable(auv-bench src/bench_main.cpp)
 target_link_libraries(auv-bench PRIVATE auv_sim auv_assert_abort)
 target_compile_definitions(auv-bench PRIVATE AUV_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
 auv_host_flags(auv-bench)
+
+# auv-plant: the plant side of a HIL run over SocketCAN (Linux hosts only).
+if(TARGET auv_hal_socketcan)
+  add_executable(auv-plant src/plant_main.cpp)
+  target_link_libraries(auv-plant PRIVATE auv_sim auv_host auv_hal_socketcan auv_hal_posix auv_assert_abort)
+  auv_host_flags(auv-plant)
+endif()

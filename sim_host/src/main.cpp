@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 #include <vector>
 
+#include "auv/sim/report.hpp"
 #include "auv/sim/run.hpp"
 #include "auv/sim/scenario.hpp"
 
@@ -37,6 +38,9 @@ options:
   --out DIR                 output folder for CSV and PNG (default: out)
   --no-plots                write CSV only
   --json                    print one JSON object per case on stdout instead of the table
+  --log DIR                 also write every bus frame of each case to
+                            DIR/<scenario>_<controller>_<scalar>.log (candump -L format,
+                            for auv-replay)
   -h, --help                this text
 
 exit status: 0 success, 1 a run or an output failed, 2 bad input.
@@ -61,17 +65,6 @@ std::string fmtOpt(const std::optional<double>& v, const char* f = "%.5f") {
 
 std::string convergeText(double c) { return c < 0 ? std::string("never") : fmt(c, "%.2f"); }
 
-void printJson(const CaseResult& r) {
-  const Metrics& m = r.metrics;
-  std::printf(
-      "{\"scenario\": \"%s\", \"controller\": \"%s\", \"scalar\": \"%s\", \"max_m\": %.9g, "
-      "\"min_m\": %.9g, \"avg_m\": %.9g, \"converge_s\": %s, \"window_start_s\": %.9g, "
-      "\"samples_in_window\": %d, \"max_between_samples_m\": %.9g}\n",
-      r.scenario.c_str(), lawName(r.law), scalarName(r.scalar), m.max_m, m.min_m, m.avg_m,
-      m.converge_s < 0 ? "null" : fmt(m.converge_s, "%.3f").c_str(), m.window_start_s,
-      m.samples_in_window, m.max_fine_m);
-}
-
 bool makeDir(const std::string& d) {
   struct stat st {};
   if (stat(d.c_str(), &st) == 0) return S_ISDIR(st.st_mode);
@@ -84,6 +77,7 @@ int main(int argc, char** argv) {
   std::vector<LawKind> laws = {LawKind::kNtsm, LawKind::kLadrc};
   ScalarKind scalar = ScalarKind::kDouble;
   std::string out_dir = "out";
+  std::string log_dir;
   bool json = false, plots = true;
   std::vector<std::string> files;
 
@@ -107,6 +101,9 @@ int main(int argc, char** argv) {
     } else if (a == "--out") {
       out_dir = value("--out");
       if (out_dir.empty()) badInput("--out needs a folder name");
+    } else if (a == "--log") {
+      log_dir = value("--log");
+      if (log_dir.empty()) badInput("--log needs a folder name");
     } else if (a == "--json") {
       json = true;
     } else if (a == "--no-plots") {
@@ -129,6 +126,7 @@ int main(int argc, char** argv) {
     scenarios.push_back(s);
   }
   if (!makeDir(out_dir)) badInput("cannot create output folder '" + out_dir + "'");
+  if (!log_dir.empty() && !makeDir(log_dir)) badInput("cannot create log folder '" + log_dir + "'");
 
   int status = 0;
   std::vector<CaseResult> results;
@@ -137,9 +135,15 @@ int main(int argc, char** argv) {
     for (LawKind l : laws) {
       std::fprintf(stderr, "auv-sim: running %s / %s / %s (%.0f s)...\n", s.name.c_str(),
                    lawName(l), scalarName(scalar), s.duration_s);
-      CaseResult r = runCase(s, l, scalar);
-      const std::string csv =
-          out_dir + "/" + s.name + "_" + lawName(l) + "_" + scalarName(scalar) + ".csv";
+      const std::string stem = s.name + "_" + lawName(l) + "_" + scalarName(scalar);
+      bool log_ok = true;
+      CaseResult r = log_dir.empty() ? runCase(s, l, scalar)
+                                     : runCaseLogged(s, l, scalar, log_dir + "/" + stem + ".log", log_ok);
+      if (!log_ok) {
+        std::fprintf(stderr, "auv-sim: error: cannot write %s/%s.log\n", log_dir.c_str(), stem.c_str());
+        status = 1;
+      }
+      const std::string csv = out_dir + "/" + stem + ".csv";
       if (!writeCsv(r, csv)) {
         std::fprintf(stderr, "auv-sim: error: cannot write %s\n", csv.c_str());
         status = 1;

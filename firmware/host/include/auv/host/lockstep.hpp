@@ -1,0 +1,105 @@
+// Lockstep time for the controller: the time of a navigation sample is its own index times the
+// control period, taken from the frames themselves, so that a run gives the same thruster
+// commands whatever the wall clock, the scheduler or the bus latency do. Shared by auv-ctl
+// (live, over SocketCAN) and auv-replay (offline, from a candump log): both feed ControlTask the
+// same (frame, now_us) sequence and the same onTick() calls for the same input frames.
+//
+// Rules:
+//   - Only a navigation frame (NavPosX..NavAtt) whose E2E CRC is valid moves time; its sample
+//     index is unwrapped (16-bit sequence arithmetic) and time never goes back: a frame of an
+//     older sample, or a corrupted one, is fed at the current time (the task drops it).
+//   - Before the first such frame, time is 0 (ControlTask::start(0)); the first one sets time
+//     to its own sample without ticking time 0.
+//   - onTick(t) is called once per lockstep time t: right after the step that t's sample ran
+//     (the order auv-sim uses in-process: the sample's frames, then onTick), or, if no step ran
+//     at t, when the first frame of a later time arrives (before that frame is fed), and at
+//     finish().
+// Host-only wiring; no heap, no clock.
+#pragma once
+
+#include <cstdint>
+
+#include "auv/app/control_task.hpp"
+#include "auv/core/can_frame.hpp"
+#include "auv/core/e2e.hpp"
+#include "auv/core/protocol.hpp"
+
+namespace auv::host {
+
+class LockstepTime {
+ public:
+  explicit LockstepTime(std::uint32_t period_us) : period_us_(period_us) {}
+
+  /// True if f is a navigation frame with a valid CRC; it then moves time to its sample when
+  /// that sample is newer. Other frames change nothing.
+  bool observe(const CanFrame& f) {
+    proto::Message m{};
+    if (!isStandardDataFrame(f) || f.len != e2e::kProtectedLen || !proto::messageForId(f.id, m)) return false;
+    if (m != proto::Message::NavPosX && m != proto::Message::NavPosY &&
+        m != proto::Message::NavDepth && m != proto::Message::NavAtt) {
+      return false;
+    }
+    if (e2e::frameCrc(proto::info(m).data_id, f) != f.data[0]) return false;
+    const std::uint16_t index = le::loadU16(&f.data[6]);
+    if (!started_) {
+      started_ = true;
+      step_ = index;
+    } else {
+      const auto d = static_cast<std::int16_t>(static_cast<std::uint16_t>(index - last_index_));
+      if (d <= 0) return true;
+      step_ += static_cast<std::uint64_t>(d);
+    }
+    last_index_ = index;
+    return true;
+  }
+
+  bool started() const { return started_; }
+  /// Unwrapped index of the newest sample seen (0 before the first).
+  std::uint64_t step() const { return step_; }
+  std::uint64_t nowUs() const { return step_ * period_us_; }
+
+ private:
+  std::uint32_t period_us_;
+  std::uint64_t step_ = 0;
+  std::uint16_t last_index_ = 0;
+  bool started_ = false;
+};
+
+/// Feeds received frames to a ControlTask on lockstep time (the rules above).
+template <class T>
+class LockstepFeeder {
+ public:
+  LockstepFeeder(app::ControlTask<T>& task, std::uint32_t period_us) : task_(task), time_(period_us) {}
+
+  /// Feeds one received frame. Returns true if it completed a sample and a step ran.
+  bool feed(const CanFrame& f) {
+    const std::uint64_t before = time_.nowUs();
+    const bool was_started = time_.started();
+    (void)time_.observe(f);
+    if (time_.nowUs() != before) {
+      if (!ticked_ && was_started) task_.onTick(before);
+      ticked_ = false;
+    }
+    const bool stepped = task_.onFrame(f, time_.nowUs());
+    if (stepped) {
+      task_.onTick(time_.nowUs());
+      ticked_ = true;
+    }
+    return stepped;
+  }
+
+  /// Ticks the current time if it has not been ticked (end of input).
+  void finish() {
+    if (!ticked_) task_.onTick(time_.nowUs());
+    ticked_ = true;
+  }
+
+  const LockstepTime& time() const { return time_; }
+
+ private:
+  app::ControlTask<T>& task_;
+  LockstepTime time_;
+  bool ticked_ = false;
+};
+
+}  // namespace auv::host

@@ -1,0 +1,217 @@
+// auv-replay: feeds a recorded candump log to the controller offline and reproduces its
+// thruster commands. The firmware's ControlTask runs over the in-memory bus on lockstep time
+// taken from the frames (auv/host/lockstep.hpp, the rules auv-ctl --mode lockstep follows), so
+// a lockstep run's commands come out bit for bit, E2E counters and CRCs included.
+//
+// Host-only wiring (reads a log file; links the host scenario parser).
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "auv/app/control_task.hpp"
+#include "auv/hal/memory_can.hpp"
+#include "auv/host/candump.hpp"
+#include "auv/host/lockstep.hpp"
+#include "auv/host/scenario_cli.hpp"
+#include "auv/sim/run.hpp"
+#include "auv/sim/task_config.hpp"
+
+namespace {
+
+using namespace auv;
+
+constexpr int kExitOk = 0;
+constexpr int kExitMismatch = 1;
+constexpr int kExitBadInput = 2;
+constexpr std::size_t kMaxReported = 10;
+
+void usage(std::FILE* f) {
+  std::fprintf(f, R"(usage: auv-replay --log CANDUMP_LOG [options]
+
+Replays the navigation frames of a candump -L log (as recorded by `candump -L IFACE`) into the
+controller, offline, on lockstep time from the frames' sample indices, and prints the thruster
+command frames it produces as candump lines; with --expect-commands it compares them instead
+with the ThrCmd frames in the log, in order and byte for byte.
+
+options:
+  --log FILE               candump -L log; required
+  --scalar double|float    controller scalar (default double)
+  --controller ntsm|ladrc  control law (default ntsm)
+  --scenario FILE          the scenario the controller ran with (default: built-in defaults)
+  --rate-hz N              control rate, overrides the scenario's period
+  --iface NAME             use only the log's lines of this interface (default: all)
+  --expect-commands        compare with the log's thruster commands; report mismatches
+  -h, --help               this text
+
+exit status: 0 replayed (with --expect-commands: identical, and at least one command set);
+1 the commands differ; 2 bad input (unreadable or malformed log, bad option).
+)");
+}
+
+[[noreturn]] void badInput(const std::string& msg) {
+  std::fprintf(stderr, "auv-replay: error: %s\n", msg.c_str());
+  std::exit(kExitBadInput);
+}
+
+struct Options {
+  std::string log, scenario, iface;
+  sim::ScalarKind scalar = sim::ScalarKind::kDouble;
+  LawKind law = LawKind::kNtsm;
+  double rate_hz = 0;
+  bool expect = false;
+};
+
+bool isThrCmd(const CanFrame& f) {
+  return isStandardDataFrame(f) && f.id >= proto::info(proto::Message::ThrCmd01).can_id &&
+         f.id <= proto::info(proto::Message::ThrCmd67).can_id;
+}
+
+/// Frames the controller sends: never fed back to it.
+bool fromController(const CanFrame& f) {
+  return isThrCmd(f) || (isStandardDataFrame(f) && (f.id == proto::info(proto::Message::CtrlStatus).can_id ||
+                                                    f.id == proto::info(proto::Message::CtrlErrors).can_id));
+}
+
+/// "ID#DATA" of a frame, as candump writes it.
+std::string hexOf(const CanFrame& f) {
+  std::string s = host::formatCandumpLine(0, "-", f);
+  s = s.substr(s.rfind(' ') + 1);
+  if (!s.empty() && s.back() == '\n') s.pop_back();
+  return s;
+}
+
+template <class T>
+int run(const Options& o, const sim::Scenario& sc, const std::vector<host::CandumpLine>& lines) {
+  hal::MemoryCanBus<2, 64> bus;
+  hal::ICanBus& nav_port = bus.endpoint(0);
+  hal::ICanBus& ctl_port = bus.endpoint(1);
+  const app::TaskConfig<T> cfg = sim::taskConfigFromScenario<T>(sc, o.law);
+  app::ControlTask<T> task(ctl_port, cfg);
+  if (!task.start(0)) badInput("the control task did not start with this scenario");
+  host::LockstepFeeder<T> feeder(task, cfg.period_us);
+
+  std::vector<CanFrame> expected;
+  std::vector<CanFrame> produced;
+  std::size_t fed = 0;
+  auto drain = [&] {
+    CanFrame f;
+    while (ctl_port.pop(f) == hal::PopResult::Received) feeder.feed(f);
+    while (nav_port.pop(f) == hal::PopResult::Received) {
+      if (isThrCmd(f)) produced.push_back(f);
+    }
+  };
+  for (const host::CandumpLine& l : lines) {
+    const CanFrame& f = l.frame;
+    if (fromController(f)) {
+      if (isThrCmd(f)) expected.push_back(f);
+      continue;
+    }
+    ++fed;
+    if ((f.flags & kCanFlagError) != 0U) {
+      bus.endpoint(1).injectErrorFrame(f.id);
+    } else if (nav_port.push(~0ULL, f) != hal::PushResult::Accepted) {
+      badInput("a frame of the log is not a valid CAN frame: " + hexOf(f));
+    }
+    drain();
+  }
+  feeder.finish();
+  drain();
+
+  if (!o.expect) {
+    for (const CanFrame& f : produced) std::fputs(host::formatCandumpLine(0, "replay", f).c_str(), stdout);
+    std::fprintf(stderr, "auv-replay: fed %zu frames, %u steps, %zu thruster frames produced\n", fed,
+                 task.stepsRun(), produced.size());
+    return kExitOk;
+  }
+  std::size_t mismatches = 0;
+  const std::size_t n = expected.size() < produced.size() ? expected.size() : produced.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const CanFrame& e = expected[i];
+    const CanFrame& p = produced[i];
+    bool same = e.id == p.id && e.len == p.len && e.flags == p.flags;
+    for (std::size_t b = 0; same && b < e.len; ++b) same = e.data[b] == p.data[b];
+    if (!same) {
+      if (mismatches < kMaxReported) {
+        std::fprintf(stderr, "auv-replay: mismatch at thruster frame %zu (sample %u): log %s, replay %s\n",
+                     i, static_cast<unsigned>(le::loadU16(&e.data[6])), hexOf(e).c_str(), hexOf(p).c_str());
+      }
+      ++mismatches;
+    }
+  }
+  if (expected.size() != produced.size()) {
+    std::fprintf(stderr, "auv-replay: the log holds %zu thruster frames, the replay produced %zu\n",
+                 expected.size(), produced.size());
+  }
+  const bool ok = mismatches == 0 && expected.size() == produced.size() && !expected.empty();
+  if (expected.empty()) std::fprintf(stderr, "auv-replay: the log holds no thruster commands\n");
+  std::printf("auv-replay: %s: %zu frames fed, %u steps, %zu/%zu thruster frames compared, %zu "
+              "mismatches: %s\n",
+              o.log.c_str(), fed, task.stepsRun(), n, expected.size(), mismatches,
+              ok ? "identical" : "DIFFERENT");
+  return ok ? kExitOk : kExitMismatch;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&](const char* flag) -> std::string {
+      if (i + 1 >= argc) badInput(std::string(flag) + " needs a value");
+      return argv[++i];
+    };
+    if (a == "-h" || a == "--help") {
+      usage(stdout);
+      return kExitOk;
+    } else if (a == "--log") {
+      o.log = value("--log");
+    } else if (a == "--scenario") {
+      o.scenario = value("--scenario");
+    } else if (a == "--iface") {
+      o.iface = value("--iface");
+    } else if (a == "--scalar") {
+      const std::string v = value("--scalar");
+      if (!sim::parseScalar(v, o.scalar) ||
+          (o.scalar != sim::ScalarKind::kDouble && o.scalar != sim::ScalarKind::kFloat)) {
+        badInput("--scalar must be double or float, not '" + v + "'");
+      }
+    } else if (a == "--controller") {
+      const std::string v = value("--controller");
+      if (!sim::parseLaw(v, o.law)) badInput("--controller must be ntsm or ladrc, not '" + v + "'");
+    } else if (a == "--rate-hz") {
+      const std::string v = value("--rate-hz");
+      if (!host::parsePositive(v, o.rate_hz)) badInput("--rate-hz needs a positive number, not '" + v + "'");
+    } else if (a == "--expect-commands") {
+      o.expect = true;
+    } else {
+      badInput("unknown argument '" + a + "' (see --help)");
+    }
+  }
+  if (o.log.empty()) badInput("--log CANDUMP_LOG is required (see --help)");
+  sim::Scenario sc;
+  std::string err;
+  if (!host::loadHostScenario(o.scenario, o.rate_hz, 0, sc, err)) badInput(err);
+
+  std::ifstream in(o.log);
+  if (!in) badInput("cannot read " + o.log);
+  std::vector<host::CandumpLine> lines;
+  std::string text;
+  for (long no = 1; std::getline(in, text); ++no) {
+    host::CandumpLine l;
+    std::string why;
+    switch (host::parseCandumpLine(text, l, why)) {
+      case host::CandumpParse::Ok:
+        if (o.iface.empty() || l.iface == o.iface) lines.push_back(l);
+        break;
+      case host::CandumpParse::Blank:
+        break;
+      case host::CandumpParse::Unsupported:
+      case host::CandumpParse::Malformed:
+        badInput(o.log + ":" + std::to_string(no) + ": " + why);
+    }
+  }
+  return o.scalar == sim::ScalarKind::kFloat ? run<float>(o, sc, lines) : run<double>(o, sc, lines);
+}

@@ -1,0 +1,28 @@
+// What auv-sim and auv-plant print and record about a case: the one-line JSON object (so both
+// programs give byte-identical figures for the same run), and the in-process lockstep run with a
+// candump -L log of every frame that crossed the in-memory bus (for auv-replay).
+#pragma once
+
+#include <string>
+
+#include "auv/sim/run.hpp"
+#include "auv/sim/scenario.hpp"
+
+namespace auv::sim {
+
+/// The case as one JSON object, without a newline: keys scenario, controller, scalar, max_m,
+/// min_m, avg_m, converge_s (null if never), window_start_s, samples_in_window,
+/// max_between_samples_m, then extra_fields verbatim (each ", \"key\": value").
+std::string caseJson(const CaseResult& r, const std::string& extra_fields = "");
+
+/// caseJson() and a newline on stdout.
+void printJson(const CaseResult& r);
+
+/// runCase() that also writes every frame pushed on the in-memory bus, by the plant node and by
+/// the control task, to log_path in candump -L format (interface "mem0", timestamp = the
+/// sample's lockstep time). Same frames, same order of calls and same result as runCase().
+/// log_ok is false if the log could not be written (the run still happens).
+CaseResult runCaseLogged(const Scenario& sc, LawKind law, ScalarKind scalar, const std::string& log_path,
+                         bool& log_ok);
+
+}  // namespace auv::sim

@@ -30,7 +30,9 @@ class Replay {
   using Bus = hal::MemoryCanBus<2, 8>;
   static constexpr std::uint64_t kPeriodUs = app::AppDefaults::kPeriodUs;
 
-  Replay() : task_(bus_.endpoint(1), app::defaultTaskConfig<T>(LawKind::kNtsm)), thr_(6) {}
+  // The one call of defaultTaskConfig in an image: its max_force_n is a double, so an
+  // out-of-line copy (a second call site) converts it with soft-double helpers on the target.
+  Replay() : cfg_(app::defaultTaskConfig<T>(LawKind::kNtsm)), task_(bus_.endpoint(1), cfg_), thr_(6) {}
   Replay(const Replay&) = delete;
   Replay& operator=(const Replay&) = delete;
 
@@ -75,6 +77,8 @@ class Replay {
   }
 
   app::ControlTask<T>& task() { return task_; }
+  /// The task's configuration (the paper's controller and helix, the default vehicle).
+  const app::TaskConfig<T>& config() const { return cfg_; }
 
  private:
   bool collect(proto::ThrusterCommandRaw& cmd) {
@@ -87,6 +91,7 @@ class Replay {
     return got;
   }
 
+  app::TaskConfig<T> cfg_;
   Bus bus_;
   app::ControlTask<T> task_;
   proto::NavEncoder nav_;

@@ -68,8 +68,10 @@ class Fixed {
     if (v >= kMaxAsDouble) return max();
     if (v <= kMinAsDouble) return min();
     const double s = v * kScale;
-    return fromRaw(saturate(s >= 0.0 ? static_cast<int64_t>(s + 0.5)
-                                     : -static_cast<int64_t>(-s + 0.5)));
+    // std::lround is not constexpr. Adding 0.5 misrounds only 0.5 - 2^-54 (half an LSB less
+    // half a double ulp), below this format's resolution.
+    return fromRaw(saturate(s >= 0.0 ? static_cast<int64_t>(s + 0.5)     // NOLINT(bugprone-incorrect-roundings)
+                                     : -static_cast<int64_t>(-s + 0.5)));  // NOLINT(bugprone-incorrect-roundings)
   }
 
   /// Converts from another Q format: rounded to nearest (ties away from zero), saturating.
@@ -170,7 +172,7 @@ class Fixed {
   template <class I>
   static constexpr int32_t fromInteger(I v) noexcept {
     constexpr int32_t kIntMax = kRawMax >> FracBits;
-    constexpr int32_t kIntMin = kRawMin >> FracBits;
+    constexpr int32_t kIntMin = -kIntMax - 1;  // kRawMin / 2^F without shifting a negative
     if (std::is_signed<I>::value) {
       const int64_t s = static_cast<int64_t>(v);
       if (s > kIntMax) return kRawMax;

@@ -27,7 +27,7 @@ namespace fixed_detail {
 /// round(v * 2^s) for a constant v >= 0 (compile-time use).
 constexpr uint64_t constScaled(double v, int s) {
   for (int i = 0; i < s; ++i) v *= 2.0;
-  return static_cast<uint64_t>(v + 0.5);
+  return static_cast<uint64_t>(v + 0.5);  // NOLINT(bugprone-incorrect-roundings): constexpr, see fixed.hpp
 }
 
 /// ln(2)^k / k! in Q0.32: the Taylor coefficients of 2^f = sum (f ln 2)^k / k!.

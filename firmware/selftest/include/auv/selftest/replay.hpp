@@ -56,10 +56,10 @@ class Replay {
       ++n;
       if (n == proto::kNavFrameCount) {
         mark.begin();
-        (void)task_.onFrame(rx, now_us);
+        (void)feed(rx, now_us);
         mark.end();
       } else {
-        (void)task_.onFrame(rx, now_us);
+        (void)feed(rx, now_us);
       }
     }
     task_.onTick(now_us);
@@ -74,6 +74,12 @@ class Replay {
     task_.onTick(now_us);
     mark.end();
     return collect(cmd);
+  }
+
+  /// ControlTask::onFrame, kept out of line so that the stack analysis (tools/stack-usage.py)
+  /// finds the task's frame handling as one function of its own.
+  [[gnu::noinline]] bool feed(const CanFrame& frame, std::uint64_t now_us) {
+    return task_.onFrame(frame, now_us);
   }
 
   app::ControlTask<T>& task() { return task_; }

@@ -1,0 +1,237 @@
+#!/usr/bin/env python3
+"""Worst-case stack depth of a call tree in a Cortex-M firmware image (static analysis).
+
+    tools/stack-usage.py IMAGE.elf --root REGEX [--root REGEX ...] [--ci-dir DIR] [--json]
+
+For every function of the image (arm-none-eabi-objdump -d) the frame is the sum of every static
+stack-pointer decrement in its body: push/stmdb sp!, vpush, str ... [sp, #-n]!, sub sp, #n.
+Summing all of them (not only the prologue's) is an upper bound when a function adjusts sp on
+several exclusive paths. Calls are bl/blx to a symbol and tail calls (b/b.w to the start of
+another function); an indirect call (blx rN) may reach any function whose address is stored in
+a vtable (_ZTV* symbols, read from the image), which is exact for our code: the only function
+pointers on the control path are virtual calls (hal::ICanBus); a virtual call back into a
+function already on the path is not followed (no interface of ours recurses). The depth of a function is its
+frame plus the deepest of its callees; a recursive cycle or a dynamic sp adjustment (sub sp, rN)
+makes the result unbounded and is reported.
+
+Library code (newlib, libgcc) is covered the same way, which the compiler's own -fstack-usage
+files cannot do. Where GCC's -fcallgraph-info=su files (.ci) are found under --ci-dir, each
+function's frame from the disassembly is cross-checked against the compiler's static size, and
+differences are reported.
+
+--root names the functions to analyse by a regular expression on the demangled name (each match
+is reported). Exit status: 0, 1 if a root is unbounded or matches nothing, 2 on usage errors.
+"""
+import argparse
+import json
+import os
+import re
+import subprocess
+import sys
+
+OBJDUMP = os.environ.get("OBJDUMP", "arm-none-eabi-objdump")
+NM = os.environ.get("NM", "arm-none-eabi-nm")
+CXXFILT = os.environ.get("CXXFILT", "arm-none-eabi-c++filt")
+
+FUNC_RE = re.compile(r"^([0-9a-f]+) <(.+)>:$")
+INSN_RE = re.compile(r"^\s+([0-9a-f]+):\s+(\S+)\s*(.*)$")
+TARGET_RE = re.compile(r"^([0-9a-f]+) <([^>+]+)(\+0x[0-9a-f]+)?>")
+
+
+def reg_count(reglist):
+    n = 0
+    for part in reglist.split(","):
+        part = part.strip()
+        m = re.match(r"([rsd])(\d+)-[rsd](\d+)", part)
+        if m:
+            n += int(m.group(3)) - int(m.group(2)) + 1
+        elif part:
+            n += 1
+    return n
+
+
+def parse_disassembly(image):
+    out = subprocess.run([OBJDUMP, "-d", "--no-show-raw-insn", image], check=True,
+                         capture_output=True, text=True).stdout
+    funcs = {}
+    cur = None
+    for line in out.splitlines():
+        m = FUNC_RE.match(line)
+        if m:
+            cur = {"addr": int(m.group(1), 16), "frame": 0, "calls": set(), "tail": set(),
+                   "indirect": False, "dynamic": False}
+            funcs[m.group(2)] = cur
+            continue
+        m = INSN_RE.match(line)
+        if not m or cur is None:
+            continue
+        op, args = m.group(2), m.group(3).split(";")[0].strip()
+        base = op.split(".")[0]
+        if base in ("push", "vpush") or (base == "stmdb" and args.startswith("sp!")):
+            regs = args[args.find("{") + 1:args.find("}")]
+            size = 8 if re.search(r"\bd\d+", regs) else 4
+            cur["frame"] += size * reg_count(regs)
+        elif base in ("str", "vstr", "strd") and re.search(r"\[sp, #-(\d+)\]!", args):
+            cur["frame"] += int(re.search(r"\[sp, #-(\d+)\]!", args).group(1))
+        elif base in ("sub", "subw") and re.match(r"sp, (sp, )?#\d+", args):
+            cur["frame"] += int(re.search(r"#(\d+)", args).group(1))
+        elif base in ("sub", "subw") and re.match(r"sp, (sp, )?r\d+", args):
+            cur["dynamic"] = True
+        elif base in ("bl", "blx"):
+            t = TARGET_RE.match(args)
+            if t:
+                cur["calls"].add(t.group(2))
+            elif re.match(r"r\d+|ip|lr", args):
+                cur["indirect"] = True
+        elif base == "b" or (base == "bx" and args != "lr"):
+            t = TARGET_RE.match(args)
+            if t and t.group(3) is None:
+                cur["tail"].add(t.group(2))
+            elif base == "bx":
+                cur["indirect"] = True
+    for name, f in funcs.items():
+        f["tail"].discard(name)
+    return funcs
+
+
+def vtable_targets(image, funcs):
+    """Functions whose address (Thumb bit set) appears in a _ZTV* object of the image."""
+    syms = subprocess.run([NM, "-S", "--defined-only", image], check=True, capture_output=True,
+                          text=True).stdout
+    by_addr = {f["addr"]: name for name, f in funcs.items()}
+    targets = set()
+    for line in syms.splitlines():
+        w = line.split()
+        if len(w) != 4 or not w[3].startswith("_ZTV"):
+            continue
+        start, size = int(w[0], 16), int(w[1], 16)
+        dump = subprocess.run([OBJDUMP, "-s", "--start-address=%d" % start,
+                               "--stop-address=%d" % (start + size), image], check=True,
+                              capture_output=True, text=True).stdout
+        data = bytearray()
+        for dl in dump.splitlines():
+            m = re.match(r"^\s*[0-9a-f]+ ((?:[0-9a-f]{2,8} ){1,4})", dl + " ")
+            if m:
+                for word in m.group(1).split():
+                    data += bytes.fromhex(word)
+        for i in range(0, len(data) - 3, 4):
+            v = int.from_bytes(data[i:i + 4], "little") & ~1
+            if v in by_addr:
+                targets.add(by_addr[v])
+    return targets
+
+
+def demangle(names):
+    out = subprocess.run([CXXFILT], input="\n".join(names), capture_output=True, text=True,
+                         check=True).stdout.splitlines()
+    return dict(zip(names, out))
+
+
+def read_ci(ci_dir):
+    """{mangled name: static frame bytes} from every .ci file under ci_dir."""
+    sizes = {}
+    node = re.compile(r'node: \{ title: "([^"]+)" label: "[^"]*\\n(\d+) bytes \((\w+)[^"]*"')
+    for root, _, files in os.walk(ci_dir):
+        for fn in files:
+            if fn.endswith(".ci"):
+                with open(os.path.join(root, fn), errors="replace") as f:
+                    for m in node.finditer(f.read()):
+                        # Functions defined in the unit are titled "file:mangled".
+                        sizes[m.group(1).rsplit(":", 1)[-1]] = (int(m.group(2)), m.group(3))
+    return sizes
+
+
+def analyse(funcs, indirect):
+    memo, state = {}, {}
+
+    def depth(name):
+        if name in memo:
+            return memo[name]
+        if state.get(name) == "active":
+            return (None, [name + " (recursion)"])
+        f = funcs.get(name)
+        if f is None:
+            return (0, [name + " (not in image)"])
+        state[name] = "active"
+        best, path = 0, []
+        callees = set(f["calls"]) | set(f["tail"])
+        virtual = set()
+        if f["indirect"]:
+            # A virtual call back into a function already on the path is not followed: none of
+            # our interfaces calls itself through a vtable (the direct edges still are).
+            virtual = {t for t in indirect if state.get(t) != "active"} - callees
+            callees |= virtual
+        for c in sorted(callees):
+            d, p = depth(c)
+            if d is None:
+                best, path = None, p
+                break
+            if d > best:
+                best, path = d, p
+        state[name] = "done"
+        if best is None or f["dynamic"]:
+            memo[name] = (None, [name + (" (dynamic sp)" if f["dynamic"] else "")] + path)
+        else:
+            memo[name] = (f["frame"] + best, [name] + path)
+        return memo[name]
+
+    return depth
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("image")
+    ap.add_argument("--root", action="append", required=True)
+    ap.add_argument("--ci-dir")
+    ap.add_argument("--json", action="store_true")
+    a = ap.parse_args()
+    if not os.path.isfile(a.image):
+        print("stack-usage.py: no such image %s" % a.image, file=sys.stderr)
+        return 2
+    funcs = parse_disassembly(a.image)
+    indirect = vtable_targets(a.image, funcs)
+    names = sorted(funcs)
+    dem = demangle(names)
+    depth = analyse(funcs, indirect)
+    results, status = [], 0
+    for pattern in a.root:
+        rx = re.compile(pattern)
+        matched = [n for n in names if rx.search(dem[n])]
+        if not matched:
+            print("stack-usage.py: no function matches %r" % pattern, file=sys.stderr)
+            status = 1
+        for n in matched:
+            d, path = depth(n)
+            if d is None:
+                status = 1
+            results.append({"root": dem[n], "bytes": d,
+                            "path": [dict(name=dem.get(p, p), frame=funcs[p]["frame"])
+                                     if p in funcs else dict(name=p, frame=None) for p in path]})
+    check = None
+    if a.ci_dir:
+        ci = read_ci(a.ci_dir)
+        compared, diffs = 0, []
+        for n, f in funcs.items():
+            if n in ci:
+                compared += 1
+                if ci[n][0] != f["frame"]:
+                    diffs.append({"name": dem[n], "objdump": f["frame"], "gcc": ci[n][0]})
+        check = {"compared": compared, "differences": diffs}
+    if a.json:
+        print(json.dumps({"image": a.image, "roots": results, "ci_check": check,
+                          "indirect_targets": sorted(dem.get(t, t) for t in indirect)}, indent=1))
+        return status
+    for r in results:
+        print("%s: %s bytes" % (r["root"], "UNBOUNDED" if r["bytes"] is None else r["bytes"]))
+        for p in r["path"]:
+            print("    %6s  %s" % ("?" if p["frame"] is None else p["frame"], p["name"]))
+    if check is not None:
+        print("cross-check against GCC .ci: %d functions compared, %d differ"
+              % (check["compared"], len(check["differences"])))
+        for d in check["differences"]:
+            print("    objdump %d, gcc %d: %s" % (d["objdump"], d["gcc"], d["name"]))
+    return status
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,122 @@
+#!/usr/bin/env bash
+# Builds what is needed and prints the timing, stack and memory figures of the control step as
+# one markdown table:
+#   tools/timing-table.sh [--no-build] [--no-host]
+#
+# Builds the m4f and m3 presets (build/m4f, build/m3) and the host preset's auv-bench
+# (build/host), then
+#   - runs every benchmark image (firmware/bench) under QEMU with the instruction-counting TCG
+#     plugin: instructions per step, min/max over the recorded case and over every branch input;
+#     the WCET bound is the max over all step cases (see firmware/bench/bench_main.cpp);
+#   - tools/stack-usage.py on each image: worst-case stack of ControlTask::onFrame (the whole
+#     step from received frame to sent frames) and of TrackingController::update;
+#   - arm-none-eabi-size of each self-test and benchmark image (flash = text + data,
+#     RAM = data + bss, including the 16 KiB main stack reserve);
+#   - sizeof(TrackingController<T>) and sizeof(ControlTask<T>) as the images print them;
+#   - build/host/sim_host/auv-bench: host wall-clock ns per step (its own tables, appended).
+# Instruction counts are deterministic (QEMU TCG plugin, no wall clock); host ns are wall clock.
+# --no-build uses the images as they are; --no-host skips auv-bench.
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build=1 host=1
+for a in "$@"; do
+  case "$a" in
+    --no-build) build=0 ;;
+    --no-host) host=0 ;;
+    *) sed -n '2,20p' "$0" >&2; exit 2 ;;
+  esac
+done
+cd "$root"
+if [[ $build -eq 1 ]]; then
+  for p in m4f m3; do
+    cmake --preset "$p" >/dev/null
+    cmake --build --preset "$p" >/dev/null
+  done
+  if [[ $host -eq 1 ]]; then
+    [[ -f build/host/CMakeCache.txt ]] || cmake --preset host >/dev/null
+    cmake --build --preset host --target auv-bench >/dev/null
+  fi
+fi
+
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+# image board variant-label
+images=(
+  "build/m4f/firmware/bench/auv-bench.elf an386 m4f-float"
+  "build/m4f/firmware/bench/auv-bench-libm.elf an386 m4f-float-newlib"
+  "build/m3/firmware/bench/auv-bench.elf an385 m3-q16.16"
+  "build/m3/firmware/bench/auv-bench-float.elf an385 m3-float"
+  "build/m3/firmware/bench/auv-bench-float-libm.elf an385 m3-float-newlib"
+)
+for entry in "${images[@]}"; do
+  read -r img board label <<<"$entry"
+  tools/run-qemu.sh --board "$board" "$img" --timeout 120 --insn-count --insn-out "$work/$label.insn" \
+    >"$work/$label.out" 2>/dev/null
+  python3 tests/target/bench_report.py "$work/$label.out" "$work/$label.insn" --check --json \
+    >"$work/$label.bench.json"
+  python3 tools/stack-usage.py "$img" --json \
+    --root 'Replay<.*>::feed' --root 'TrackingController<.*>::update' >"$work/$label.stack.json"
+  arm-none-eabi-size -B "$img" | awk 'NR==2{print $1, $2, $3}' >"$work/$label.size"
+done
+for p in m4f m3; do
+  arm-none-eabi-size -B "build/$p/firmware/selftest/auv-selftest.elf" | awk 'NR==2{print $1, $2, $3}' \
+    >"$work/selftest-$p.size"
+done
+
+python3 - "$work" <<'EOF'
+import json, sys, os
+work = sys.argv[1]
+labels = ["m4f-float", "m4f-float-newlib", "m3-q16.16", "m3-float", "m3-float-newlib"]
+goal_insn = {"m4f-float": "<= 1000", "m3-q16.16": "<= 2500"}
+rows = []
+def add(fig, var, val, goal="", kind=""):
+    rows.append((fig, var, val, goal, kind))
+def case(b, name):
+    return next((c for c in b["cases"] if c["case"] == name), None)
+for l in labels:
+    b = json.load(open(os.path.join(work, l + ".bench.json")))
+    seq, tc = case(b, "step.sequence"), case(b, "tc.update")
+    steps = [c for c in b["cases"] if c["case"].startswith("step.")]
+    add("control step (frame in -> ThrCmd frames out), instructions min / max, recorded case",
+        l, "%d / %d" % (seq["min"], seq["max"]), goal_insn.get(l, ""), "insn (QEMU TCG plugin)")
+    add("control step, WCET bound (max over recorded case + branch inputs), instructions", l,
+        "%d (%s)" % (b["wcet"]["insns"], b["wcet"]["case"]), goal_insn.get(l, ""), "insn (QEMU TCG plugin)")
+    add("TrackingController::update, instructions min / max", l,
+        "%d / %d" % (tc["min"], tc["max"]), "", "insn (QEMU TCG plugin)")
+    parts = ["part.reference", "part.observer", "part.law", "part.decoupling", "part.allocation"]
+    add("  parts, max: reference / observer+unwrap / NTSM law x5 / decoupling / allocation", l,
+        " / ".join(str(case(b, p)["max"]) for p in parts), "", "insn (QEMU TCG plugin)")
+for base, alt in (("m4f-float", "m4f-float-newlib"), ("m3-float", "m3-float-newlib")):
+    a = case(json.load(open(os.path.join(work, base + ".bench.json"))), "tc.update")
+    n = case(json.load(open(os.path.join(work, alt + ".bench.json"))), "tc.update")
+    add("TrackingController::update mean, newlib / own math", base.split("-")[0],
+        "%.0f / %.0f = %.2fx" % (n["mean"], a["mean"], n["mean"] / a["mean"]), "", "insn ratio")
+for l in labels:
+    s = json.load(open(os.path.join(work, l + ".stack.json")))
+    r = {("feed" if "feed" in x["root"] else "update"): x["bytes"] for x in s["roots"]}
+    add("worst-case stack, ControlTask::onFrame / TrackingController::update, bytes", l,
+        "%s / %s" % (r.get("feed"), r.get("update")), "<= 512", "static (objdump call graph)")
+for l in labels:
+    t, d, bss = map(int, open(os.path.join(work, l + ".size")).read().split())
+    add("bench image flash / RAM (incl. 16 KiB stack), bytes", l, "%d / %d" % (t + d, d + bss), "", "arm-none-eabi-size")
+for p in ("m4f", "m3"):
+    t, d, bss = map(int, open(os.path.join(work, "selftest-%s.size" % p)).read().split())
+    add("self-test image flash / RAM (incl. 16 KiB stack), bytes", p + (" float" if p == "m4f" else " q16.16"),
+        "%d / %d" % (t + d, d + bss), "", "arm-none-eabi-size")
+for l in ("m4f-float", "m3-q16.16"):
+    info = json.load(open(os.path.join(work, l + ".bench.json")))["info"]
+    add("controller state sizeof(TrackingController) / sizeof(ControlTask), bytes", l,
+        "%d / %d" % (info["sizeof_TrackingController"], info["sizeof_ControlTask"]), "<= 1024", "sizeof on target")
+print("| figure | target / variant | value | goal | kind |")
+print("|---|---|---|---|---|")
+for r in rows:
+    print("| %s | %s | %s | %s | %s |" % r)
+EOF
+
+if [[ $host -eq 1 ]]; then
+  echo
+  echo "Host (wall clock, build/host/sim_host/auv-bench):"
+  echo
+  build/host/sim_host/auv-bench 2>/dev/null
+fi

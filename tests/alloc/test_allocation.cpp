@@ -94,14 +94,14 @@ TEST(ThrustAllocation, NonFiniteTauGivesZeroForce) {
 
 TEST(ThrustAllocation, RejectsBadSpecAndRankDeficientLayouts) {
   ThrusterSpec<double> spec[kNumThrusters];
-  defaultThrusterLayout(spec, 100);
+  defaultThrusterLayout(spec, 100.0);
   spec[2].max_force_n = 0;
   Alloc a;
   CHECK_TRUE(a.configure(spec) == AllocStatus::kBadSpec);
-  defaultThrusterLayout(spec, 100);
+  defaultThrusterLayout(spec, 100.0);
   spec[0].dir_x = 0.5;  // not unit
   CHECK_TRUE(a.configure(spec) == AllocStatus::kBadSpec);
-  defaultThrusterLayout(spec, 100);
+  defaultThrusterLayout(spec, 100.0);
   // Both heave thrusters at the same place: no pitch moment can be made.
   spec[4].pos_x_m = 0;
   spec[5].pos_x_m = 0;
@@ -114,7 +114,7 @@ TEST(ThrustAllocation, RejectsBadSpecAndRankDeficientLayouts) {
 
 TEST(ThrustAllocation, FloatAllocatorAgreesWithDouble) {
   ThrusterSpec<float> spec[kNumThrusters];
-  defaultThrusterLayout(spec, 100);
+  defaultThrusterLayout(spec, 100.0f);
   ThrustAllocator<float, kNumThrusters> af;
   CHECK_TRUE(af.configure(spec) == AllocStatus::kOk);
   const Alloc ad = make(100);

@@ -26,9 +26,11 @@ struct VehicleLimits {
   static constexpr double kRealisticMaxForceN = 100.0;
 };
 
+/// The default layout with every limit max_force_n (N, > 0), in scalar T. The limit is a T so
+/// that no double reaches a target image at run time.
 template <class T>
-constexpr void defaultThrusterLayout(ThrusterSpec<T> (&out)[kNumThrusters], double max_force_n) {
-  const T f = sc<T>(max_force_n);
+constexpr void defaultThrusterLayout(ThrusterSpec<T> (&out)[kNumThrusters], T max_force_n) {
+  const T f = max_force_n;
   const T z = T(0), one = T(1);
   out[0] = {z, sc<T>(-0.30), z, one, z, z, f};
   out[1] = {z, sc<T>(0.30), z, one, z, z, f};

@@ -55,7 +55,7 @@ struct TaskConfig {
 
 /// The paper's controller and helix, the default vehicle with limits max_force_n.
 template <class T>
-TaskConfig<T> defaultTaskConfig(LawKind law, double max_force_n = AppDefaults::kDefaultMaxForceN) {
+TaskConfig<T> defaultTaskConfig(LawKind law, T max_force_n = sc<T>(AppDefaults::kDefaultMaxForceN)) {
   TaskConfig<T> c{};
   c.controller = paperControllerConfig<T>(law);
   using M = Math<T>;

@@ -30,8 +30,6 @@ class Replay {
   using Bus = hal::MemoryCanBus<2, 8>;
   static constexpr std::uint64_t kPeriodUs = app::AppDefaults::kPeriodUs;
 
-  // The one call of defaultTaskConfig in an image: its max_force_n is a double, so an
-  // out-of-line copy (a second call site) converts it with soft-double helpers on the target.
   Replay() : cfg_(app::defaultTaskConfig<T>(LawKind::kNtsm)), task_(bus_.endpoint(1), cfg_), thr_(6) {}
   Replay(const Replay&) = delete;
   Replay& operator=(const Replay&) = delete;

@@ -54,3 +54,52 @@ auv_add_can_test(NAME hil_vcan_ifaces_up
   COMMAND ${PROJECT_SOURCE_DIR}/tools/vcan-up.sh --check vcan0 vcan1
   IFACES vcan0 vcan1
   TIMEOUT 300)
+
+# --- The controller and the plant as separate programs over vcan (auv-ctl, auv-plant) -----------
+# tests/hil/hil_test.sh runs the host side (auv-sim in-process, the comparisons, the replays) and
+# one tools/can-run.sh invocation per test for the part beside the vcan (tools/hil-run.sh: candump,
+# auv-ctl in the background, auv-plant). Results and the candump log of every case stay in
+# <build>/tests/hil/<test>.out/hil/.
+if(TARGET auv-ctl AND TARGET auv-plant AND TARGET auv-replay)
+  set(_hil_test ${CMAKE_CURRENT_SOURCE_DIR}/hil_test.sh)
+  set(_hil_scenarios ${PROJECT_SOURCE_DIR}/sim_host/scenarios/paper-undisturbed.scn
+                     ${PROJECT_SOURCE_DIR}/sim_host/scenarios/paper-disturbed.scn)
+
+  # The paper's two scenarios, both controllers, over vcan in lockstep: auv-sim's JSON lines and
+  # CSVs bit for bit (one VM boot for the four cases; about 60 s under TCG).
+  add_test(NAME hil_lockstep_paper
+    COMMAND ${_hil_test} lockstep --build ${PROJECT_BINARY_DIR}
+            --out ${CMAKE_CURRENT_BINARY_DIR}/hil_lockstep_paper.out --timeout 540 ${_hil_scenarios})
+  _auv_hil_properties(hil_lockstep_paper 540 "lockstep")
+  set_tests_properties(hil_lockstep_paper PROPERTIES FIXTURES_SETUP hil_lockstep_logs)
+
+  # The candump logs of that run replayed offline into the controller: commands bit for bit.
+  add_test(NAME hil_replay_lockstep_logs
+    COMMAND ${_hil_test} replay-hil --build ${PROJECT_BINARY_DIR}
+            --out ${CMAKE_CURRENT_BINARY_DIR}/hil_lockstep_paper.out ${_hil_scenarios})
+  set_tests_properties(hil_replay_lockstep_logs PROPERTIES
+    LABELS "hil" SKIP_RETURN_CODE 77 TIMEOUT 120 FIXTURES_REQUIRED hil_lockstep_logs)
+
+  # Realtime at 20 Hz for 30 s: zero missed deadlines, latency reported. Alone on the machine:
+  # another VM beside it would take the CPU it is measured on.
+  add_test(NAME hil_realtime_20hz
+    COMMAND ${_hil_test} realtime --build ${PROJECT_BINARY_DIR}
+            --out ${CMAKE_CURRENT_BINARY_DIR}/hil_realtime_20hz.out --timeout 240 --rate-hz 20
+            --duration 30 ${PROJECT_SOURCE_DIR}/sim_host/scenarios/paper-disturbed.scn)
+  _auv_hil_properties(hil_realtime_20hz 240 "realtime")
+  set_tests_properties(hil_realtime_20hz PROPERTIES RUN_SERIAL TRUE)
+
+  # The DBC-driven python-can peer against auv-ctl (no code of ours on the plant side).
+  auv_add_can_test(NAME hil_peer_plant
+    COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/peer_plant.py
+            --ctl $<TARGET_FILE:auv-ctl> --dbc ${PROJECT_SOURCE_DIR}/firmware/protocol/auv.dbc
+            --scenario ${CMAKE_CURRENT_SOURCE_DIR}/peer-north.scn
+    TIMEOUT 240 LABELS peer)
+
+  # No vcan needed (label replay, runs everywhere): auv-sim --log records the frames crossing its
+  # in-memory bus; every log replays bit for bit and the replay detects a changed command.
+  add_test(NAME replay_inprocess_logs
+    COMMAND ${_hil_test} replay-inproc --build ${PROJECT_BINARY_DIR}
+            --out ${CMAKE_CURRENT_BINARY_DIR}/replay_inprocess_logs.out ${_hil_scenarios})
+  set_tests_properties(replay_inprocess_logs PROPERTIES LABELS "replay" TIMEOUT 120)
+endif()

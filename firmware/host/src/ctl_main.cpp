@@ -147,6 +147,34 @@ const char* modeName(proto::Mode m) {
   return "?";
 }
 
+/// The task's push deadlines are on the task's time, which in lockstep is the sample's own time,
+/// not the port's clock: this forwards each frame with the same slack re-based onto the port's
+/// clock (deadline - task_now + port_now).
+class RebasedDeadlineBus final : public hal::ICanBus {
+ public:
+  explicit RebasedDeadlineBus(hal::ICanBus& inner) : inner_(inner) {}
+  ~RebasedDeadlineBus() = default;
+  /// The now_us of the task call in progress; until set, deadlines are slack from time 0.
+  void setTaskNow(const std::uint64_t* task_now_us) { task_now_us_ = task_now_us; }
+
+  hal::PushResult push(std::uint64_t deadline_us, const CanFrame& f) noexcept override {
+    const std::uint64_t task_now = task_now_us_ != nullptr ? *task_now_us_ : 0U;
+    const std::uint64_t slack = deadline_us > task_now ? deadline_us - task_now : 0U;
+    return inner_.push(hal::posixMonotonicNowUs() + slack, f);
+  }
+  hal::PopResult pop(CanFrame& out) noexcept override { return inner_.pop(out); }
+  hal::FilterResult setFilters(const hal::CanFilter* f, std::size_t n) noexcept override {
+    return inner_.setFilters(f, n);
+  }
+  bool waitReadable(std::uint64_t d) noexcept override { return inner_.waitReadable(d); }
+  bool waitWritable(std::uint64_t d) noexcept override { return inner_.waitWritable(d); }
+  hal::CanBusStats stats() const noexcept override { return inner_.stats(); }
+
+ private:
+  hal::ICanBus& inner_;
+  const std::uint64_t* task_now_us_ = nullptr;
+};
+
 template <class T>
 int run(const Options& o, const sim::Scenario& sc) {
   hal::SocketCanBus bus;
@@ -158,7 +186,8 @@ int run(const Options& o, const sim::Scenario& sc) {
   }
   hal::PosixMonotonicClock clock;
   const app::TaskConfig<T> cfg = sim::taskConfigFromScenario<T>(sc, o.law);
-  app::ControlTask<T> task(bus, cfg);
+  RebasedDeadlineBus lockstep_bus(bus);
+  app::ControlTask<T> task(o.realtime ? static_cast<hal::ICanBus&>(bus) : lockstep_bus, cfg);
   const std::uint64_t t0 = clock.nowUs();
   if (!task.start(o.realtime ? t0 : 0)) {
     std::fprintf(stderr, "auv-ctl: error: the control task did not start (vehicle description or "
@@ -166,6 +195,7 @@ int run(const Options& o, const sim::Scenario& sc) {
     return kExitFailed;
   }
   host::LockstepFeeder<T> feeder(task, cfg.period_us);
+  lockstep_bus.setTaskNow(&feeder.callTimeUs());
 
   const std::uint64_t end_us = o.duration_s > 0 ? t0 + secondsToUs(o.duration_s) : ~0ULL;
   const std::uint64_t idle_us = secondsToUs(o.idle_s);

@@ -200,6 +200,9 @@ int main(int argc, char** argv) {
   std::vector<host::CandumpLine> lines;
   std::string text;
   for (long no = 1; std::getline(in, text); ++no) {
+    if (text.rfind("DROPCOUNT", 0) == 0) {  // candump -d: the recorder lost frames
+      badInput(o.log + ":" + std::to_string(no) + ": the log is incomplete: " + text);
+    }
     host::CandumpLine l;
     std::string why;
     switch (host::parseCandumpLine(text, l, why)) {

@@ -77,12 +77,16 @@ class LockstepFeeder {
     const bool was_started = time_.started();
     (void)time_.observe(f);
     if (time_.nowUs() != before) {
-      if (!ticked_ && was_started) task_.onTick(before);
+      if (!ticked_ && was_started) {
+        call_us_ = before;
+        task_.onTick(before);
+      }
       ticked_ = false;
     }
-    const bool stepped = task_.onFrame(f, time_.nowUs());
+    call_us_ = time_.nowUs();
+    const bool stepped = task_.onFrame(f, call_us_);
     if (stepped) {
-      task_.onTick(time_.nowUs());
+      task_.onTick(call_us_);
       ticked_ = true;
     }
     return stepped;
@@ -90,15 +94,20 @@ class LockstepFeeder {
 
   /// Ticks the current time if it has not been ticked (end of input).
   void finish() {
-    if (!ticked_) task_.onTick(time_.nowUs());
+    call_us_ = time_.nowUs();
+    if (!ticked_) task_.onTick(call_us_);
     ticked_ = true;
   }
 
   const LockstepTime& time() const { return time_; }
+  /// now_us of the task call in progress (or of the last one): the time base of the deadlines
+  /// the task passes to its bus during that call.
+  const std::uint64_t& callTimeUs() const { return call_us_; }
 
  private:
   app::ControlTask<T>& task_;
   LockstepTime time_;
+  std::uint64_t call_us_ = 0;
   bool ticked_ = false;
 };
 

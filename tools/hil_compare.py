@@ -1,0 +1,101 @@
+#!/usr/bin/python3
+"""Checks the results of tools/hil-run.sh on the host.
+
+  hil_compare.py lockstep --ref DIR --hil DIR
+      Every case of DIR/results.json of the in-process run (auv-sim --json, CSVs beside it) must
+      have the same JSON line, character for character, in the HIL run's results.json, and the
+      same CSV, byte for byte. Prints one line per case.
+
+  hil_compare.py realtime --hil DIR [--max-missed N]
+      Prints each realtime case's missed deadlines and latency (median, p99, max); fails if a
+      case missed more than N deadlines (default 0) or did not run to the end.
+
+Exit 0 pass, 1 fail, 2 usage, 77 the HIL run left no results (it was skipped).
+"""
+import argparse
+import filecmp
+import json
+import os
+import sys
+
+
+def load_lines(path):
+    with open(path) as f:
+        lines = [line.rstrip("\n") for line in f if line.strip()]
+    return {case_key(json.loads(line)): line for line in lines}
+
+
+def case_key(obj):
+    return f"{obj['scenario']}_{obj['controller']}_{obj['scalar']}"
+
+
+def lockstep(args):
+    ref_json = os.path.join(args.ref, "results.json")
+    hil_json = os.path.join(args.hil, "results.json")
+    if not os.path.exists(hil_json):
+        print(f"SKIP: {hil_json} does not exist (the HIL run did not happen)")
+        return 77
+    ref, hil = load_lines(ref_json), load_lines(hil_json)
+    if not ref:
+        print(f"FAIL: {ref_json} holds no case")
+        return 1
+    failed = 0
+    for key, line in sorted(ref.items()):
+        got = hil.get(key)
+        json_same = got == line
+        csv_ref = os.path.join(args.ref, key + ".csv")
+        csv_hil = os.path.join(args.hil, key + ".csv")
+        csv_same = os.path.exists(csv_hil) and filecmp.cmp(csv_ref, csv_hil, shallow=False)
+        ok = json_same and csv_same
+        failed += not ok
+        figures = json.loads(line)
+        print(f"{'ok  ' if ok else 'FAIL'} {key}: JSON {'identical' if json_same else 'DIFFERENT'}, "
+              f"CSV {'identical' if csv_same else 'DIFFERENT'} ({os.path.getsize(csv_ref)} bytes); "
+              f"max_m {figures['max_m']}, avg_m {figures['avg_m']}, converge_s {figures['converge_s']}")
+        if not json_same:
+            print(f"     in-process: {line}\n     over vcan:  {got}")
+    for key in sorted(set(hil) - set(ref)):
+        print(f"note {key}: only in the HIL run")
+    return 1 if failed else 0
+
+
+def realtime(args):
+    hil_json = os.path.join(args.hil, "results.json")
+    if not os.path.exists(hil_json):
+        print(f"SKIP: {hil_json} does not exist (the HIL run did not happen)")
+        return 77
+    with open(hil_json) as f:
+        cases = [json.loads(line) for line in f if line.strip()]
+    if not cases:
+        print(f"FAIL: {hil_json} holds no case (a program failed: see the logs beside it)")
+        return 1
+    failed = 0
+    for c in cases:
+        if c.get("mode") != "realtime":
+            print(f"FAIL {case_key(c)}: not a realtime result")
+            failed += 1
+            continue
+        ok = c["missed_deadlines"] <= args.max_missed
+        failed += not ok
+        print(f"{'ok  ' if ok else 'FAIL'} {case_key(c)}: {c['rate_hz']:g} Hz, {c['samples']} samples, "
+              f"{c['missed_deadlines']} missed deadlines (allowed {args.max_missed}), latency median "
+              f"{c['latency_median_us']:.0f} us, p99 {c['latency_p99_us']:.0f} us, max "
+              f"{c['latency_max_us']:.0f} us ({c['latency_stamps']} stamps); avg_m {c['avg_m']}")
+    return 1 if failed else 0
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = p.add_subparsers(dest="cmd", required=True)
+    a = sub.add_parser("lockstep")
+    a.add_argument("--ref", required=True)
+    a.add_argument("--hil", required=True)
+    b = sub.add_parser("realtime")
+    b.add_argument("--hil", required=True)
+    b.add_argument("--max-missed", type=int, default=0)
+    args = p.parse_args()
+    return lockstep(args) if args.cmd == "lockstep" else realtime(args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

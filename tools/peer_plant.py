@@ -1,0 +1,239 @@
+#!/usr/bin/python3
+"""A peer that no part of our code writes: plays the navigation side of the bus from the DBC
+(python3-can on SocketCAN, python3-canmatrix for the DBC, the E2E header implemented here from
+the DBC's description) against auv-ctl, and checks the controller's answers.
+
+  /usr/bin/python3 tools/peer_plant.py --ctl build/.../auv-ctl --dbc firmware/protocol/auv.dbc \
+      --scenario tests/hil/peer-north.scn [--iface vcan0] [--samples 40]
+
+The scenario's reference stands 5 m north of the origin; the peer holds the vehicle at the
+origin (level, heading north) and sends that constant sample stream in lockstep (sample k, wait
+for the thruster commands answering k). Checks:
+  - every ThrCmd frame: 8 bytes, E2E CRC valid, alive counter +1 per frame of that message,
+    SampleIndex = the sample sent, each thrust within the DBC's [-1, 1) range;
+  - the direction: surge pair (Thr0, Thr1) positive and equal, sway, heave pairs zero;
+  - a sample whose NavPosX frame has a wrong CRC is not answered, the next complete one is,
+    and CtrlErrors then counts the CRC error; CtrlStatus reports Running;
+  - auv-ctl stops cleanly (exit 0) on SIGTERM.
+Exit 0 pass, 1 fail, 77 skip (no python-can/canmatrix, or no CAN interface), 2 usage.
+"""
+import argparse
+import os
+import signal
+import subprocess
+import sys
+import time
+
+try:
+    import can
+    import canmatrix.formats
+except ImportError as exc:  # pragma: no cover - depends on the machine
+    print(f"SKIP: python-can or canmatrix not importable by {sys.executable} ({exc}); install "
+          "Debian's python3-can and python3-canmatrix and run with /usr/bin/python3")
+    sys.exit(77)
+
+NAV = ("NavPosX", "NavPosY", "NavDepth", "NavAtt")
+THR = ("ThrCmd01", "ThrCmd23", "ThrCmd45")  # six thrusters: three frames
+failures = []
+
+
+def check(ok, what):
+    print(("ok   " if ok else "FAIL ") + what)
+    if not ok:
+        failures.append(what)
+    return ok
+
+
+def crc8_sae_j1850(data):
+    crc = 0xFF
+    for b in data:
+        crc ^= b
+        for _ in range(8):
+            crc = ((crc << 1) ^ 0x1D) & 0xFF if crc & 0x80 else (crc << 1) & 0xFF
+    return crc ^ 0xFF
+
+
+def e2e_crc(data_id, payload):
+    """CRC over [data id low, data id high, bytes 1..7] (the DBC's bus comment)."""
+    return crc8_sae_j1850(bytes([data_id & 0xFF, data_id >> 8]) + bytes(payload[1:8]))
+
+
+class Dbc:
+    def __init__(self, path):
+        db = next(iter(canmatrix.formats.loadp(path).values()))
+        self.db = db
+        self.by_name = {f.name: f for f in db.frames}
+        self.by_id = {f.arbitration_id.id: f for f in db.frames}
+
+    def data_id(self, frame):
+        return int(frame.attribute("E2EDataID", self.db))
+
+    def encode(self, name, values, counter):
+        fr = self.by_name[name]
+        sig = dict(values, AliveCounter=counter, Crc=0)
+        data = bytearray(fr.encode(sig))
+        data[0] = e2e_crc(self.data_id(fr), data)
+        return can.Message(arbitration_id=fr.arbitration_id.id, is_extended_id=False, data=data)
+
+    def decode(self, msg):
+        fr = self.by_id[msg.arbitration_id]
+        return fr, {k: v.phys_value for k, v in fr.decode(bytearray(msg.data)).items()}
+
+
+def wait_socket(pid, timeout_s=10.0):
+    end = time.monotonic() + timeout_s
+    while time.monotonic() < end:
+        try:
+            if any(os.readlink(f"/proc/{pid}/fd/{fd}").startswith("socket:")
+                   for fd in os.listdir(f"/proc/{pid}/fd")):
+                return True
+        except OSError:
+            return False
+        time.sleep(0.05)
+    return False
+
+
+class Peer:
+    def __init__(self, dbc, bus):
+        self.dbc, self.bus = dbc, bus
+        self.nav_counter = {n: 0 for n in NAV}
+        self.thr_counter = {}
+        self.status, self.errors = [], []
+        self.frame_problems = 0
+
+    def send_sample(self, k, corrupt=None):
+        values = {"NavPosX": {"X": 0.0, "SampleIndex": k}, "NavPosY": {"Y": 0.0, "SampleIndex": k},
+                  "NavDepth": {"Z": 0.0, "SampleIndex": k},
+                  "NavAtt": {"Theta": 0.0, "Psi": 0.0, "SampleIndex": k}}
+        for name in NAV:
+            msg = self.dbc.encode(name, values[name], self.nav_counter[name])
+            self.nav_counter[name] = (self.nav_counter[name] + 1) % 15
+            if name == corrupt:
+                msg.data[0] ^= 0x5A
+            self.bus.send(msg)
+
+    def receive(self, k, timeout_s):
+        """ThrCmd values answering sample k, or None if none came within timeout_s."""
+        got, end = {}, time.monotonic() + timeout_s
+        while len(got) < len(THR):
+            left = end - time.monotonic()
+            if left <= 0:
+                return None
+            msg = self.bus.recv(timeout=left)
+            if msg is None:
+                return None
+            fr, sig = self.dbc.decode(msg)
+            if not self.valid(fr, msg):
+                continue
+            if fr.name == "CtrlStatus":
+                self.status.append(sig)
+            elif fr.name == "CtrlErrors":
+                self.errors.append(sig)
+            elif fr.name in THR:
+                if int(sig["SampleIndex"]) != k:
+                    self.frame_problems += 1
+                    check(False, f"{fr.name} answers sample {int(sig['SampleIndex'])}, expected {k}")
+                    continue
+                got[fr.name] = sig
+        return got
+
+    def valid(self, fr, msg):
+        ok = len(msg.data) == 8 and not msg.is_extended_id
+        ok = ok and e2e_crc(self.dbc.data_id(fr), msg.data) == msg.data[0]
+        counter = msg.data[1] & 0x0F
+        last = self.thr_counter.get(fr.name)
+        ok = ok and counter <= 14 and (last is None or counter == (last + 1) % 15)
+        self.thr_counter[fr.name] = counter
+        if not ok:
+            self.frame_problems += 1
+            check(False, f"{fr.name}: E2E header invalid ({bytes(msg.data).hex()}, last counter {last})")
+        return ok
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--ctl", required=True)
+    p.add_argument("--dbc", required=True)
+    p.add_argument("--scenario", required=True)
+    p.add_argument("--iface", default=os.environ.get("AUV_VM_IFACE", "vcan0"))
+    p.add_argument("--samples", type=int, default=40)
+    args = p.parse_args()
+    dbc = Dbc(args.dbc)
+    lsb = dbc.by_name["ThrCmd01"].signal_by_name("Thr0").factor
+
+    try:
+        bus = can.Bus(interface="socketcan", channel=args.iface,
+                      can_filters=[{"can_id": 0x120, "can_mask": 0x7FC, "extended": False},
+                                   {"can_id": 0x180, "can_mask": 0x7FE, "extended": False}])
+    except (OSError, can.CanError) as exc:
+        print(f"SKIP: cannot open {args.iface}: {exc}")
+        return 77
+    ctl = subprocess.Popen([args.ctl, "--can", args.iface, "--mode", "lockstep", "--scenario",
+                            args.scenario, "--idle-timeout", "30"])
+    try:
+        check(wait_socket(ctl.pid), f"auv-ctl (pid {ctl.pid}) opened its socket")
+        time.sleep(0.2)  # its filters are set right after the socket is bound
+        peer = Peer(dbc, bus)
+        first = None
+        answered = 0
+        for k in range(args.samples):
+            peer.send_sample(k)
+            got = peer.receive(k, timeout_s=5.0)
+            if got is None:
+                check(False, f"sample {k}: no complete set of thruster commands within 5 s")
+                break
+            answered += 1
+            thr = [got["ThrCmd01"]["Thr0"], got["ThrCmd01"]["Thr1"], got["ThrCmd23"]["Thr2"],
+                   got["ThrCmd23"]["Thr3"], got["ThrCmd45"]["Thr4"], got["ThrCmd45"]["Thr5"]]
+            thr = [float(v) for v in thr]
+            if first is None:
+                first = thr
+            in_range = all(-1.0 <= v < 1.0 for v in thr)
+            forward = thr[0] > 0 and thr[1] > 0 and abs(thr[0] - thr[1]) <= float(lsb)
+            still = all(abs(v) <= float(lsb) for v in thr[2:])
+            if not (in_range and forward and still) or k in (0, args.samples - 1):
+                check(in_range and forward and still,
+                      f"sample {k}: thrusts {['%.4f' % v for v in thr]}: in [-1, 1), surge pair "
+                      "positive and equal, sway and heave pairs zero")
+        check(answered == args.samples, f"{answered} of {args.samples} samples answered, each with "
+              "valid E2E headers and the sample index sent")
+        if first is not None:
+            # 860 N of surge demand from a 5 m error at start (the NTSM law's first step, as
+            # auv-sim gives for this scenario) shared by two 4000 N thrusters: about 0.11.
+            check(0.02 < first[0] < 0.5, f"first surge command {first[0]:.4f} is a moderate forward "
+                  "thrust (0.02..0.5 of full scale), not a kick")
+
+        k = args.samples
+        peer.send_sample(k, corrupt="NavPosX")
+        check(peer.receive(k, timeout_s=1.0) is None,
+              f"sample {k} with a wrong CRC in NavPosX is not answered")
+        for j in range(k + 1, k + 13):  # enough lockstep time for a CtrlErrors frame (500 ms)
+            peer.send_sample(j)
+            if peer.receive(j, timeout_s=5.0) is None:
+                check(False, f"sample {j} after the corrupted one: no answer within 5 s")
+                break
+        else:
+            check(True, f"samples {k + 1}..{k + 12} after the corrupted one are answered")
+        crc_counts = [int(e["CrcErrors"]) for e in peer.errors]
+        check(bool(crc_counts) and crc_counts[-1] >= 1,
+              f"CtrlErrors counts the CRC error (CrcErrors over time: {crc_counts})")
+        modes = [int(s["Mode"]) for s in peer.status]
+        check(bool(modes) and modes[-1] == 1, f"CtrlStatus reports Running (mode 1; seen {sorted(set(modes))})")
+        check(any(int(s["CrcErrorSeen"]) == 1 for s in peer.status), "CtrlStatus flags CrcErrorSeen")
+        check(peer.frame_problems == 0, f"{peer.frame_problems} bad frames from the controller")
+    finally:
+        if ctl.poll() is None:
+            ctl.send_signal(signal.SIGTERM)
+        try:
+            rc = ctl.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            ctl.kill()
+            rc = ctl.wait()
+        bus.shutdown()
+    check(rc == 0, f"auv-ctl stops cleanly on SIGTERM (exit {rc})")
+    print(f"peer_plant: {len(failures)} failure(s)")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -240,6 +240,25 @@ TEST(FixedSignedPow, SaturatesForLargeResults) {
   CHECK(std::fabs(M::signedPow(Q(4), Q(-1)).toDouble() - 0.25) <= kLsb);
 }
 
+TEST(FixedSignedPow, PairIsBitIdenticalToTwoCalls) {
+  // The NTSM law takes sgn(x)|x|^lambda and sgn(x)|x|^(2 - lambda) from one signedPowPair.
+  for (const double a_d : kExponents) {
+    const Q a = Q::fromDouble(a_d);
+    const Q b = Q(2) - a;
+    auto check = [&](int32_t r) {
+      Q xa, xb;
+      M::signedPowPair(Q::fromRaw(r), a, b, xa, xb);
+      CHECK(xa == M::signedPow(Q::fromRaw(r), a));
+      CHECK(xb == M::signedPow(Q::fromRaw(r), b));
+    };
+    sweep(-20 * kOne, 20 * kOne, 7, check);
+    sweep(INT32_MIN, INT32_MAX, 65521, check);
+    check(0);
+    check(INT32_MIN);
+    check(INT32_MAX);
+  }
+}
+
 TEST_GROUP(FixedSmallHelpers){};
 
 TEST(FixedSmallHelpers, AbsMinMaxClampAndFiniteness) {

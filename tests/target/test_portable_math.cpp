@@ -195,6 +195,41 @@ TEST(PortableMath, SignedPowIsExactlyZeroAtZeroAndKeepsTheSign) {
   CHECK(std::isnan(P::signedPow(std::numeric_limits<float>::quiet_NaN(), 1.2f)));
 }
 
+TEST(PortableMath, SignedPowPairIsBitIdenticalToTwoCalls) {
+  const float exps[] = {15.0f / 13.0f, 13.0f / 11.0f, 11.0f / 9.0f, 17.0f / 15.0f, 0.05f, 1.95f};
+  auto same = [](float u, float v) { return P::detail::bitsOf(u) == P::detail::bitsOf(v); };
+  auto check = [&](float x, float a) {
+    const float b = 2.0f - a;
+    float xa = 0.0f, xb = 0.0f;
+    P::signedPowPair(x, a, b, xa, xb);
+    CHECK(same(xa, P::signedPow(x, a)));
+    CHECK(same(xb, P::signedPow(x, b)));
+    float ma = 0.0f, mb = 0.0f;
+    auv::Math<float>::signedPowPair(x, a, b, ma, mb);
+    CHECK(same(ma, auv::Math<float>::signedPow(x, a)));
+    CHECK(same(mb, auv::Math<float>::signedPow(x, b)));
+  };
+  for (float a : exps) {
+    for (long i = 0; i <= 100000; ++i) {
+      const float x = static_cast<float>(std::pow(10.0, -30.0 + 60.0 * static_cast<double>(i) / 100000.0));
+      check(x, a);
+      check(-x, a);
+    }
+    check(0.0f, a);
+    check(-0.0f, a);
+    check(std::numeric_limits<float>::denorm_min(), a);
+    check(std::numeric_limits<float>::infinity(), a);
+    check(-std::numeric_limits<float>::infinity(), a);
+    float xa = 0.0f, xb = 0.0f;
+    P::signedPowPair(std::numeric_limits<float>::quiet_NaN(), a, 2.0f - a, xa, xb);
+    CHECK(std::isnan(xa) && std::isnan(xb));
+  }
+  double da = 0.0, db = 0.0;
+  auv::Math<double>::signedPowPair(-0.37, 15.0 / 13.0, 2.0 - 15.0 / 13.0, da, db);
+  CHECK_EQUAL(auv::Math<double>::signedPow(-0.37, 15.0 / 13.0), da);
+  CHECK_EQUAL(auv::Math<double>::signedPow(-0.37, 2.0 - 15.0 / 13.0), db);
+}
+
 TEST(PortableMath, MathFloatUsesThePortableFunctionsByDefault) {
 #if defined(AUV_FLOAT_MATH_LIBM)
   CHECK_EQUAL(std::sin(0.7f), auv::Math<float>::sin(0.7f));

@@ -64,9 +64,13 @@ class NtsmLaw {
     if (!ok_) return T(0);
     const T e = z.z1 - ref.r;
     const T edot = z.z2 - ref.rd;
-    const T s = slidingSurface(e, edot);
-    return -(beta_over_lambda_ * Math<T>::signedPow(edot, two_minus_lambda_) + j_ * s +
-             sigma_ * Math<T>::tanh(s) + z.z3 - ref.rdd);
+    // sgn(edot)|edot|^lambda and sgn(edot)|edot|^(2-lambda) share one logarithm; the same bits
+    // as two signedPow calls, so s is slidingSurface(e, edot) exactly.
+    T p_lambda{}, p_two_minus_lambda{};
+    Math<T>::signedPowPair(edot, lambda_, two_minus_lambda_, p_lambda, p_two_minus_lambda);
+    const T s = e + inv_beta_ * p_lambda;
+    return -(beta_over_lambda_ * p_two_minus_lambda + j_ * s + sigma_ * Math<T>::tanh(s) + z.z3 -
+             ref.rdd);
   }
 
  private:

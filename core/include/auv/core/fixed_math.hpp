@@ -247,18 +247,24 @@ struct Math<Fixed<F>> {
   ///   |err| <= 1 LSB + 2e-9 |x|^a
   /// (measured 0.5 LSB + 4.9e-10 |x|^a for the 8 NTSM exponents of SPEC.md and a = 0.01, 0.5,
   /// 1, 1.5, 1.99: at most 0.51 LSB for |x| <= 20, 1.51 LSB where |x|^a is near 32768).
-  /// Cost: 32 squarings for log2, 11 multiplies for exp2.
+  /// Cost: 32 squarings for log2, 11 multiplies for exp2; signedPowPair shares the log2.
   static constexpr T signedPow(T x, T a) {
     const int32_t xr = x.raw();
     if (xr == 0) return T();
-    const int64_t l = fixed_detail::log2Q32(fixed_detail::magnitude32(xr)) - (int64_t{F} << 32);
-    // y = a * l in Q32. l is split so that the product cannot overflow for any a.
-    const int64_t l_hi = l >> 32;                                    // |l_hi| <= 32
-    const int64_t l_lo = static_cast<int64_t>(l & 0xFFFFFFFF);       // [0, 2^32)
-    const int64_t ar = a.raw();
-    const int64_t y = ar * l_hi * (int64_t{1} << (32 - F)) + T::roundShift(ar * l_lo, F);
-    const int32_t m = fixed_detail::exp2ToRaw<F>(y);
-    return T::fromRaw(xr < 0 ? -m : m);
+    return powFromLog2(xr, log2Magnitude(xr), a);
+  }
+
+  /// xa = signedPow(x, a), xb = signedPow(x, b), bit for bit; one log2|x| for both.
+  static constexpr void signedPowPair(T x, T a, T b, T& xa, T& xb) {
+    const int32_t xr = x.raw();
+    if (xr == 0) {
+      xa = T();
+      xb = T();
+      return;
+    }
+    const int64_t l = log2Magnitude(xr);
+    xa = powFromLog2(xr, l, a);
+    xb = powFromLog2(xr, l, b);
   }
 
   /// Saturating: abs(min()) is max().
@@ -284,6 +290,20 @@ struct Math<Fixed<F>> {
   }
 
  private:
+  /// log2(|x|) in Q32 for a raw Q.F value x != 0.
+  static constexpr int64_t log2Magnitude(int32_t xr) {
+    return fixed_detail::log2Q32(fixed_detail::magnitude32(xr)) - (int64_t{F} << 32);
+  }
+  /// sgn(x) 2^(a l) for l = log2|x| in Q32 (signedPow's second half).
+  static constexpr T powFromLog2(int32_t xr, int64_t l, T a) {
+    // y = a * l in Q32. l is split so that the product cannot overflow for any a.
+    const int64_t l_hi = l >> 32;                                    // |l_hi| <= 32
+    const int64_t l_lo = static_cast<int64_t>(l & 0xFFFFFFFF);       // [0, 2^32)
+    const int64_t ar = a.raw();
+    const int64_t y = ar * l_hi * (int64_t{1} << (32 - F)) + T::roundShift(ar * l_lo, F);
+    const int32_t m = fixed_detail::exp2ToRaw<F>(y);
+    return T::fromRaw(xr < 0 ? -m : m);
+  }
   /// Q1.31 (int64, |v| <= 2^31) to raw Q.F, rounded.
   static constexpr int32_t toF(int64_t v) {
     return static_cast<int32_t>(T::roundShift(v, 31 - F));

@@ -12,7 +12,7 @@
 // Algorithms: Cody-Waite range reduction with a three-part pi/2 (sin, cos) or ln 2 (exp), then
 // Cephes' single-precision minimax polynomials (Moshier, "Methods and Programs for Mathematical
 // Functions", 1989). tanh is a polynomial below 0.625 and 1 - 2 / (exp(2|x|) + 1) above.
-// signedPow(x, a) = sgn(x) exp2(a log2|x|).
+// signedPow(x, a) = sgn(x) exp2(a log2|x|); signedPowPair(x, a, b) shares the log2 of two of them.
 //
 // Error bounds, measured against the double-precision function of the same float argument by
 // tests/target/test_portable_math.cpp on dense grids, stated with margin (ulp = unit in the last
@@ -231,6 +231,21 @@ inline float signedPow(float x, float a) {
   if (!detail::isFinite(ax)) return x;  // +-inf stays, NaN stays
   const float m = exp2(a * log2(ax));
   return x < 0.0f ? -m : m;
+}
+
+/// xa = signedPow(x, a) and xb = signedPow(x, b), bit for bit, with one log2|x| for both.
+inline void signedPowPair(float x, float a, float b, float& xa, float& xb) {
+  const float ax = detail::fabs(x);
+  if (x == 0.0f || !detail::isFinite(ax)) {  // 0 stays 0 (never log 0), +-inf and NaN stay
+    xa = x == 0.0f ? 0.0f : x;
+    xb = xa;
+    return;
+  }
+  const float l = log2(ax);
+  const float ma = exp2(a * l);
+  const float mb = exp2(b * l);
+  xa = x < 0.0f ? -ma : ma;
+  xb = x < 0.0f ? -mb : mb;
 }
 
 }  // namespace auv::portable

@@ -10,6 +10,9 @@
 //   T    sqrt(T)              argument >= 0; negative gives 0
 //   T    exp(T)               used at start-up only (observer gains)
 //   T    signedPow(T x, T a)  sgn(x)|x|^a for a in (0, 2); exactly 0 at x = 0 (never log 0)
+//   void signedPowPair(T x, T a, T b, T& xa, T& xb)
+//                        xa = signedPow(x, a), xb = signedPow(x, b), bit for bit the same as the
+//                        two calls; one logarithm of |x| shared where the implementation has one
 //   T    abs(T), min, max, clamp
 //   bool isFinite(T)
 //   Coef                 type of precise small constants (rates, periods): T itself for
@@ -47,6 +50,10 @@ struct IeeeMath {
     const T m = std::pow(std::fabs(x), a);
     return x < T(0) ? -m : m;
   }
+  static void signedPowPair(T x, T a, T b, T& xa, T& xb) {
+    xa = signedPow(x, a);
+    xb = signedPow(x, b);
+  }
   static bool isFinite(T x) { return std::isfinite(x); }
   static constexpr T min(T a, T b) { return b < a ? b : a; }
   static constexpr T max(T a, T b) { return a < b ? b : a; }
@@ -77,6 +84,9 @@ struct Math<float> : detail::IeeeMath<float> {
   static float tanh(float x) { return portable::tanh(x); }
   static float exp(float x) { return portable::exp(x); }
   static float signedPow(float x, float a) { return portable::signedPow(x, a); }
+  static void signedPowPair(float x, float a, float b, float& xa, float& xb) {
+    portable::signedPowPair(x, a, b, xa, xb);
+  }
 };
 #endif
 

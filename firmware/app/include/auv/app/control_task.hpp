@@ -14,7 +14,8 @@
 // Bad frames are dropped and counted by the assembler (never acted upon).
 //
 // Failsafe (onTick()): no complete sample for sensor_timeout_periods periods while running ->
-// mode Failsafe, zero commands every period, fault kSensorTimeout in the status frame. The next
+// mode Failsafe, zero commands every period (each set under a new sample index: the last sample's
+// plus the periods since it), fault kSensorTimeout in the status frame. The next
 // complete sample re-initialises the observers from its measurement (TrackingController::reset)
 // and resumes: no thrust from stale estimates.
 //
@@ -142,7 +143,12 @@ class ControlTask {
         now_us - last_zero_us_ >= cfg_.period_us) {
       last_zero_us_ = now_us;
       proto::ThrusterCommandRaw zero{};
-      zero.sample_index = last_.sample_index;
+      // A fresh index per zero set: receivers drop a command set under an index they have
+      // already completed (ThrusterCommandAssembler, as every ESC on this bus), so zero sets
+      // repeating the last sample's index never reached the thrusters. The index is the sample
+      // the navigation would be at now: the last one plus the whole periods since it.
+      const std::uint64_t periods = cfg_.period_us == 0 ? 1U : (now_us - last_sample_us_) / cfg_.period_us;
+      zero.sample_index = static_cast<std::uint16_t>(last_.sample_index + periods);
       zero.count = static_cast<std::uint8_t>(kNumThrusters);
       sendCommands(zero, now_us);
     }

@@ -1,0 +1,348 @@
+// ControlTask through its public interfaces: navigation frames in over the in-memory bus, thruster
+// commands and status frames out, decoded as an ESC and a monitor would (ThrusterCommandAssembler,
+// StatusReceiver). The navigation frames are built here byte by byte from the catalogue in
+// protocol.hpp (not with NavEncoder), so a bad frame is exactly the one a test means.
+//
+// Every kind of bad frame is dropped, counted (CtrlErrors and the status fault flags) and never
+// acted upon: no step runs on it and no command answers it. Sensor timeout -> Failsafe with zero
+// commands; a good sample brings the task back with the command a freshly started task gives.
+#include <cstdint>
+
+#include "auv/app/control_task.hpp"
+#include "auv/core/e2e.hpp"
+#include "auv/core/protocol.hpp"
+#include "auv/hal/memory_can.hpp"
+
+#include <CppUTest/TestHarness.h>
+
+using namespace auv;
+using proto::fault::kCounterErrorSeen;
+using proto::fault::kCrcErrorSeen;
+using proto::fault::kLengthErrorSeen;
+using proto::fault::kMismatchSeen;
+using proto::fault::kRangeErrorSeen;
+using proto::fault::kSensorTimeout;
+
+namespace {
+
+constexpr std::uint64_t kPeriodUs = 50000;
+constexpr std::size_t kNav = proto::kNavFrameCount;
+constexpr std::size_t kMaxLog = 256;
+
+/// A navigation node written from the catalogue: per-message alive counters it owns.
+class NavSender {
+ public:
+  CanFrame frame(std::size_t slot, const proto::NavSampleRaw& s) {
+    CanFrame f;
+    f.id = proto::kMessages[slot].can_id;
+    f.len = 8;
+    if (slot == 3) {
+      le::storeI16(&f.data[2], s.theta);
+      le::storeI16(&f.data[4], s.psi);
+    } else {
+      le::storeI32(&f.data[2], slot == 0 ? s.x : (slot == 1 ? s.y : s.z));
+    }
+    le::storeU16(&f.data[6], s.sample_index);
+    e2e::protect(e2e::Config{proto::kMessages[slot].data_id, 2}, state_[slot], f);
+    return f;
+  }
+  /// Re-protects f with a chosen counter (the sender's own sequence is not advanced).
+  static void protectWithCounter(std::size_t slot, std::uint8_t counter, CanFrame& f) {
+    e2e::ProtectState st{counter};
+    e2e::protect(e2e::Config{proto::kMessages[slot].data_id, 2}, st, f);
+  }
+  std::uint8_t nextCounter(std::size_t slot) const { return state_[slot].counter; }
+
+ private:
+  e2e::ProtectState state_[kNav]{};
+};
+
+proto::NavSampleRaw sampleAt(std::uint16_t k) {
+  proto::NavSampleRaw s;
+  s.sample_index = k;
+  s.x = 1000 + 100 * static_cast<std::int32_t>(k);  // 0.1 m + 1 cm per sample
+  s.y = -2000;
+  s.z = 3000;
+  s.theta = 100;
+  s.psi = -200;
+  return s;
+}
+
+/// The task on one end of an in-memory bus; on the other end the test's NAV node, an ESC and a
+/// monitor. Time is whatever the test passes (sample k at k * 50 ms).
+struct Rig {
+  hal::MemoryCanBus<2, 64> bus;
+  app::TaskConfig<double> cfg = app::defaultTaskConfig<double>(LawKind::kNtsm);
+  app::ControlTask<double> task{bus.endpoint(1), cfg};
+  NavSender nav;
+  proto::ThrusterCommandAssembler esc{static_cast<std::uint8_t>(kNumThrusters)};
+  proto::StatusReceiver monitor;
+  proto::ThrusterCommandRaw commands[kMaxLog];
+  std::size_t n_commands = 0;
+  proto::ControllerStatus statuses[kMaxLog];
+  std::size_t n_statuses = 0;
+  proto::ErrorCounters errors{};
+  std::size_t n_errors = 0;
+
+  bool start() { return task.start(0); }
+
+  void feed(const CanFrame& f, std::uint64_t now_us) {
+    CHECK(hal::PushResult::Accepted == bus.endpoint(0).push(~0ULL, f));
+    CanFrame got;
+    while (bus.endpoint(1).pop(got) == hal::PopResult::Received) (void)task.onFrame(got, now_us);
+    collect();
+  }
+  void sendSample(const proto::NavSampleRaw& s, std::uint64_t now_us) {
+    for (std::size_t i = 0; i < kNav; ++i) feed(nav.frame(i, s), now_us);
+  }
+  /// Sample k at its time, then the period's tick (the order auv-sim and auv-ctl use).
+  void period(std::uint16_t k) {
+    sendSample(sampleAt(k), k * kPeriodUs);
+    tick(k * kPeriodUs);
+  }
+  void tick(std::uint64_t now_us) {
+    task.onTick(now_us);
+    collect();
+  }
+  void collect() {
+    CanFrame f;
+    while (bus.endpoint(0).pop(f) == hal::PopResult::Received) {
+      (void)esc.push(f);
+      (void)monitor.push(f);
+      proto::ThrusterCommandRaw c;
+      if (esc.popCommand(c) && n_commands < kMaxLog) commands[n_commands++] = c;
+      proto::ControllerStatus st;
+      if (monitor.popStatus(st) && n_statuses < kMaxLog) statuses[n_statuses++] = st;
+      proto::ErrorCounters e;
+      if (monitor.popErrors(e)) {
+        errors = e;
+        ++n_errors;
+      }
+    }
+  }
+  bool answered(std::uint16_t k) const {
+    for (std::size_t i = 0; i < n_commands; ++i)
+      if (commands[i].sample_index == k) return true;
+    return false;
+  }
+  /// Fault bits of every status frame received so far, or-ed.
+  std::uint16_t faultsSeen() const {
+    std::uint16_t f = 0;
+    for (std::size_t i = 0; i < n_statuses; ++i) f = static_cast<std::uint16_t>(f | statuses[i].faults);
+    return f;
+  }
+  /// Runs ticks up to the next CtrlErrors frame (sent every 500 ms) after time from_us.
+  void tickUntilErrorsFrame(std::uint64_t from_us) {
+    const std::size_t before = n_errors;
+    for (std::uint64_t t = from_us; n_errors == before && t < from_us + 2000000; t += kPeriodUs) tick(t);
+  }
+};
+
+}  // namespace
+
+TEST_GROUP(ControlTaskBadFrames) {
+  Rig* rig = nullptr;
+  void setup() override {
+    rig = new Rig;
+    CHECK(rig->start());
+    // Samples 0..3: the task runs and answers each.
+    for (std::uint16_t k = 0; k < 4; ++k) rig->period(k);
+    UNSIGNED_LONGS_EQUAL(4, rig->task.stepsRun());
+    CHECK(proto::Mode::Running == rig->task.mode());
+  }
+  void teardown() override { delete rig; }
+
+  /// Sends sample k with frame `slot` replaced by bad (the other three good), then the tick.
+  void sampleWithBadFrame(std::uint16_t k, std::size_t slot, const CanFrame& bad) {
+    const proto::NavSampleRaw s = sampleAt(k);
+    for (std::size_t i = 0; i < kNav; ++i) rig->feed(i == slot ? bad : rig->nav.frame(i, s), k * kPeriodUs);
+    rig->tick(k * kPeriodUs);
+  }
+  void checkNotActedOn(std::uint16_t k, std::uint32_t steps_before) {
+    UNSIGNED_LONGS_EQUAL(steps_before, rig->task.stepsRun());
+    CHECK_FALSE(rig->answered(k));
+    // The next good sample is answered again.
+    rig->period(static_cast<std::uint16_t>(k + 1));
+    CHECK(rig->answered(static_cast<std::uint16_t>(k + 1)));
+    UNSIGNED_LONGS_EQUAL(steps_before + 1, rig->task.stepsRun());
+  }
+};
+
+TEST(ControlTaskBadFrames, GoodSamplesAreAnsweredWithCommandsCarryingTheirIndex) {
+  for (std::uint16_t k = 0; k < 4; ++k) CHECK(rig->answered(k));
+  UNSIGNED_LONGS_EQUAL(4, rig->n_commands);
+  UNSIGNED_LONGS_EQUAL(0, rig->faultsSeen() & proto::fault::kDefinedMask & ~proto::fault::kOutputSaturated);
+  CHECK(rig->n_statuses >= 1);
+  CHECK(proto::Mode::Running == rig->statuses[rig->n_statuses - 1].mode);
+}
+
+TEST(ControlTaskBadFrames, FrameWithWrongCrcIsDroppedCountedAndNeverActedOn) {
+  CanFrame bad = rig->nav.frame(1, sampleAt(4));
+  bad.data[0] = static_cast<std::uint8_t>(bad.data[0] ^ 0x01U);
+  const std::uint32_t steps = rig->task.stepsRun();
+  sampleWithBadFrame(4, 1, bad);
+  UNSIGNED_LONGS_EQUAL(1, rig->task.counters().crc);
+  checkNotActedOn(4, steps);
+  CHECK((rig->faultsSeen() & kCrcErrorSeen) != 0U);
+  rig->tickUntilErrorsFrame(5 * kPeriodUs);
+  UNSIGNED_LONGS_EQUAL(1, rig->errors.crc);
+}
+
+TEST(ControlTaskBadFrames, RepeatedCounterIsDroppedCountedAndNeverActedOn) {
+  // Sample 4's NavPosX with the counter of sample 3's NavPosX: valid CRC, counter not advanced.
+  const auto last = static_cast<std::uint8_t>((rig->nav.nextCounter(0) + 14U) % 15U);
+  CanFrame bad = rig->nav.frame(0, sampleAt(4));
+  NavSender::protectWithCounter(0, last, bad);
+  const std::uint32_t steps = rig->task.stepsRun();
+  sampleWithBadFrame(4, 0, bad);
+  UNSIGNED_LONGS_EQUAL(1, rig->task.counters().counter);
+  checkNotActedOn(4, steps);
+  CHECK((rig->faultsSeen() & kCounterErrorSeen) != 0U);
+  rig->tickUntilErrorsFrame(5 * kPeriodUs);
+  UNSIGNED_LONGS_EQUAL(1, rig->errors.counter);
+}
+
+TEST(ControlTaskBadFrames, StaleCounterIsDroppedCountedAndNeverActedOn) {
+  // Sample 4's NavAtt with a counter from three frames back: a replayed old frame's sequence.
+  const auto old = static_cast<std::uint8_t>((rig->nav.nextCounter(3) + 12U) % 15U);
+  CanFrame bad = rig->nav.frame(3, sampleAt(4));
+  NavSender::protectWithCounter(3, old, bad);
+  const std::uint32_t steps = rig->task.stepsRun();
+  sampleWithBadFrame(4, 3, bad);
+  UNSIGNED_LONGS_EQUAL(1, rig->task.counters().counter);
+  UNSIGNED_LONGS_EQUAL(steps, rig->task.stepsRun());
+  CHECK_FALSE(rig->answered(4));
+  CHECK((rig->faultsSeen() & kCounterErrorSeen) != 0U);
+  rig->tickUntilErrorsFrame(5 * kPeriodUs);
+  UNSIGNED_LONGS_EQUAL(1, rig->errors.counter);
+}
+
+TEST(ControlTaskBadFrames, WrongLengthIsDroppedCountedAndNeverActedOn) {
+  CanFrame bad = rig->nav.frame(2, sampleAt(4));
+  bad.len = 7;
+  const std::uint32_t steps = rig->task.stepsRun();
+  sampleWithBadFrame(4, 2, bad);
+  UNSIGNED_LONGS_EQUAL(1, rig->task.counters().length);
+  checkNotActedOn(4, steps);
+  CHECK((rig->faultsSeen() & kLengthErrorSeen) != 0U);
+  rig->tickUntilErrorsFrame(5 * kPeriodUs);
+  UNSIGNED_LONGS_EQUAL(1, rig->errors.length);
+}
+
+TEST(ControlTaskBadFrames, OutOfRangeValueIsDroppedCountedAndNeverActedOn) {
+  proto::NavSampleRaw s = sampleAt(4);
+  s.z = proto::kDepthRawMax + 1;  // 11000.0001 m: valid E2E, impossible depth
+  const CanFrame bad = rig->nav.frame(2, s);
+  const std::uint32_t steps = rig->task.stepsRun();
+  sampleWithBadFrame(4, 2, bad);
+  UNSIGNED_LONGS_EQUAL(1, rig->task.counters().range);
+  checkNotActedOn(4, steps);
+  CHECK((rig->faultsSeen() & kRangeErrorSeen) != 0U);
+  rig->tickUntilErrorsFrame(5 * kPeriodUs);
+  UNSIGNED_LONGS_EQUAL(1, rig->errors.range);
+}
+
+TEST(ControlTaskBadFrames, SampleWhoseFramesDoNotMatchIsDroppedCountedAndNeverActedOn) {
+  // Sample 4 with a NavDepth frame of sample 3 (the older sample's index, valid E2E).
+  const CanFrame bad = rig->nav.frame(2, sampleAt(3));
+  const std::uint32_t steps = rig->task.stepsRun();
+  sampleWithBadFrame(4, 2, bad);
+  UNSIGNED_LONGS_EQUAL(1, rig->task.counters().mismatch);
+  checkNotActedOn(4, steps);
+  UNSIGNED_LONGS_EQUAL(1, rig->task.counters().incomplete);  // sample 4 was abandoned by sample 5
+  CHECK((rig->faultsSeen() & kMismatchSeen) != 0U);
+  rig->tickUntilErrorsFrame(5 * kPeriodUs);
+  UNSIGNED_LONGS_EQUAL(1, rig->errors.mismatch);
+  UNSIGNED_LONGS_EQUAL(1, rig->errors.incomplete);
+}
+
+TEST(ControlTaskBadFrames, ErrorFrameFromThePortIsIgnored) {
+  CanFrame err;
+  err.flags = kCanFlagError;
+  err.id = 0x40;
+  err.len = 8;
+  const std::uint32_t steps = rig->task.stepsRun();
+  CHECK_FALSE(rig->task.onFrame(err, 4 * kPeriodUs));
+  UNSIGNED_LONGS_EQUAL(steps, rig->task.stepsRun());
+  rig->period(4);
+  CHECK(rig->answered(4));
+}
+
+TEST_GROUP(ControlTaskFailsafe) {
+  Rig* rig = nullptr;
+  void setup() override {
+    rig = new Rig;
+    CHECK(rig->start());
+    for (std::uint16_t k = 0; k < 10; ++k) rig->period(k);
+  }
+  void teardown() override { delete rig; }
+
+  /// Ticks periods 10.. without samples until Failsafe; returns the first period in Failsafe.
+  std::uint16_t starve() {
+    for (std::uint16_t k = 10; k < 40; ++k) {
+      rig->tick(k * kPeriodUs);
+      if (rig->task.mode() == proto::Mode::Failsafe) return k;
+    }
+    FAIL("no failsafe within 30 periods");
+    return 0;
+  }
+};
+
+TEST(ControlTaskFailsafe, NoSampleForTheConfiguredPeriodsGivesFailsafeWithZeroCommands) {
+  const std::uint16_t k_fs = starve();
+  // Last sample at period 9; the timeout is sensor_timeout_periods (3) periods after it.
+  UNSIGNED_LONGS_EQUAL(9 + rig->cfg.sensor_timeout_periods, k_fs);
+  CHECK((rig->task.faults() & kSensorTimeout) != 0U);
+  // One zero command set per period from the failsafe tick on, each one accepted by an ESC that
+  // follows the protocol (a set under an index it has already completed would be dropped).
+  const std::size_t before = rig->n_commands;
+  for (std::uint16_t k = static_cast<std::uint16_t>(k_fs + 1); k <= k_fs + 4; ++k) rig->tick(k * kPeriodUs);
+  UNSIGNED_LONGS_EQUAL(0, rig->esc.counters().mismatch);
+  UNSIGNED_LONGS_EQUAL(10 + 5, rig->n_commands);  // samples 0..9, then periods k_fs..k_fs+4
+  for (std::size_t i = before - 1; i < rig->n_commands; ++i) {
+    for (std::size_t j = 0; j < kNumThrusters; ++j) LONGS_EQUAL(0, rig->commands[i].cmd[j]);
+  }
+  const proto::ControllerStatus& st = rig->statuses[rig->n_statuses - 1];
+  CHECK(proto::Mode::Failsafe == st.mode);
+  CHECK((st.faults & kSensorTimeout) != 0U);
+  CHECK(st.sample_age >= rig->cfg.sensor_timeout_periods);
+}
+
+TEST(ControlTaskFailsafe, GoodSampleAfterFailsafeResumesWithTheCommandOfAFreshlyStartedTask) {
+  const std::uint16_t k_fs = starve();
+  const std::uint16_t k = static_cast<std::uint16_t>(k_fs + 2);
+  rig->tick(static_cast<std::uint16_t>(k_fs + 1) * kPeriodUs);
+  const std::uint32_t steps = rig->task.stepsRun();
+  rig->period(k);
+  UNSIGNED_LONGS_EQUAL(steps + 1, rig->task.stepsRun());
+  CHECK(proto::Mode::Running == rig->task.mode());
+  CHECK((rig->task.faults() & kSensorTimeout) == 0U);
+  CHECK(rig->answered(k));
+
+  Rig fresh;
+  CHECK(fresh.start());
+  fresh.period(k);
+  CHECK(fresh.answered(k));
+  const proto::ThrusterCommandRaw& got = rig->commands[rig->n_commands - 1];
+  const proto::ThrusterCommandRaw& want = fresh.commands[fresh.n_commands - 1];
+  UNSIGNED_LONGS_EQUAL(k, got.sample_index);
+  for (std::size_t j = 0; j < kNumThrusters; ++j) LONGS_EQUAL(want.cmd[j], got.cmd[j]);
+  for (Eigen::Index j = 0; j < 5; ++j) {
+    DOUBLES_EQUAL(fresh.task.lastStep().output.tau(j), rig->task.lastStep().output.tau(j), 0.0);
+  }
+  // And the status says Running again without the timeout flag.
+  rig->tick(static_cast<std::uint16_t>(k + 2) * kPeriodUs);
+  const proto::ControllerStatus& st = rig->statuses[rig->n_statuses - 1];
+  CHECK(proto::Mode::Running == st.mode);
+  CHECK((st.faults & kSensorTimeout) == 0U);
+}
+
+TEST(ControlTaskFailsafe, FramesOfAnIncompleteSampleNeverEndTheFailsafe) {
+  (void)starve();
+  const std::uint32_t steps = rig->task.stepsRun();
+  const proto::NavSampleRaw s = sampleAt(20);
+  for (std::size_t i = 0; i < kNav - 1; ++i) rig->feed(rig->nav.frame(i, s), 20 * kPeriodUs);
+  rig->tick(20 * kPeriodUs);
+  CHECK(proto::Mode::Failsafe == rig->task.mode());
+  UNSIGNED_LONGS_EQUAL(steps, rig->task.stepsRun());
+}

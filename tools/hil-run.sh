@@ -144,6 +144,15 @@ for scn in "${scenarios[@]}"; do
     # auv-ctl stops once the plant has been quiet for its idle timeout (2 s).
     reap "$ctl_pid" 20
     ctl_rc=$reaped_rc
+    # candump may still be behind (its socket buffer holds what it has not written yet): let it
+    # catch up, i.e. wait until the log has stopped growing for a second, before stopping it.
+    prev=-1
+    for ((i = 0; i < 300; i++)); do
+      size=$(stat -c %s "$out/$case.candump.log")
+      if [[ $size -eq $prev ]]; then break; fi
+      prev=$size
+      sleep 1
+    done
     kill -TERM "$dump_pid" 2>/dev/null || true
     reap "$dump_pid" 5
     dump_rc=$reaped_rc
@@ -155,6 +164,15 @@ for scn in "${scenarios[@]}"; do
       "$mode" "$plant_rc" "$ctl_rc" "$dump_rc" "$(wc -l <"$out/$case.candump.log")" \
       "$(echo "$t1 - $t0" | bc)" >&2
     sed 's/^/  /' "$out/$case.plant.log" "$out/$case.ctl.log" >&2
+    # Complete log: one NavAtt frame per sample the plant recorded, and three ThrCmd frames per
+    # answered sample in lockstep.
+    samples=$(($(wc -l <"$out/$case.csv" 2>/dev/null || echo 1) - 1))
+    nav=$(grep -c ' 103#' "$out/$case.candump.log" || true)
+    thr=$(grep -cE ' 12[0-2]#' "$out/$case.candump.log" || true)
+    if [[ $nav -lt $samples || ($mode == lockstep && $thr -lt $((3 * samples))) ]]; then
+      echo "$me: candump log incomplete: $nav NavAtt and $thr ThrCmd frames for $samples samples" >&2
+      dump_rc=1
+    fi
     if grep -q '^DROPCOUNT' "$out/$case.candump.log"; then
       echo "$me: candump lost frames: $(grep '^DROPCOUNT' "$out/$case.candump.log" | tail -n 1)" >&2
       dump_rc=1

@@ -6,9 +6,11 @@
       have the same JSON line, character for character, in the HIL run's results.json, and the
       same CSV, byte for byte. Prints one line per case.
 
-  hil_compare.py realtime --hil DIR [--max-missed N]
+  hil_compare.py realtime --hil DIR [--max-missed N] [--max-missed-by-controller M]
       Prints each realtime case's missed deadlines and latency (median, p99, max); fails if a
-      case missed more than N deadlines (default 0) or did not run to the end.
+      case missed more than N deadlines (default 0), or more than M (default 0) of them were the
+      controller's (no answer within one period of the sample's actual send; the others come
+      from the plant sending late, i.e. this machine or its VM stalling).
 
 Exit 0 pass, 1 fail, 2 usage, 77 the HIL run left no results (it was skipped).
 """
@@ -75,12 +77,19 @@ def realtime(args):
             print(f"FAIL {case_key(c)}: not a realtime result")
             failed += 1
             continue
-        ok = c["missed_deadlines"] <= args.max_missed
+        ok = (c["missed_deadlines"] <= args.max_missed
+              and c["missed_by_controller"] <= args.max_missed_by_controller)
         failed += not ok
         print(f"{'ok  ' if ok else 'FAIL'} {case_key(c)}: {c['rate_hz']:g} Hz, {c['samples']} samples, "
-              f"{c['missed_deadlines']} missed deadlines (allowed {args.max_missed}), latency median "
-              f"{c['latency_median_us']:.0f} us, p99 {c['latency_p99_us']:.0f} us, max "
-              f"{c['latency_max_us']:.0f} us ({c['latency_stamps']} stamps); avg_m {c['avg_m']}")
+              f"{c['missed_deadlines']} missed deadlines (allowed {args.max_missed}), "
+              f"{c['missed_by_controller']} of them the controller's (allowed "
+              f"{args.max_missed_by_controller}); latency median {c['latency_median_us']:.0f} us, "
+              f"p99 {c['latency_p99_us']:.0f} us, max {c['latency_max_us']:.0f} us "
+              f"({c['latency_stamps']} stamps); samples sent up to {c['release_late_max_us']:.0f} us "
+              f"late; avg_m {c['avg_m']}")
+        if c["missed_deadlines"] > 0:
+            print(f"WARNING {case_key(c)}: {c['missed_deadlines']} missed deadline(s) at "
+                  f"{c['rate_hz']:g} Hz (see {case_key(c)}.latency.csv)")
     return 1 if failed else 0
 
 
@@ -93,6 +102,7 @@ def main():
     b = sub.add_parser("realtime")
     b.add_argument("--hil", required=True)
     b.add_argument("--max-missed", type=int, default=0)
+    b.add_argument("--max-missed-by-controller", type=int, default=0)
     args = p.parse_args()
     return lockstep(args) if args.cmd == "lockstep" else realtime(args)
 

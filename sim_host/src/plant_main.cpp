@@ -171,7 +171,9 @@ double quantile(const std::vector<double>& v, double q) {
 struct RealtimeStats {
   std::vector<double> latency_us;  ///< per sample; negative: no answer
   std::vector<bool> in_time;       ///< per sample: answered before the next deadline
-  long missed = 0;
+  std::vector<double> late_us;     ///< per sample: how late it was sent after its release time
+  long missed = 0;             ///< answers after the next deadline (or none): missed deadlines
+  long missed_by_controller = 0;  ///< of those, no answer within one period of the actual send
   bool kernel_stamps = false;
 };
 
@@ -262,7 +264,13 @@ class PlantRun {
       const std::uint64_t sent = nav_stamp_ != 0 ? nav_stamp_ : before_send;
       const bool in_time = answered_ && answer_stamp_ <= deadline;
       if (!in_time) ++st.missed;
+      // A deadline missed because this process (or the VM it runs in) sent the sample late is
+      // the harness's; one the controller did not answer within a period of receiving is its own.
+      if (!in_time && (!answered_ || answer_stamp_ - std::min(answer_stamp_, sent) > period_us_)) {
+        ++st.missed_by_controller;
+      }
       st.in_time.push_back(in_time);
+      st.late_us.push_back(static_cast<double>(before_send - std::min(before_send, release)));
       st.latency_us.push_back(answered_ ? static_cast<double>(answer_stamp_) - static_cast<double>(sent) : -1.0);
       if (nav_stamp_ == 0) st.kernel_stamps = false;
       node_.advance();
@@ -389,25 +397,29 @@ int main(int argc, char** argv) {
       if (v >= 0) lat.push_back(v);
     std::sort(lat.begin(), lat.end());
     const double med = quantile(lat, 0.5), p99 = quantile(lat, 0.99), mx = lat.empty() ? 0 : lat.back();
-    char buf[400];
+    double late_max = 0;
+    for (double v : st.late_us) late_max = std::max(late_max, v);
+    char buf[600];
     std::snprintf(buf, sizeof buf,
                   ", \"mode\": \"realtime\", \"rate_hz\": %.6g, \"samples\": %zu, \"missed_deadlines\": %ld, "
-                  "\"held_samples\": %u, \"latency_median_us\": %.1f, \"latency_p99_us\": %.1f, "
-                  "\"latency_max_us\": %.1f, \"latency_stamps\": \"%s\"",
-                  1.0 / sc.control_period_s, st.latency_us.size(), st.missed, run.node().missedSamples(), med,
-                  p99, mx, st.kernel_stamps ? "kernel" : "clock");
+                  "\"missed_by_controller\": %ld, \"release_late_max_us\": %.1f, \"held_samples\": %u, "
+                  "\"latency_median_us\": %.1f, \"latency_p99_us\": %.1f, \"latency_max_us\": %.1f, "
+                  "\"latency_stamps\": \"%s\"",
+                  1.0 / sc.control_period_s, st.latency_us.size(), st.missed, st.missed_by_controller, late_max,
+                  run.node().missedSamples(), med, p99, mx, st.kernel_stamps ? "kernel" : "clock");
     extra = buf;
     std::fprintf(stderr,
-                 "auv-plant: realtime %.6g Hz, %zu samples: %ld missed deadlines, latency median %.1f us, "
-                 "p99 %.1f us, max %.1f us (%s stamps)\n",
-                 1.0 / sc.control_period_s, st.latency_us.size(), st.missed, med, p99, mx,
-                 st.kernel_stamps ? "kernel receive" : "clock");
+                 "auv-plant: realtime %.6g Hz, %zu samples: %ld missed deadlines (%ld not answered within a "
+                 "period of the send), latency median %.1f us, p99 %.1f us, max %.1f us (%s stamps); "
+                 "samples sent up to %.1f us after their release time\n",
+                 1.0 / sc.control_period_s, st.latency_us.size(), st.missed, st.missed_by_controller, med, p99,
+                 mx, st.kernel_stamps ? "kernel receive" : "clock", late_max);
     std::FILE* f = std::fopen((stem + ".latency.csv").c_str(), "w");
     bool ok = f != nullptr;
     if (f != nullptr) {
-      std::fprintf(f, "sample,latency_us,in_time\n");
+      std::fprintf(f, "sample,latency_us,in_time,sent_late_us\n");
       for (std::size_t k = 0; k < st.latency_us.size(); ++k) {
-        std::fprintf(f, "%zu,%.1f,%d\n", k, st.latency_us[k], st.in_time[k] ? 1 : 0);
+        std::fprintf(f, "%zu,%.1f,%d,%.1f\n", k, st.latency_us[k], st.in_time[k] ? 1 : 0, st.late_us[k]);
       }
       ok = std::fclose(f) == 0;
     }

@@ -62,25 +62,70 @@ constexpr uint64_t exp2FracQ32(uint32_t fq) {
   return (uint64_t{1} << 32) + mulQ32(f, q);
 }
 
-/// log2(m) for an integer m >= 1, as Q32 (integer part exact, 32 fraction bits). Bit-by-bit
-/// method: square the normalised mantissa u in [1, 2); u^2 >= 2 yields the next bit 1.
-/// Error below 2e-9 (the squarings round in Q1.31; the last bit is truncated).
+/// ln(y) for 0.5 <= y <= 1 in double, compile-time only: 2 atanh(s), s = (y - 1) / (y + 1),
+/// |s| <= 1/3, summed to s^61 (truncation below 1e-30).
+constexpr double constLn(double y) {
+  const double s = (y - 1.0) / (y + 1.0);
+  const double s2 = s * s;
+  double term = s;
+  double sum = 0.0;
+  for (int k = 1; k <= 61; k += 2) {
+    sum += term / k;
+    term *= s2;
+  }
+  return 2.0 * sum;
+}
+
+/// Table of log2Q32: the mantissa interval [1, 2) in 128 steps c_i = 1 + i/128. inv[i] is
+/// 1/c_i in Q1.31 rounded up (so u * inv[i] >= 1 for u >= c_i), lg[i] = -log2(inv[i] / 2^31)
+/// in Q0.32 rounded to nearest: the logarithm of the reciprocal actually used, so that the
+/// rounding of inv[i] costs nothing. 1 KiB of flash.
+struct Log2Table {
+  uint32_t inv[128];
+  uint32_t lg[128];
+};
+
+constexpr Log2Table makeLog2Table() {
+  Log2Table t{};
+  for (uint32_t i = 0; i < 128U; ++i) {
+    const uint64_t c = 128U + i;  // c_i * 128
+    const uint64_t inv = ((uint64_t{1} << 38) + c - 1U) / c;
+    t.inv[i] = static_cast<uint32_t>(inv);
+    const double y = static_cast<double>(inv) / 2147483648.0;  // in (0.5, 1]
+    t.lg[i] = static_cast<uint32_t>(constScaled(-constLn(y) * 1.44269504088896340736, 32));
+  }
+  return t;
+}
+
+inline constexpr Log2Table kLog2Table = makeLog2Table();
+static_assert(kLog2Table.inv[0] == (uint32_t{1} << 31) && kLog2Table.lg[0] == 0U,
+              "log2 table: c_0 = 1 gives log2(2^k) exactly");
+
+/// log2(m) for an integer m >= 1, as Q32 (integer part exact, 32 fraction bits).
+/// The mantissa u in [1, 2) (normalised with one count-leading-zeros) is split as
+/// u = c_i (1 + t) with c_i from a 128-entry table and 0 <= t < 2^-7; log2(1 + t) is
+/// ln(1 + t) log2(e) with ln(1 + t) = t - t^2/2 + t^3/3 - t^4/4 (truncation < 6e-12) in
+/// 32-bit fixed point (t in Q(-7).38, coefficients in Q1.31): only 32x32 -> 64-bit multiplies.
+/// Error below 3e-10 (the table's rounding 1.2e-10 plus the final one); exact for m = 2^k.
 constexpr int64_t log2Q32(uint32_t m) {
   const int k = 31 - __builtin_clz(m);
-  uint32_t x = m << (31 - k);  // u in Q1.31
-  uint32_t frac = 0;
-  for (int bit = 31; bit >= 0; --bit) {
-    const uint64_t sq = uint64_t{x} * x;  // u^2 in Q2.62
-    uint64_t next = 0;
-    if (sq >= (uint64_t{1} << 63)) {
-      frac |= uint32_t{1} << bit;
-      next = (sq + (uint64_t{1} << 31)) >> 32;  // u^2 / 2 in Q1.31
-    } else {
-      next = (sq + (uint64_t{1} << 30)) >> 31;  // u^2 in Q1.31
-    }
-    x = next > 0xFFFFFFFFu ? 0xFFFFFFFFu : static_cast<uint32_t>(next);
-  }
-  return static_cast<int64_t>(k) * (int64_t{1} << 32) + frac;
+  const uint32_t x = m << (31 - k);  // u in Q1.31, [2^31, 2^32)
+  const uint32_t i = (x >> 24) & 127U;
+  const uint64_t p = uint64_t{x} * kLog2Table.inv[i];  // u / c_i in Q2.62, [2^62, 2^62 (1 + 2^-7))
+  const uint32_t t = static_cast<uint32_t>((p - (uint64_t{1} << 62)) >> 24);  // t in Q(-7).38
+  // Each step: a 32x32 -> 64-bit product of t (< 2^31) and a Q1.31 factor, rounded back.
+  const auto mulT = [t](uint32_t q) {
+    return static_cast<uint32_t>((uint64_t{t} * q + (uint64_t{1} << 37)) >> 38);
+  };
+  constexpr uint32_t kThird = static_cast<uint32_t>(constScaled(1.0 / 3.0, 31));
+  const uint32_t q3 = kThird - mulT(uint32_t{1} << 29);      // 1/3 - t/4, Q1.31
+  const uint32_t q2 = (uint32_t{1} << 30) - mulT(q3);         // 1/2 - t q3
+  const uint32_t q1 = (uint32_t{1} << 31) - mulT(q2);         // 1 - t q2
+  const uint32_t ln38 = static_cast<uint32_t>((uint64_t{t} * q1 + (uint64_t{1} << 30)) >> 31);
+  constexpr uint32_t kLog2eQ31 = static_cast<uint32_t>(constScaled(1.44269504088896340736, 31));
+  const uint64_t frac =
+      uint64_t{kLog2Table.lg[i]} + ((uint64_t{ln38} * kLog2eQ31 + (uint64_t{1} << 36)) >> 37);
+  return static_cast<int64_t>(k) * (int64_t{1} << 32) + static_cast<int64_t>(frac);
 }
 
 /// round(v * log2(e)) in Q32 for v a raw Q.F value with |v| < 2^(F + 6).
@@ -245,9 +290,10 @@ struct Math<Fixed<F>> {
   /// saturate to +-max(). Defined for every a (a <= 0 included); the bound is for 0 < a < 2.
   /// Bound (Q16.16), against std::pow(|x|, a.toDouble()) clipped to the range:
   ///   |err| <= 1 LSB + 2e-9 |x|^a
-  /// (measured 0.5 LSB + 4.9e-10 |x|^a for the 8 NTSM exponents of SPEC.md and a = 0.01, 0.5,
-  /// 1, 1.5, 1.99: at most 0.51 LSB for |x| <= 20, 1.51 LSB where |x|^a is near 32768).
-  /// Cost: 32 squarings for log2, 11 multiplies for exp2; signedPowPair shares the log2.
+  /// (measured 0.5 LSB + 5.5e-10 |x|^a for the 8 NTSM exponents of SPEC.md and a = 0.01, 0.5,
+  /// 1, 1.5, 1.99: at most 0.51 LSB for |x| <= 20, 1.66 LSB where |x|^a is near 32768;
+  /// with the former bit-by-bit log2, 4.9e-10 and 1.51 LSB).
+  /// Cost: a table step and 5 multiplies for log2, 11 for exp2; signedPowPair shares the log2.
   static constexpr T signedPow(T x, T a) {
     const int32_t xr = x.raw();
     if (xr == 0) return T();

@@ -50,15 +50,21 @@ constexpr int64_t mulQ31(int64_t a, int64_t b) { return (a * b + (int64_t{1} << 
 /// (a * b) / 2^32 rounded, for Q0.32 / Q32 operands with a, b <= 2^32.
 constexpr uint64_t mulQ32(uint64_t a, uint64_t b) { return (a * b + (uint64_t{1} << 31)) >> 32; }
 
+/// The Taylor coefficients of exp2FracQ32, at namespace scope: a function-local constexpr
+/// array is copied to the stack on every call (96 bytes, a memcpy on the target).
+struct Exp2Coefs {
+  uint64_t c[12];
+};
+inline constexpr Exp2Coefs kExp2Coefs = {{0, exp2Coef(1), exp2Coef(2), exp2Coef(3), exp2Coef(4),
+                                          exp2Coef(5), exp2Coef(6), exp2Coef(7), exp2Coef(8),
+                                          exp2Coef(9), exp2Coef(10), exp2Coef(11)}};
+
 /// 2^f for f = fq / 2^32 in [0, 1), as Q32 in [2^32, 2^33). Degree-11 Taylor polynomial in f:
 /// truncation < 1e-10, rounding of the 11 Horner steps < 3e-10 relative.
 constexpr uint64_t exp2FracQ32(uint32_t fq) {
-  constexpr uint64_t kC[12] = {0,           exp2Coef(1),  exp2Coef(2), exp2Coef(3),
-                               exp2Coef(4), exp2Coef(5),  exp2Coef(6), exp2Coef(7),
-                               exp2Coef(8), exp2Coef(9),  exp2Coef(10), exp2Coef(11)};
   const uint64_t f = fq;
-  uint64_t q = kC[11];
-  for (int k = 10; k >= 1; --k) q = kC[k] + mulQ32(f, q);
+  uint64_t q = kExp2Coefs.c[11];
+  for (int k = 10; k >= 1; --k) q = kExp2Coefs.c[k] + mulQ32(f, q);
   return (uint64_t{1} << 32) + mulQ32(f, q);
 }
 

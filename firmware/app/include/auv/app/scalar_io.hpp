@@ -31,10 +31,24 @@ template <int F>
 struct ScalarIo<Fixed<F>> {
   using T = Fixed<F>;
   /// raw / 10^4 in Q.F, rounded to nearest, saturating.
+  /// For 4 <= F <= 26 with 32-bit divisions only (one instruction on Cortex-M3, where a 64-bit
+  /// division is a libgcc call): raw 2^F / 10^4 = raw 2^(F-4) / 625 and |raw| = 625 a + b give
+  /// a 2^(F-4) + round(b 2^(F-4) / 625). The same result as the 64-bit quotient: no ties occur
+  /// (|raw| 2^F is a multiple of 16, an odd multiple of 5000 is not).
   static T fromTenThousandths(std::int32_t raw) {
-    const std::int64_t num = std::int64_t{raw} * (std::int64_t{1} << F);
-    const std::int64_t q = num >= 0 ? (num + 5000) / 10000 : -((-num + 5000) / 10000);
-    return T::fromRaw(T::saturate(q));
+    if constexpr (F >= 4 && F <= 26) {
+      const std::uint32_t mag = raw < 0 ? 0U - static_cast<std::uint32_t>(raw)
+                                        : static_cast<std::uint32_t>(raw);
+      const std::uint32_t a = mag / 625U;
+      const std::uint32_t b = mag - a * 625U;
+      const std::uint32_t frac = ((b << (F - 4)) + 312U) / 625U;
+      const std::int64_t q = (std::int64_t{a} << (F - 4)) + frac;
+      return T::fromRaw(T::saturate(raw < 0 ? -q : q));
+    } else {
+      const std::int64_t num = std::int64_t{raw} * (std::int64_t{1} << F);
+      const std::int64_t q = num >= 0 ? (num + 5000) / 10000 : -((-num + 5000) / 10000);
+      return T::fromRaw(T::saturate(q));
+    }
   }
   static std::int32_t roundClamp(T x, std::int32_t lo, std::int32_t hi) {
     const std::int64_t r = T::roundShift(std::int64_t{x.raw()}, F);

@@ -346,3 +346,37 @@ TEST(ControlTaskFailsafe, FramesOfAnIncompleteSampleNeverEndTheFailsafe) {
   CHECK(proto::Mode::Failsafe == rig->task.mode());
   UNSIGNED_LONGS_EQUAL(steps, rig->task.stepsRun());
 }
+
+// An "error seen" flag is cleared only once a status frame carrying it has left: a status
+// frame lost to a full transmit queue must not swallow it.
+TEST(ControlTaskBadFrames, ErrorSeenFlagSurvivesAStatusFrameThatCouldNotBeSent) {
+  // Every transmission of the task fails from before the bad frame to after several status
+  // periods.
+  rig->bus.endpoint(1).setTxBlocked(true);
+  const std::size_t statuses_before = rig->n_statuses;
+  CanFrame bad = rig->nav.frame(2, sampleAt(4));
+  bad.data[3] = static_cast<std::uint8_t>(bad.data[3] ^ 0x10U);  // payload change: CRC fails
+  sampleWithBadFrame(4, 2, bad);
+  UNSIGNED_LONGS_EQUAL(1, rig->task.counters().crc);
+  for (std::uint64_t t = 5 * kPeriodUs; t <= 9 * kPeriodUs; t += kPeriodUs) rig->tick(t);
+  UNSIGNED_LONGS_EQUAL(statuses_before, rig->n_statuses);
+  CHECK((rig->task.faults() & proto::fault::kTxOverflow) != 0U);
+  rig->bus.endpoint(1).setTxBlocked(false);
+  // The first status frame that leaves must carry the flag. Read it straight off the bus with a
+  // fresh receiver (the rig's monitor would drop it: the frames that could not leave still
+  // advanced the E2E alive counter, a jump beyond its max delta).
+  proto::StatusReceiver fresh;
+  bool got = false;
+  proto::ControllerStatus st;
+  for (std::uint64_t t = 10 * kPeriodUs; !got && t <= 14 * kPeriodUs; t += kPeriodUs) {
+    rig->task.onTick(t);
+    CanFrame f;
+    while (!got && rig->bus.endpoint(0).pop(f) == hal::PopResult::Received) {
+      if (f.id != proto::info(proto::Message::CtrlStatus).can_id) continue;
+      CHECK(proto::FrameStatus::Accepted == fresh.push(f));
+      got = fresh.popStatus(st);
+    }
+  }
+  CHECK(got);
+  CHECK((st.faults & kCrcErrorSeen) != 0U);
+}

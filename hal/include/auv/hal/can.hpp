@@ -115,11 +115,17 @@ class ICanBus {
 }
 
 /// Pushes, waiting for the port between attempts, until accepted or the deadline passes.
-/// Returns the last result (WouldBlock at the deadline). Blocks at most until deadline_us.
+/// Returns the last result; a queue that stayed full until the deadline is WouldBlock, whether
+/// the deadline passed in the wait or just before the next attempt (DeadlinePassed is returned
+/// only when the deadline had passed before the first attempt). Blocks at most until
+/// deadline_us.
 [[nodiscard]] inline PushResult pushUntil(ICanBus& bus, std::uint64_t deadline_us, const CanFrame& frame) noexcept {
+  bool blocked = false;
   for (;;) {
     const PushResult r = bus.push(deadline_us, frame);
+    if (r == PushResult::DeadlinePassed && blocked) return PushResult::WouldBlock;
     if (r != PushResult::WouldBlock) return r;
+    blocked = true;
     if (!bus.waitWritable(deadline_us)) return r;
   }
 }

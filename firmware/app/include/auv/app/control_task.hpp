@@ -234,15 +234,15 @@ class ControlTask {
     st.sample_age = static_cast<std::uint8_t>(age > 255 ? 255 : age);
     CanFrame f;
     status_enc_.encodeStatus(st, f);
-    push(f, now_us);
-    reported_ = assembler_.counters();
+    // The "error seen" flags are cleared only once a status frame carrying them has left.
+    if (push(f, now_us)) reported_ = assembler_.counters();
   }
 
-  void push(const CanFrame& f, std::uint64_t now_us) {
-    if (bus_.push(now_us + cfg_.period_us, f) != hal::PushResult::Accepted) {
-      ++tx_failures_;
-      faults_ |= proto::fault::kTxOverflow;
-    }
+  bool push(const CanFrame& f, std::uint64_t now_us) {
+    if (bus_.push(now_us + cfg_.period_us, f) == hal::PushResult::Accepted) return true;
+    ++tx_failures_;
+    faults_ |= proto::fault::kTxOverflow;
+    return false;
   }
 
   /// Error kinds whose counters moved since the last status frame.

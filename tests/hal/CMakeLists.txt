@@ -16,7 +16,5 @@ if(TARGET auv_hal_socketcan)
     LABELS hal)
   target_link_options(test_hal_socketcan_fake PRIVATE
     "LINKER:--wrap=socket,--wrap=ioctl,--wrap=setsockopt,--wrap=bind,--wrap=send")
-  # Real vcan0: passes on a kernel with vcan0 up (the VM runner), skipped (77) elsewhere.
-  add_test(NAME can_selftest_vcan0 COMMAND auv-can-selftest --can vcan0)
-  set_tests_properties(can_selftest_vcan0 PROPERTIES LABELS "hal;vcan" SKIP_RETURN_CODE 77)
+  # The port on a real vcan0 (natively or in the VM): tests/hil, hil_socketcan_port.
 endif()

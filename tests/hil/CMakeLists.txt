@@ -49,11 +49,15 @@ add_test(NAME hil_vcan_smoke
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 _auv_hil_properties(hil_vcan_smoke ${AUV_HIL_DEFAULT_TIMEOUT_S} "smoke")
 
-# auv_add_can_test itself: both requested interfaces exist in the run and are up vcans.
-auv_add_can_test(NAME hil_vcan_ifaces_up
-  COMMAND ${PROJECT_SOURCE_DIR}/tools/vcan-up.sh --check vcan0 vcan1
-  IFACES vcan0 vcan1
-  TIMEOUT 300)
+# auv_add_can_test itself (both requested interfaces exist in the run and are up vcans), then
+# our SocketCAN port on the real vcan0 (auv-can-selftest: send/receive through the port, filters,
+# timestamps), in one VM boot.
+if(TARGET auv-can-selftest)
+  auv_add_can_test(NAME hil_socketcan_port
+    COMMAND sh -c "${PROJECT_SOURCE_DIR}/tools/vcan-up.sh --check vcan0 vcan1 && $<TARGET_FILE:auv-can-selftest> --can vcan0"
+    IFACES vcan0 vcan1
+    TIMEOUT 300)
+endif()
 
 # --- The controller and the plant as separate programs over vcan (auv-ctl, auv-plant) -----------
 # tests/hil/hil_test.sh runs the host side (auv-sim in-process, the comparisons, the replays) and

@@ -54,7 +54,7 @@ options:
   --can IFACE              SocketCAN interface; required
   --scenario FILE          scenario (default: the built-in defaults, the paper's undisturbed case)
   --controller ntsm|ladrc  the law the controller runs (names the case; default ntsm)
-  --scalar double|float    the controller's scalar (names the case; default double)
+  --scalar double|float|fixed  the controller's scalar (names the case; default double)
   --mode lockstep|realtime lockstep (default) or paced by the monotonic clock
   --rate-hz N              control rate, overrides the scenario's period
   --duration S             simulated time, overrides the scenario's
@@ -112,7 +112,7 @@ Options parseArgs(int argc, char** argv) {
       if (!parseLaw(v, o.law)) badInput("--controller must be ntsm or ladrc, not '" + v + "'");
     } else if (a == "--scalar") {
       const std::string v = value("--scalar");
-      if (!parseScalar(v, o.scalar)) badInput("--scalar must be double or float, not '" + v + "'");
+      if (!parseScalar(v, o.scalar)) badInput("--scalar must be double, float or fixed, not '" + v + "'");
     } else if (a == "--mode") {
       const std::string v = value("--mode");
       if (v == "lockstep") o.realtime = false;

@@ -3,10 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "auv/hal/memory_can.hpp"
 #include "auv/host/candump.hpp"
-#include "auv/sim/plant_node.hpp"
-#include "auv/sim/task_config.hpp"
 
 namespace auv::sim {
 
@@ -28,70 +25,25 @@ void printJson(const CaseResult& r) { std::printf("%s\n", caseJson(r).c_str()); 
 
 namespace {
 
-/// Writes each frame pushed through it to the log, then forwards it.
-class LoggingBus final : public hal::ICanBus {
+class CandumpTap final : public IFrameTap {
  public:
-  LoggingBus(hal::ICanBus& inner, std::FILE* log, const std::uint64_t& now_us)
-      : inner_(inner), log_(log), now_us_(now_us) {}
-  ~LoggingBus() = default;
-
-  hal::PushResult push(std::uint64_t deadline_us, const CanFrame& f) noexcept override {
-    const hal::PushResult r = inner_.push(deadline_us, f);
-    if (r == hal::PushResult::Accepted && log_ != nullptr) {
-      (void)std::fputs(host::formatCandumpLine(now_us_, "mem0", f).c_str(), log_);
-    }
-    return r;
+  explicit CandumpTap(std::FILE* log) : log_(log) {}
+  ~CandumpTap() = default;
+  void onFrame(std::uint64_t now_us, const CanFrame& f) override {
+    if (log_ != nullptr) (void)std::fputs(host::formatCandumpLine(now_us, "mem0", f).c_str(), log_);
   }
-  hal::PopResult pop(CanFrame& out) noexcept override { return inner_.pop(out); }
-  hal::FilterResult setFilters(const hal::CanFilter* f, std::size_t n) noexcept override {
-    return inner_.setFilters(f, n);
-  }
-  bool waitReadable(std::uint64_t d) noexcept override { return inner_.waitReadable(d); }
-  bool waitWritable(std::uint64_t d) noexcept override { return inner_.waitWritable(d); }
-  hal::CanBusStats stats() const noexcept override { return inner_.stats(); }
 
  private:
-  hal::ICanBus& inner_;
   std::FILE* log_;
-  const std::uint64_t& now_us_;
 };
-
-// The loop of run.cpp's runTyped(), with both endpoints behind a LoggingBus.
-template <class T>
-CaseResult runLoggedTyped(const Scenario& sc, LawKind law, ScalarKind scalar, std::FILE* log) {
-  hal::MemoryCanBus<2, 64> bus;
-  std::uint64_t now_us = 0;
-  LoggingBus plant_port(bus.endpoint(0), log, now_us);
-  LoggingBus ctl_port(bus.endpoint(1), log, now_us);
-  app::ControlTask<T> task(ctl_port, taskConfigFromScenario<T>(sc, law));
-  PlantNode node(sc);
-  if (!task.start(0)) return node.result(law, scalar);
-  const std::uint64_t period_us = static_cast<std::uint64_t>(std::lround(sc.control_period_s * 1e6));
-  while (!node.finished()) {
-    now_us = static_cast<std::uint64_t>(node.sampleIndex()) * period_us;
-    CanFrame frames[proto::kNavFrameCount];
-    node.sensorFrames(frames);
-    for (const CanFrame& f : frames) (void)plant_port.push(now_us + period_us, f);
-    CanFrame f;
-    while (ctl_port.pop(f) == hal::PopResult::Received) task.onFrame(f, now_us);
-    task.onTick(now_us);
-    while (plant_port.pop(f) == hal::PopResult::Received) node.onFrame(f);
-    node.advance();
-  }
-  return node.result(law, scalar);
-}
 
 }  // namespace
 
 CaseResult runCaseLogged(const Scenario& sc, LawKind law, ScalarKind scalar, const std::string& log_path,
                          bool& log_ok) {
-  if (scalar != ScalarKind::kDouble && scalar != ScalarKind::kFloat) {
-    log_ok = false;  // a scalar this logger does not know: the plain run, no log
-    return runCase(sc, law, scalar);
-  }
   std::FILE* log = std::fopen(log_path.c_str(), "w");
-  CaseResult r = scalar == ScalarKind::kFloat ? runLoggedTyped<float>(sc, law, scalar, log)
-                                              : runLoggedTyped<double>(sc, law, scalar, log);
+  CandumpTap tap(log);
+  CaseResult r = runCase(sc, law, scalar, &tap);
   log_ok = log != nullptr && std::fclose(log) == 0;
   return r;
 }

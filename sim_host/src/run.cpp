@@ -39,19 +39,46 @@ bool parseLaw(const std::string& s, LawKind& out) {
 
 namespace {
 
+/// Forwards to a port and shows every accepted push to the tap.
+class TappedBus final : public hal::ICanBus {
+ public:
+  TappedBus(hal::ICanBus& inner, IFrameTap* tap, const std::uint64_t& now_us)
+      : inner_(inner), tap_(tap), now_us_(now_us) {}
+  ~TappedBus() = default;
+
+  hal::PushResult push(std::uint64_t deadline_us, const CanFrame& f) noexcept override {
+    const hal::PushResult r = inner_.push(deadline_us, f);
+    if (r == hal::PushResult::Accepted && tap_ != nullptr) tap_->onFrame(now_us_, f);
+    return r;
+  }
+  hal::PopResult pop(CanFrame& out) noexcept override { return inner_.pop(out); }
+  hal::FilterResult setFilters(const hal::CanFilter* f, std::size_t n) noexcept override {
+    return inner_.setFilters(f, n);
+  }
+  bool waitReadable(std::uint64_t d) noexcept override { return inner_.waitReadable(d); }
+  bool waitWritable(std::uint64_t d) noexcept override { return inner_.waitWritable(d); }
+  hal::CanBusStats stats() const noexcept override { return inner_.stats(); }
+
+ private:
+  hal::ICanBus& inner_;
+  IFrameTap* tap_;
+  const std::uint64_t& now_us_;
+};
+
 // One path from sensor frame to thruster frame: the plant node and the firmware's control
 // task exchange the vehicle's CAN frames over the in-memory bus, in lockstep.
 template <class T>
-CaseResult runTyped(const Scenario& sc, LawKind law, ScalarKind scalar) {
+CaseResult runTyped(const Scenario& sc, LawKind law, ScalarKind scalar, IFrameTap* tap) {
   hal::MemoryCanBus<2, 64> bus;
-  hal::ICanBus& plant_port = bus.endpoint(0);
-  hal::ICanBus& ctl_port = bus.endpoint(1);
+  std::uint64_t now_us = 0;
+  TappedBus plant_port(bus.endpoint(0), tap, now_us);
+  TappedBus ctl_port(bus.endpoint(1), tap, now_us);
   app::ControlTask<T> task(ctl_port, taskConfigFromScenario<T>(sc, law));
   PlantNode node(sc);
   if (!task.start(0)) return node.result(law, scalar);
   const std::uint64_t period_us = static_cast<std::uint64_t>(std::lround(sc.control_period_s * 1e6));
   while (!node.finished()) {
-    const std::uint64_t now_us = static_cast<std::uint64_t>(node.sampleIndex()) * period_us;
+    now_us = static_cast<std::uint64_t>(node.sampleIndex()) * period_us;
     CanFrame frames[proto::kNavFrameCount];
     node.sensorFrames(frames);
     for (const CanFrame& f : frames) (void)plant_port.push(now_us + period_us, f);
@@ -66,13 +93,13 @@ CaseResult runTyped(const Scenario& sc, LawKind law, ScalarKind scalar) {
 
 }  // namespace
 
-CaseResult runCase(const Scenario& sc, LawKind law, ScalarKind scalar) {
+CaseResult runCase(const Scenario& sc, LawKind law, ScalarKind scalar, IFrameTap* tap) {
   switch (scalar) {
-    case ScalarKind::kDouble: return runTyped<double>(sc, law, scalar);
-    case ScalarKind::kFloat: return runTyped<float>(sc, law, scalar);
+    case ScalarKind::kDouble: return runTyped<double>(sc, law, scalar, tap);
+    case ScalarKind::kFloat: return runTyped<float>(sc, law, scalar, tap);
     case ScalarKind::kFixed: break;
   }
-  return runTyped<Q16_16>(sc, law, scalar);
+  return runTyped<Q16_16>(sc, law, scalar, tap);
 }
 
 bool writeCsv(const CaseResult& r, const std::string& path) {

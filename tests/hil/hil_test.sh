@@ -135,7 +135,7 @@ case "$cmd" in
     rm -rf "$out"
     mkdir -p "$out/plain" "$out/logged" "$out/logs"
     failed=0
-    for scalar in double float; do
+    for scalar in double float fixed; do
       "$sim" --scalar "$scalar" --no-plots --out "$out/plain" "${scenarios[@]}" >/dev/null 2>&1 || failed=1
       "$sim" --scalar "$scalar" --no-plots --out "$out/logged" --log "$out/logs" "${scenarios[@]}" >/dev/null 2>&1 || failed=1
     done
@@ -145,7 +145,7 @@ case "$cmd" in
     done
     for scn in "${scenarios[@]}"; do
       name=$(scenario_name "$scn")
-      for scalar in double float; do
+      for scalar in double float fixed; do
         for law in ntsm ladrc; do
           "$replay" --log "$out/logs/${name}_${law}_${scalar}.log" --scenario "$scn" --controller "$law" \
             --scalar "$scalar" --expect-commands || failed=1

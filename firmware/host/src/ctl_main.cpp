@@ -12,6 +12,8 @@
 #include <string>
 
 #include "auv/app/control_task.hpp"
+#include "auv/core/fixed_eigen.hpp"
+#include "auv/core/fixed_math.hpp"
 #include "auv/hal/posix_clock.hpp"
 #include "auv/hal/socketcan.hpp"
 #include "auv/host/lockstep.hpp"
@@ -43,7 +45,7 @@ commands and the status frames.
 
 options:
   --can IFACE              SocketCAN interface (vcan0, can0, ...); required
-  --scalar double|float    controller scalar (default double)
+  --scalar double|float|fixed  controller scalar (default double; fixed = Q16.16)
   --controller ntsm|ladrc  control law (default ntsm)
   --scenario FILE          controller side of a scenario: reference, tuning, period, limits
                            (default: the built-in defaults, the paper's undisturbed case)
@@ -103,10 +105,7 @@ Options parseArgs(int argc, char** argv) {
       o.iface = value("--can");
     } else if (a == "--scalar") {
       const std::string v = value("--scalar");
-      if (!sim::parseScalar(v, o.scalar) ||
-          (o.scalar != sim::ScalarKind::kDouble && o.scalar != sim::ScalarKind::kFloat)) {
-        badInput("--scalar must be double or float, not '" + v + "'");
-      }
+      if (!sim::parseScalar(v, o.scalar)) badInput("--scalar must be double, float or fixed, not '" + v + "'");
     } else if (a == "--controller") {
       const std::string v = value("--controller");
       if (!sim::parseLaw(v, o.law)) badInput("--controller must be ntsm or ladrc, not '" + v + "'");
@@ -301,5 +300,10 @@ int main(int argc, char** argv) {
   (void)sigaction(SIGINT, &sa, nullptr);
   (void)sigaction(SIGTERM, &sa, nullptr);
 
-  return o.scalar == sim::ScalarKind::kFloat ? run<float>(o, sc) : run<double>(o, sc);
+  switch (o.scalar) {
+    case sim::ScalarKind::kFloat: return run<float>(o, sc);
+    case sim::ScalarKind::kFixed: return run<Q16_16>(o, sc);
+    case sim::ScalarKind::kDouble: break;
+  }
+  return run<double>(o, sc);
 }

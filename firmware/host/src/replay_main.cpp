@@ -11,6 +11,8 @@
 #include <vector>
 
 #include "auv/app/control_task.hpp"
+#include "auv/core/fixed_eigen.hpp"
+#include "auv/core/fixed_math.hpp"
 #include "auv/hal/memory_can.hpp"
 #include "auv/host/candump.hpp"
 #include "auv/host/lockstep.hpp"
@@ -37,7 +39,7 @@ with the ThrCmd frames in the log, in order and byte for byte.
 
 options:
   --log FILE               candump -L log; required
-  --scalar double|float    controller scalar (default double)
+  --scalar double|float|fixed  controller scalar (default double; fixed = Q16.16)
   --controller ntsm|ladrc  control law (default ntsm)
   --scenario FILE          the scenario the controller ran with (default: built-in defaults)
   --rate-hz N              control rate, overrides the scenario's period
@@ -174,10 +176,7 @@ int main(int argc, char** argv) {
       o.iface = value("--iface");
     } else if (a == "--scalar") {
       const std::string v = value("--scalar");
-      if (!sim::parseScalar(v, o.scalar) ||
-          (o.scalar != sim::ScalarKind::kDouble && o.scalar != sim::ScalarKind::kFloat)) {
-        badInput("--scalar must be double or float, not '" + v + "'");
-      }
+      if (!sim::parseScalar(v, o.scalar)) badInput("--scalar must be double, float or fixed, not '" + v + "'");
     } else if (a == "--controller") {
       const std::string v = value("--controller");
       if (!sim::parseLaw(v, o.law)) badInput("--controller must be ntsm or ladrc, not '" + v + "'");
@@ -216,5 +215,10 @@ int main(int argc, char** argv) {
         badInput(o.log + ":" + std::to_string(no) + ": " + why);
     }
   }
-  return o.scalar == sim::ScalarKind::kFloat ? run<float>(o, sc, lines) : run<double>(o, sc, lines);
+  switch (o.scalar) {
+    case sim::ScalarKind::kFloat: return run<float>(o, sc, lines);
+    case sim::ScalarKind::kFixed: return run<Q16_16>(o, sc, lines);
+    case sim::ScalarKind::kDouble: break;
+  }
+  return run<double>(o, sc, lines);
 }

@@ -2,9 +2,11 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
+#include "auv/core/can_frame.hpp"
 #include "auv/core/tracking_controller.hpp"
 #include "auv/sim/metrics.hpp"
 #include "auv/sim/scenario.hpp"
@@ -36,7 +38,18 @@ struct CaseResult {
   Metrics metrics;
 };
 
-CaseResult runCase(const Scenario& sc, LawKind law, ScalarKind scalar);
+/// Sees every frame pushed onto the in-memory bus of a case (by the plant node and by the
+/// control task), with the lockstep time it was pushed at.
+class IFrameTap {
+ public:
+  virtual void onFrame(std::uint64_t now_us, const CanFrame& frame) = 0;
+
+ protected:
+  ~IFrameTap() = default;
+};
+
+/// The case in lockstep over the in-memory bus; tap, if given, sees every frame.
+CaseResult runCase(const Scenario& sc, LawKind law, ScalarKind scalar, IFrameTap* tap = nullptr);
 
 /// Writes the rows as CSV with a header line. Returns false if the file cannot be written.
 bool writeCsv(const CaseResult& r, const std::string& path);

@@ -74,6 +74,18 @@ TEST(FixedSinCos, WithinOneLsbUpToHundredRadiansAndOverTheWholeRange) {
         errLsb(M::sin(Q::max()), std::sin(Q::max().toDouble())) <= 1.0);
 }
 
+TEST(FixedSinCos, SinCosIsBitIdenticalToTwoCalls) {
+  auto check = [](int32_t r) {
+    Q s, c;
+    M::sinCos(Q::fromRaw(r), s, c);
+    CHECK(s == M::sin(Q::fromRaw(r)));
+    CHECK(c == M::cos(Q::fromRaw(r)));
+  };
+  sweep(-7 * kOne, 7 * kOne, 1, check);
+  sweep(INT32_MIN, INT32_MAX, 4099, check);
+  check(INT32_MAX);
+}
+
 TEST(FixedSinCos, ExactValuesAtZeroAndPythagoreanIdentity) {
   CHECK(M::sin(Q(0)) == Q(0));
   CHECK(M::cos(Q(0)) == Q(1));

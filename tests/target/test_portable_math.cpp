@@ -195,6 +195,36 @@ TEST(PortableMath, SignedPowIsExactlyZeroAtZeroAndKeepsTheSign) {
   CHECK(std::isnan(P::signedPow(std::numeric_limits<float>::quiet_NaN(), 1.2f)));
 }
 
+TEST(PortableMath, SinCosIsBitIdenticalToTwoCalls) {
+  auto same = [](float u, float v) { return P::detail::bitsOf(u) == P::detail::bitsOf(v); };
+  auto check = [&](float x) {
+    float s = 0.0f, c = 0.0f;
+    P::sinCos(x, s, c);
+    CHECK(same(s, P::sin(x)));
+    CHECK(same(c, P::cos(x)));
+    auv::Math<float>::sinCos(x, s, c);
+    CHECK(same(s, auv::Math<float>::sin(x)));
+    CHECK(same(c, auv::Math<float>::cos(x)));
+  };
+  for (long i = -2000000; i <= 2000000; ++i) check(1e-5f * static_cast<float>(i));
+  // From 1e-9: below, cos's and sin's polynomials raise FE_UNDERFLOW (r^4 < FLT_MIN), in both forms.
+  for (long i = 0; i <= 200000; ++i) {
+    const float x = static_cast<float>(std::pow(10.0, -9.0 + 47.0 * static_cast<double>(i) / 200000.0));
+    check(x);
+    check(-x);
+  }
+  check(0.0f);
+  check(-0.0f);
+  check(std::numeric_limits<float>::max());
+  float s = 0.0f, c = 0.0f;
+  P::sinCos(std::numeric_limits<float>::infinity(), s, c);
+  CHECK(std::isnan(s) && std::isnan(c));
+  double ds = 0.0, dc = 0.0;
+  auv::Math<double>::sinCos(0.7, ds, dc);
+  CHECK_EQUAL(std::sin(0.7), ds);
+  CHECK_EQUAL(std::cos(0.7), dc);
+}
+
 TEST(PortableMath, SignedPowPairIsBitIdenticalToTwoCalls) {
   const float exps[] = {15.0f / 13.0f, 13.0f / 11.0f, 11.0f / 9.0f, 17.0f / 15.0f, 0.05f, 1.95f};
   auto same = [](float u, float v) { return P::detail::bitsOf(u) == P::detail::bitsOf(v); };

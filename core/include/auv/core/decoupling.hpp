@@ -32,8 +32,11 @@ template <class T>
 Attitude<T> makeAttitude(T theta_rad, T psi_rad, T pitch_limit_rad) {
   using M = Math<T>;
   const T th = M::clamp(theta_rad, -pitch_limit_rad, pitch_limit_rad);
-  return Attitude<T>{M::sin(th), M::cos(th), M::sin(psi_rad), M::cos(psi_rad),
-                     !(th == theta_rad)};
+  Attitude<T> a{};
+  M::sinCos(th, a.sin_theta, a.cos_theta);
+  M::sinCos(psi_rad, a.sin_psi, a.cos_psi);
+  a.pitch_guarded = !(th == theta_rad);
+  return a;
 }
 
 /// tau = B^-1 U.

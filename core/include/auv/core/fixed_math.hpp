@@ -242,6 +242,13 @@ struct Math<Fixed<F>> {
     return T::fromRaw(toF(fixed_detail::sinCos<F>(x.raw()).cos));
   }
 
+  /// s = sin(x), c = cos(x), bit for bit as the two calls, from one range reduction.
+  static constexpr void sinCos(T x, T& s, T& c) {
+    const fixed_detail::SinCosQ31 sc = fixed_detail::sinCos<F>(x.raw());
+    s = T::fromRaw(toF(sc.sin));
+    c = T::fromRaw(toF(sc.cos));
+  }
+
   /// tanh(x); exactly +-1 for |x| >= (F + 2) / 2 (9 in Q16.16), where the rounded value is 1.
   /// Computed as (1 - e^-2|x|) / (1 + e^-2|x|) with e^-2|x| in Q32 and one 64-bit division.
   /// Bound (Q16.16): |tanh(x) - std::tanh(x)| <= 1 LSB for every input (measured 0.5000 LSB

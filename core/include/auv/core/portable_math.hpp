@@ -142,6 +142,23 @@ inline float cos(float x) {
   return ((q + 1u) & 2u) != 0u ? -v : v;
 }
 
+/// s = sin(x) and c = cos(x), bit for bit, with one range reduction for both.
+inline void sinCos(float x, float& s, float& c) {
+  if (!detail::isFinite(x)) {
+    s = std::numeric_limits<float>::quiet_NaN();
+    c = s;
+    return;
+  }
+  std::uint32_t q = 0;
+  const float r = detail::reduceHalfPi(x, q);
+  const float ps = detail::sinPoly(r);
+  const float pc = detail::cosPoly(r);
+  const float vs = (q & 1u) != 0u ? pc : ps;
+  const float vc = (q & 1u) != 0u ? ps : pc;
+  s = (q & 2u) != 0u ? -vs : vs;
+  c = ((q + 1u) & 2u) != 0u ? -vc : vc;
+}
+
 /// e^x. See the file comment for the range and the error bound.
 inline float exp(float x) {
   constexpr float kLog2e = 1.44269504088896341f;

@@ -6,6 +6,8 @@
 //   T    fromDouble(double)   constexpr conversion of a constant; used for compile-time gains
 //   double toDouble(T)        host-side inspection only (tests, logs); never in the control step
 //   T    sin(T), cos(T)       radians, any finite argument
+//   void sinCos(T x, T& s, T& c) s = sin(x), c = cos(x), bit for bit the same as the two calls;
+//                        one range reduction where the implementation has one
 //   T    tanh(T)
 //   T    sqrt(T)              argument >= 0; negative gives 0
 //   T    exp(T)               used at start-up only (observer gains)
@@ -41,6 +43,10 @@ struct IeeeMath {
   static constexpr double toDouble(T v) { return static_cast<double>(v); }
   static T sin(T x) { return std::sin(x); }
   static T cos(T x) { return std::cos(x); }
+  static void sinCos(T x, T& s, T& c) {
+    s = std::sin(x);
+    c = std::cos(x);
+  }
   static T tanh(T x) { return std::tanh(x); }
   static T exp(T x) { return std::exp(x); }
   static T sqrt(T x) { return x > T(0) ? std::sqrt(x) : T(0); }
@@ -81,6 +87,7 @@ template <>
 struct Math<float> : detail::IeeeMath<float> {
   static float sin(float x) { return portable::sin(x); }
   static float cos(float x) { return portable::cos(x); }
+  static void sinCos(float x, float& s, float& c) { portable::sinCos(x, s, c); }
   static float tanh(float x) { return portable::tanh(x); }
   static float exp(float x) { return portable::exp(x); }
   static float signedPow(float x, float a) { return portable::signedPow(x, a); }

@@ -85,8 +85,8 @@ class HelixTrajectory final : public ITrajectory<T> {
 
  private:
   ReferenceSample<T> at(T wt, T dz, T dpsi) const {
-    const T s = M::sin(wt);
-    const T c = M::cos(wt);
+    T s{}, c{};
+    M::sinCos(wt, s, c);
     ReferenceSample<T> out;
     out.r << p_.center_x_m + p_.radius_m * s, p_.center_y_m + p_.radius_m * c, p_.z0_m + dz,
         p_.pitch_rad, p_.yaw0_rad + dpsi;

@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 #include <vector>
 
+#include "auv/sim/cli.hpp"
 #include "auv/sim/report.hpp"
 #include "auv/sim/run.hpp"
 #include "auv/sim/scenario.hpp"
@@ -53,6 +54,8 @@ scenario keys: see README.md "Scenario files"; shipped: %s
   std::exit(kExitBadInput);
 }
 
+void badInputHandler(const std::string& msg) { badInput(msg); }
+
 std::string fmt(double v, const char* f = "%.5f") {
   char b[64];
   std::snprintf(b, sizeof b, f, v);
@@ -83,26 +86,19 @@ int main(int argc, char** argv) {
 
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    auto value = [&](const char* flag) -> std::string {
-      if (i + 1 >= argc) badInput(std::string(flag) + " needs a value");
-      return argv[++i];
-    };
+    const sim::ArgCursor arg{argc, argv, i, badInputHandler};
     if (a == "-h" || a == "--help") {
       usage(stdout);
       return 0;
     } else if (a == "--controller") {
-      LawKind l{};
-      const std::string v = value("--controller");
-      if (!parseLaw(v, l)) badInput("--controller must be ntsm or ladrc, not '" + v + "'");
-      laws = {l};
+      laws = {arg.law()};
     } else if (a == "--scalar") {
-      const std::string v = value("--scalar");
-      if (!parseScalar(v, scalar)) badInput("--scalar must be double, float or fixed, not '" + v + "'");
+      scalar = arg.scalar();
     } else if (a == "--out") {
-      out_dir = value("--out");
+      out_dir = arg.value("--out");
       if (out_dir.empty()) badInput("--out needs a folder name");
     } else if (a == "--log") {
-      log_dir = value("--log");
+      log_dir = arg.value("--log");
       if (log_dir.empty()) badInput("--log needs a folder name");
     } else if (a == "--json") {
       json = true;

@@ -20,6 +20,7 @@
 #include <sys/stat.h>
 #include <vector>
 
+#include "auv/sim/cli.hpp"
 #include "auv/core/protocol.hpp"
 #include "auv/hal/posix_clock.hpp"
 #include "auv/hal/socketcan.hpp"
@@ -77,6 +78,8 @@ controller answered, or interrupted; 2 bad input; 77 the interface cannot be ope
   std::exit(kExitBadInput);
 }
 
+void badInputHandler(const std::string& msg) { badInput(msg); }
+
 struct Options {
   std::string iface, scenario, out_dir = "out";
   LawKind law = LawKind::kNtsm;
@@ -90,49 +93,38 @@ Options parseArgs(int argc, char** argv) {
   Options o;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    auto value = [&](const char* flag) -> std::string {
-      if (i + 1 >= argc) badInput(std::string(flag) + " needs a value");
-      return argv[++i];
-    };
-    auto positive = [&](const char* flag) {
-      const std::string v = value(flag);
-      double d = 0;
-      if (!host::parsePositive(v, d)) badInput(std::string(flag) + " needs a positive number, not '" + v + "'");
-      return d;
-    };
+    const sim::ArgCursor arg{argc, argv, i, badInputHandler};
     if (a == "-h" || a == "--help") {
       usage(stdout);
       std::exit(kExitOk);
     } else if (a == "--can") {
-      o.iface = value("--can");
+      o.iface = arg.value("--can");
     } else if (a == "--scenario") {
-      o.scenario = value("--scenario");
+      o.scenario = arg.value("--scenario");
     } else if (a == "--controller") {
-      const std::string v = value("--controller");
-      if (!parseLaw(v, o.law)) badInput("--controller must be ntsm or ladrc, not '" + v + "'");
+      o.law = arg.law();
     } else if (a == "--scalar") {
-      const std::string v = value("--scalar");
-      if (!parseScalar(v, o.scalar)) badInput("--scalar must be double, float or fixed, not '" + v + "'");
+      o.scalar = arg.scalar();
     } else if (a == "--mode") {
-      const std::string v = value("--mode");
+      const std::string v = arg.value("--mode");
       if (v == "lockstep") o.realtime = false;
       else if (v == "realtime") o.realtime = true;
       else badInput("--mode must be lockstep or realtime, not '" + v + "'");
     } else if (a == "--rate-hz") {
-      o.rate_hz = positive("--rate-hz");
+      o.rate_hz = arg.positive("--rate-hz");
     } else if (a == "--duration") {
-      o.duration_s = positive("--duration");
+      o.duration_s = arg.positive("--duration");
     } else if (a == "--out") {
-      o.out_dir = value("--out");
+      o.out_dir = arg.value("--out");
       if (o.out_dir.empty()) badInput("--out needs a folder name");
     } else if (a == "--json") {
       o.json = true;
     } else if (a == "--answer-timeout") {
-      o.answer_s = positive("--answer-timeout");
+      o.answer_s = arg.positive("--answer-timeout");
     } else if (a == "--start-timeout") {
-      o.start_s = positive("--start-timeout");
+      o.start_s = arg.positive("--start-timeout");
     } else if (a == "--max-missed") {
-      const std::string v = value("--max-missed");
+      const std::string v = arg.value("--max-missed");
       char* end = nullptr;
       o.max_missed = std::strtol(v.c_str(), &end, 10);
       if (v.empty() || *end != '\0' || o.max_missed < 0) badInput("--max-missed needs a count >= 0, not '" + v + "'");

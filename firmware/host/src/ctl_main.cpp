@@ -11,6 +11,7 @@
 #include <cstring>
 #include <string>
 
+#include "auv/sim/cli.hpp"
 #include "auv/app/control_task.hpp"
 #include "auv/core/fixed_eigen.hpp"
 #include "auv/core/fixed_math.hpp"
@@ -71,6 +72,8 @@ exit status: 0 stopped as above; 1 a run-time failure (nothing received, bus err
   std::exit(kExitBadInput);
 }
 
+void badInputHandler(const std::string& msg) { badInput(msg); }
+
 struct Options {
   std::string iface;
   sim::ScalarKind scalar = sim::ScalarKind::kDouble;
@@ -88,42 +91,31 @@ Options parseArgs(int argc, char** argv) {
   Options o;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    auto value = [&](const char* flag) -> std::string {
-      if (i + 1 >= argc) badInput(std::string(flag) + " needs a value");
-      return argv[++i];
-    };
-    auto positive = [&](const char* flag) {
-      const std::string v = value(flag);
-      double d = 0;
-      if (!host::parsePositive(v, d)) badInput(std::string(flag) + " needs a positive number, not '" + v + "'");
-      return d;
-    };
+    const sim::ArgCursor arg{argc, argv, i, badInputHandler};
     if (a == "-h" || a == "--help") {
       usage(stdout);
       std::exit(kExitOk);
     } else if (a == "--can") {
-      o.iface = value("--can");
+      o.iface = arg.value("--can");
     } else if (a == "--scalar") {
-      const std::string v = value("--scalar");
-      if (!sim::parseScalar(v, o.scalar)) badInput("--scalar must be double, float or fixed, not '" + v + "'");
+      o.scalar = arg.scalar();
     } else if (a == "--controller") {
-      const std::string v = value("--controller");
-      if (!sim::parseLaw(v, o.law)) badInput("--controller must be ntsm or ladrc, not '" + v + "'");
+      o.law = arg.law();
     } else if (a == "--scenario") {
-      o.scenario = value("--scenario");
+      o.scenario = arg.value("--scenario");
     } else if (a == "--rate-hz") {
-      o.rate_hz = positive("--rate-hz");
+      o.rate_hz = arg.positive("--rate-hz");
     } else if (a == "--mode") {
-      const std::string v = value("--mode");
+      const std::string v = arg.value("--mode");
       if (v == "lockstep") o.realtime = false;
       else if (v == "realtime") o.realtime = true;
       else badInput("--mode must be lockstep or realtime, not '" + v + "'");
     } else if (a == "--duration") {
-      o.duration_s = positive("--duration");
+      o.duration_s = arg.positive("--duration");
     } else if (a == "--idle-timeout") {
-      o.idle_s = positive("--idle-timeout");
+      o.idle_s = arg.positive("--idle-timeout");
     } else if (a == "--start-timeout") {
-      o.start_s = positive("--start-timeout");
+      o.start_s = arg.positive("--start-timeout");
     } else if (a == "--quiet") {
       o.quiet = true;
     } else {

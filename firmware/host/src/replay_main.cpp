@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "auv/sim/cli.hpp"
 #include "auv/app/control_task.hpp"
 #include "auv/core/fixed_eigen.hpp"
 #include "auv/core/fixed_math.hpp"
@@ -56,6 +57,8 @@ exit status: 0 replayed (with --expect-commands: identical, and at least one com
   std::fprintf(stderr, "auv-replay: error: %s\n", msg.c_str());
   std::exit(kExitBadInput);
 }
+
+void badInputHandler(const std::string& msg) { badInput(msg); }
 
 struct Options {
   std::string log, scenario, iface;
@@ -161,28 +164,22 @@ int main(int argc, char** argv) {
   Options o;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    auto value = [&](const char* flag) -> std::string {
-      if (i + 1 >= argc) badInput(std::string(flag) + " needs a value");
-      return argv[++i];
-    };
+    const sim::ArgCursor arg{argc, argv, i, badInputHandler};
     if (a == "-h" || a == "--help") {
       usage(stdout);
       return kExitOk;
     } else if (a == "--log") {
-      o.log = value("--log");
+      o.log = arg.value("--log");
     } else if (a == "--scenario") {
-      o.scenario = value("--scenario");
+      o.scenario = arg.value("--scenario");
     } else if (a == "--iface") {
-      o.iface = value("--iface");
+      o.iface = arg.value("--iface");
     } else if (a == "--scalar") {
-      const std::string v = value("--scalar");
-      if (!sim::parseScalar(v, o.scalar)) badInput("--scalar must be double, float or fixed, not '" + v + "'");
+      o.scalar = arg.scalar();
     } else if (a == "--controller") {
-      const std::string v = value("--controller");
-      if (!sim::parseLaw(v, o.law)) badInput("--controller must be ntsm or ladrc, not '" + v + "'");
+      o.law = arg.law();
     } else if (a == "--rate-hz") {
-      const std::string v = value("--rate-hz");
-      if (!host::parsePositive(v, o.rate_hz)) badInput("--rate-hz needs a positive number, not '" + v + "'");
+      o.rate_hz = arg.positive("--rate-hz");
     } else if (a == "--expect-commands") {
       o.expect = true;
     } else {

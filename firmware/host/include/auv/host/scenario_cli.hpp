@@ -39,14 +39,4 @@ inline bool loadHostScenario(const std::string& path, double rate_hz, double dur
   return true;
 }
 
-/// Parses a positive finite number; false otherwise.
-inline bool parsePositive(const std::string& text, double& out) {
-  if (text.empty()) return false;
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (end == nullptr || *end != '\0' || !std::isfinite(v) || v <= 0) return false;
-  out = v;
-  return true;
-}
-
 }  // namespace auv::host

@@ -96,16 +96,28 @@ class ThrustAllocator {
   /// Allocates tau; saturates keeping its direction. Non-finite input gives zero force.
   Result allocate(const Vec5<T>& tau) const {
     Result out;
+    if (allocateForces(tau, out)) out.tau_applied = t_ * out.force_n;
+    return out;
+  }
+
+  /// allocate() without its last product: force_n and scale are the same bits, tau_applied is
+  /// zero. For a caller that computes the applied thrust from forces it quantises further
+  /// (produced()). Returns false where allocate() gives zero force (not configured, non-finite
+  /// input).
+  bool allocateForces(const Vec5<T>& tau, Result& out) const {
     out.scale = T(1);
     out.force_n.setZero();
     out.tau_applied.setZero();
-    if (!ok_) return out;
+    if (!ok_) return false;
     for (Eigen::Index k = 0; k < 5; ++k)
-      if (!Math<T>::isFinite(tau(k))) return out;
+      if (!Math<T>::isFinite(tau(k))) return false;
     out.force_n = pinv_ * tau;
     T worst = T(1);
-    for (Eigen::Index i = 0; i < Eigen::Index(N); ++i)
-      worst = Math<T>::max(worst, Math<T>::abs(out.force_n(i)) / limit_(i));
+    // A ratio at or below 1 cannot raise worst: divide only for the forces over their limit.
+    for (Eigen::Index i = 0; i < Eigen::Index(N); ++i) {
+      const T f = Math<T>::abs(out.force_n(i));
+      if (f > limit_(i)) worst = Math<T>::max(worst, f / limit_(i));
+    }
     if (worst > T(1)) {
       out.scale = T(1) / worst;
       out.force_n *= out.scale;
@@ -113,8 +125,7 @@ class ThrustAllocator {
       for (Eigen::Index i = 0; i < Eigen::Index(N); ++i)
         out.force_n(i) = Math<T>::clamp(out.force_n(i), -limit_(i), limit_(i));
     }
-    out.tau_applied = t_ * out.force_n;
-    return out;
+    return true;
   }
 
   /// The generalised force that given thruster forces produce (the plant's side).

@@ -186,7 +186,9 @@ class ControlTask {
                            Io::fromTenThousandths(s.z), Io::fromTenThousandths(s.theta),
                            Io::fromTenThousandths(s.psi)};
     const ControlOutput<T> out = ctl_.update(m, traj_.sampleStep(static_cast<std::int32_t>(step_)));
-    const typename Allocator::Result a = alloc_.allocate(out.tau);
+    // tau_applied comes from the quantised commands below, not from the allocator's forces.
+    typename Allocator::Result a;
+    (void)alloc_.allocateForces(out.tau, a);
 
     proto::ThrusterCommandRaw cmd{};
     cmd.sample_index = s.sample_index;

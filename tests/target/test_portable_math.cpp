@@ -207,11 +207,16 @@ TEST(PortableMath, SinCosIsBitIdenticalToTwoCalls) {
     CHECK(same(c, auv::Math<float>::cos(x)));
   };
   for (long i = -2000000; i <= 2000000; ++i) check(1e-5f * static_cast<float>(i));
-  // From 1e-9: below, cos's and sin's polynomials raise FE_UNDERFLOW (r^4 < FLT_MIN), in both forms.
+  // Down to the smallest normal float (the IEEE754 plugin fails the test on any FE_UNDERFLOW);
+  // subnormals built from their bits (a double -> float conversion would underflow).
   for (long i = 0; i <= 200000; ++i) {
-    const float x = static_cast<float>(std::pow(10.0, -9.0 + 47.0 * static_cast<double>(i) / 200000.0));
+    const float x = static_cast<float>(std::pow(10.0, -37.0 + 75.0 * static_cast<double>(i) / 200000.0));
     check(x);
     check(-x);
+  }
+  for (std::uint32_t bits = 1; bits < 0x00800000u; bits = bits * 3u + 1u) {
+    check(P::detail::fromBits(bits));
+    check(-P::detail::fromBits(bits));
   }
   check(0.0f);
   check(-0.0f);

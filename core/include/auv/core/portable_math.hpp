@@ -73,12 +73,19 @@ inline float pow2i(std::int32_t n) {
 
 /// sin(r) and cos(r) for |r| <= pi/4 + 1/32 (Cephes sinf/cosf polynomials; the margin covers
 /// the rounding of x * 2/pi in the range reduction).
+/// Below 2^-14 the correction terms are under half an ulp of the result (sin r rounds to r, cos r
+/// to 1), and for |r| below about 3e-10 they would underflow and raise FE_UNDERFLOW: returned
+/// directly.
+inline constexpr float kTinyAngle = 6.103515625e-05f;  // 2^-14
+
 inline float sinPoly(float r) {
+  if (r < kTinyAngle && r > -kTinyAngle) return r;
   const float z = r * r;
   return ((-1.9515295891e-4f * z + 8.3321608736e-3f) * z - 1.6666654611e-1f) * z * r + r;
 }
 
 inline float cosPoly(float r) {
+  if (r < kTinyAngle && r > -kTinyAngle) return 1.0f;
   const float z = r * r;
   return ((2.443315711809948e-5f * z - 1.388731625493765e-3f) * z + 4.166664568298827e-2f) * z * z -
          0.5f * z + 1.0f;
@@ -127,6 +134,7 @@ inline float exp2PolyMinusOne(float f) {
 /// sin(x), radians. See the file comment for the error bound.
 inline float sin(float x) {
   if (!detail::isFinite(x)) return std::numeric_limits<float>::quiet_NaN();
+  if (x < detail::kTinyAngle && x > -detail::kTinyAngle) return x;  // also keeps subnormals exact
   std::uint32_t q = 0;
   const float r = detail::reduceHalfPi(x, q);
   const float v = (q & 1u) != 0u ? detail::cosPoly(r) : detail::sinPoly(r);
@@ -136,6 +144,7 @@ inline float sin(float x) {
 /// cos(x), radians. See the file comment for the error bound.
 inline float cos(float x) {
   if (!detail::isFinite(x)) return std::numeric_limits<float>::quiet_NaN();
+  if (x < detail::kTinyAngle && x > -detail::kTinyAngle) return 1.0f;
   std::uint32_t q = 0;
   const float r = detail::reduceHalfPi(x, q);
   const float v = (q & 1u) != 0u ? detail::sinPoly(r) : detail::cosPoly(r);
@@ -147,6 +156,11 @@ inline void sinCos(float x, float& s, float& c) {
   if (!detail::isFinite(x)) {
     s = std::numeric_limits<float>::quiet_NaN();
     c = s;
+    return;
+  }
+  if (x < detail::kTinyAngle && x > -detail::kTinyAngle) {
+    s = x;
+    c = 1.0f;
     return;
   }
   std::uint32_t q = 0;

@@ -64,3 +64,14 @@ set_tests_properties(target.selftest_m4f_float_matches_host target.selftest_m3_f
   PROPERTIES LABELS target FAIL_REGULAR_EXPRESSION "FAIL:|FAULT" TIMEOUT 300)
 set_tests_properties(target.bench_m4f_float target.bench_m4f_float_libm target.bench_m3_fixed
   PROPERTIES LABELS target FAIL_REGULAR_EXPRESSION "FAIL:|FAULT" TIMEOUT 300)
+
+# The board port's own checks (exit code through semihosting, HardFault report, the links that
+# must fail on malloc and operator new, the image check that must fail on double arithmetic,
+# deterministic instruction counts), run in each cross build's tree.
+foreach(_p m4f m3)
+  add_test(NAME target.board_checks_${_p}
+    COMMAND ${CMAKE_CTEST_COMMAND} --test-dir ${PROJECT_SOURCE_DIR}/build/${_p}/firmware/board/mps2/checks
+            --output-on-failure --no-tests=error)
+  set_tests_properties(target.board_checks_${_p} PROPERTIES
+    FIXTURES_REQUIRED target_${_p} LABELS target TIMEOUT 600)
+endforeach()

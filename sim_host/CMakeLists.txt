@@ -1,4 +1,6 @@
-# Host-only: the plant simulator, scenarios, metrics and the auv-sim main program.
+# Host-only: the plant simulator, scenarios, metrics, the auv-sim main program, and (hil/) the
+# host programs around the firmware's control task (auv-ctl, auv-replay).
+add_subdirectory(hil)
 add_library(auv_sim STATIC src/plant.cpp src/scenario.cpp src/metrics.cpp src/run.cpp src/plant_node.cpp
                            src/report.cpp)
 target_include_directories(auv_sim PUBLIC include)

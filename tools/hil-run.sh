@@ -22,7 +22,7 @@ candump. Results in OUT (one set per case <scenario>_<controller>_<scalar>):
   exit-codes.txt               "CASE plant=RC ctl=RC candump=RC" per case
 
 options:
-  --build DIR               build tree with firmware/host/auv-ctl and sim_host/auv-plant
+  --build DIR               build tree with sim_host/hil/auv-ctl and sim_host/auv-plant
   --iface NAME              interface (default $AUV_VM_IFACE, else vcan0)
   --out DIR                 results (default $AUV_VM_OUT, else ./hil-out)
   --mode lockstep|realtime  (default lockstep)
@@ -69,7 +69,7 @@ done
 [[ -n $build ]] || { usage >&2; die "$kUsage" "--build DIR is required"; }
 [[ ${#scenarios[@]} -gt 0 ]] || { usage >&2; die "$kUsage" "no SCENARIO given"; }
 case "$mode" in lockstep|realtime) ;; *) die "$kUsage" "--mode must be lockstep or realtime" ;; esac
-ctl=$build/firmware/host/auv-ctl
+ctl=$build/sim_host/hil/auv-ctl
 plant=$build/sim_host/auv-plant
 for p in "$ctl" "$plant"; do [[ -x $p ]] || die "$kUsage" "$p not found (build it first)"; done
 command -v candump >/dev/null || die "$kUsage" "candump not found (apt-get install can-utils)"

@@ -38,7 +38,7 @@ while [[ $# -gt 0 ]]; do
 done
 [[ -n $build && -n $out && ${#scenarios[@]} -gt 0 ]] || { echo "$me: usage: see the header of $0" >&2; exit 2; }
 sim=$build/sim_host/auv-sim
-replay=$build/firmware/host/auv-replay
+replay=$build/sim_host/hil/auv-replay
 
 scenario_name() { sed -n 's/^[[:space:]]*name[[:space:]]*=[[:space:]]*\([^[:space:]#]*\).*/\1/p' "$1" | head -n 1; }
 

@@ -1,4 +1,5 @@
-# Host programs around the firmware's control task (Linux only, never in an MCU image):
+# Host programs around the firmware's control task (Linux only, never in an MCU image; here in
+# sim_host/ because they use the standard library's heap, which firmware/ does not):
 #   auv-ctl     the controller on a SocketCAN interface (auv_app + auv_hal_socketcan + auv_hal_posix)
 #   auv-replay  a candump log replayed into the controller offline, over the in-memory bus
 # Both read the controller side of a scenario with the host simulator's parser (auv_sim): that is
@@ -11,7 +12,7 @@ endif()
 add_library(auv_host_candump STATIC src/candump.cpp)
 target_include_directories(auv_host_candump PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(auv_host_candump PUBLIC auv_core)
-auv_firmware_flags(auv_host_candump)
+auv_host_flags(auv_host_candump)
 
 # Header-only: lockstep time and the shared scenario options.
 add_library(auv_host INTERFACE)

@@ -1,4 +1,4 @@
-// Heading unwrapping and wrapPi (core/include/auv/core/heading.hpp). Oracle: the true
+// Heading unwrapping (core/include/auv/core/heading.hpp). Oracle: the true
 // continuous heading in double, wrapped by std::remainder to produce the compass samples.
 #include <cmath>
 #include <vector>
@@ -11,7 +11,6 @@
 namespace {
 
 using auv::HeadingUnwrapper;
-using auv::wrapPi;
 using auv::test::ScalarInfo;
 
 constexpr double kPi = 3.14159265358979323846;
@@ -135,27 +134,4 @@ TEST(Heading, FirstSampleBranchChoiceFloat) {
   const float d = static_cast<float>(kPi / 180);
   HeadingUnwrapper<float> u;
   DOUBLES_EQUAL(181 * kPi / 180, static_cast<double>(u.update(-179 * d, 179 * d)), 1e-6);
-}
-
-TEST(Heading, WrapPiMapsIntoHalfOpenIntervalAndKeepsTheAngle) {
-  DOUBLES_EQUAL(kPi, wrapPi(kPi), 0);
-  DOUBLES_EQUAL(kPi, wrapPi(-kPi), 1e-15);  // -pi is outside (-pi, pi]
-  DOUBLES_EQUAL(0.0, wrapPi(2 * kPi), 1e-15);
-  DOUBLES_EQUAL(kPi - 0.1, wrapPi(3 * kPi - 0.1), 1e-14);
-  for (double x = -200.0; x <= 200.0; x += 0.37) {
-    const double w = wrapPi(x);
-    CHECK(w > -kPi && w <= kPi);
-    const double k = (x - w) / (2 * kPi);
-    DOUBLES_EQUAL(std::round(k), k, 1e-12);
-    DOUBLES_EQUAL(compass(x), w, 1e-12);
-  }
-  for (float x = -200.0f; x <= 200.0f; x += 0.37f) {
-    const float w = wrapPi(x);
-    CHECK(w > -static_cast<float>(kPi) && w <= static_cast<float>(kPi));
-    // wrapPi subtracts 2 pi n times (n = |x| / 2 pi); each subtraction is off by the float
-    // error of 2 pi (1.7e-7) plus a rounding of the running value (<= ulp(|x|) / 2).
-    const double n = std::ceil(std::fabs(static_cast<double>(x)) / (2 * kPi));
-    const double bound = n * (1.75e-7 + auv::test::epsOf<float>() * std::fabs(x)) + 1e-6;
-    DOUBLES_EQUAL(compass(static_cast<double>(x)), static_cast<double>(w), bound);
-  }
 }

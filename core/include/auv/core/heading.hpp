@@ -47,14 +47,4 @@ class HeadingUnwrapper {
   bool initialised_{false};
 };
 
-/// Wraps an angle to (-pi, pi]. For |x| <= 1000 rad.
-template <class T>
-T wrapPi(T x) {
-  const T pi = sc<T>(3.14159265358979323846);
-  const T two_pi = sc<T>(6.28318530717958647692);
-  while (x > pi) x = x - two_pi;
-  while (x <= -pi) x = x + two_pi;
-  return x;
-}
-
 }  // namespace auv

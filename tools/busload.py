@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Worst-case CAN bus load of the AUV protocol, computed from the DBC.
 
   busload.py [--dbc firmware/protocol/auv.dbc] [--rates 20 100] [--bitrate 500000] [--markdown]

@@ -9,6 +9,9 @@
 # Exit 2 on usage errors. Uses arm-none-eabi-nm (override with NM=...).
 set -euo pipefail
 NM=${NM:-arm-none-eabi-nm}
+if [[ "${1:-}" == "-h" || "${1:-}" == "--help" ]]; then
+  sed -n '2,9p' "$0" | sed 's/^# \{0,1\}//'; exit 0
+fi
 if [[ $# -ne 1 || ! -f "$1" ]]; then
   echo "usage: tools/check-image.sh IMAGE.elf" >&2; exit 2
 fi

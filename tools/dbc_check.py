@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Proves that firmware/protocol/auv.dbc and our C++ codec (core/protocol) describe the same bus.
 
   dbc_check.py --dbc firmware/protocol/auv.dbc --vectors build/.../auv-dbc-vectors

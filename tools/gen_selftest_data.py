@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Writes the recorded navigation samples of the self-test and benchmark images as a C++ array.
 
     tools/gen_selftest_data.py CSV OUT.inc
@@ -38,8 +38,12 @@ def wrap_pi(psi):
 
 
 def main():
+    if len(sys.argv) == 2 and sys.argv[1] in ("-h", "--help"):
+        print(__doc__)
+        return 0
     if len(sys.argv) != 3:
-        sys.exit(__doc__)
+        print(__doc__, file=sys.stderr)
+        return 2
     rows = []
     with open(sys.argv[1], newline="") as f:
         for rec in csv.DictReader(f):
@@ -58,4 +62,4 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

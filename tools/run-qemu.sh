@@ -23,6 +23,11 @@ usage() {
   echo "usage: tools/run-qemu.sh --board an386|an385 IMAGE.elf [--timeout S] [--expect-exit N] [--insn-count [--insn-out FILE]]" >&2
   exit 2
 }
+help() {
+  echo "usage: tools/run-qemu.sh --board an386|an385 IMAGE.elf [--timeout S] [--expect-exit N] [--insn-count [--insn-out FILE]]"
+  sed -n '2,20p' "$0" | sed -n 's/^# \{0,1\}//p'
+  exit 0
+}
 board="" image="" timeout_s=60 insn=0 insn_out="" expect=""
 while [[ $# -gt 0 ]]; do
   case "$1" in
@@ -31,7 +36,7 @@ while [[ $# -gt 0 ]]; do
     --expect-exit) [[ $# -ge 2 && "$2" =~ ^[0-9]+$ ]] || usage; expect=$2; shift 2 ;;
     --insn-count) insn=1; shift ;;
     --insn-out) [[ $# -ge 2 ]] || usage; insn=1; insn_out=$2; shift 2 ;;
-    -h|--help) usage ;;
+    -h|--help) help ;;
     -*) echo "run-qemu.sh: unknown option $1" >&2; usage ;;
     *) [[ -z "$image" ]] || usage; image=$1; shift ;;
   esac

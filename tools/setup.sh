@@ -8,6 +8,8 @@ if [[ "${1:-}" == "--all" ]]; then
   pkgs+=(gcc-arm-none-eabi libstdc++-arm-none-eabi-newlib libnewlib-arm-none-eabi
          qemu-system-arm qemu-system-x86 busybox-static cpio can-utils python3-can
          python3-canmatrix libfixmath-dev)
+elif [[ "${1:-}" == "-h" || "${1:-}" == "--help" ]]; then
+  sed -n '2,4p' "$0" | sed 's/^# \{0,1\}//'; exit 0
 elif [[ $# -gt 0 ]]; then
   echo "usage: tools/setup.sh [--all]" >&2; exit 2
 fi

@@ -23,7 +23,8 @@ for a in "$@"; do
   case "$a" in
     --no-build) build=0 ;;
     --no-host) host=0 ;;
-    *) sed -n '2,20p' "$0" >&2; exit 2 ;;
+    -h|--help) sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2 ;;
   esac
 done
 cd "$root"

@@ -54,8 +54,6 @@ scenario keys: see README.md "Scenario files"; shipped: %s
   std::exit(kExitBadInput);
 }
 
-void badInputHandler(const std::string& msg) { badInput(msg); }
-
 std::string fmt(double v, const char* f = "%.5f") {
   char b[64];
   std::snprintf(b, sizeof b, f, v);
@@ -86,7 +84,7 @@ int main(int argc, char** argv) {
 
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    const sim::ArgCursor arg{argc, argv, i, badInputHandler};
+    const sim::ArgCursor arg{argc, argv, i, badInput};
     if (a == "-h" || a == "--help") {
       usage(stdout);
       return 0;

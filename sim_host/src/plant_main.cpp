@@ -78,8 +78,6 @@ controller answered, or interrupted; 2 bad input; 77 the interface cannot be ope
   std::exit(kExitBadInput);
 }
 
-void badInputHandler(const std::string& msg) { badInput(msg); }
-
 struct Options {
   std::string iface, scenario, out_dir = "out";
   LawKind law = LawKind::kNtsm;
@@ -93,7 +91,7 @@ Options parseArgs(int argc, char** argv) {
   Options o;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    const sim::ArgCursor arg{argc, argv, i, badInputHandler};
+    const sim::ArgCursor arg{argc, argv, i, badInput};
     if (a == "-h" || a == "--help") {
       usage(stdout);
       std::exit(kExitOk);

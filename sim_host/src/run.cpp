@@ -7,6 +7,7 @@
 #include "auv/core/fixed_eigen.hpp"
 #include "auv/core/fixed_math.hpp"
 #include "auv/hal/memory_can.hpp"
+#include "auv/sim/forwarding_bus.hpp"
 #include "auv/sim/plant_node.hpp"
 #include "auv/sim/task_config.hpp"
 
@@ -40,27 +41,19 @@ bool parseLaw(const std::string& s, LawKind& out) {
 namespace {
 
 /// Forwards to a port and shows every accepted push to the tap.
-class TappedBus final : public hal::ICanBus {
+class TappedBus final : public ForwardingCanBus {
  public:
   TappedBus(hal::ICanBus& inner, IFrameTap* tap, const std::uint64_t& now_us)
-      : inner_(inner), tap_(tap), now_us_(now_us) {}
+      : ForwardingCanBus(inner), tap_(tap), now_us_(now_us) {}
   ~TappedBus() = default;
 
   hal::PushResult push(std::uint64_t deadline_us, const CanFrame& f) noexcept override {
-    const hal::PushResult r = inner_.push(deadline_us, f);
+    const hal::PushResult r = inner().push(deadline_us, f);
     if (r == hal::PushResult::Accepted && tap_ != nullptr) tap_->onFrame(now_us_, f);
     return r;
   }
-  hal::PopResult pop(CanFrame& out) noexcept override { return inner_.pop(out); }
-  hal::FilterResult setFilters(const hal::CanFilter* f, std::size_t n) noexcept override {
-    return inner_.setFilters(f, n);
-  }
-  bool waitReadable(std::uint64_t d) noexcept override { return inner_.waitReadable(d); }
-  bool waitWritable(std::uint64_t d) noexcept override { return inner_.waitWritable(d); }
-  hal::CanBusStats stats() const noexcept override { return inner_.stats(); }
 
  private:
-  hal::ICanBus& inner_;
   IFrameTap* tap_;
   const std::uint64_t& now_us_;
 };

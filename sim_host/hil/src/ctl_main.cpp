@@ -12,6 +12,7 @@
 #include <string>
 
 #include "auv/sim/cli.hpp"
+#include "auv/sim/forwarding_bus.hpp"
 #include "auv/app/control_task.hpp"
 #include "auv/core/fixed_eigen.hpp"
 #include "auv/core/fixed_math.hpp"
@@ -72,8 +73,6 @@ exit status: 0 stopped as above; 1 a run-time failure (nothing received, bus err
   std::exit(kExitBadInput);
 }
 
-void badInputHandler(const std::string& msg) { badInput(msg); }
-
 struct Options {
   std::string iface;
   sim::ScalarKind scalar = sim::ScalarKind::kDouble;
@@ -91,7 +90,7 @@ Options parseArgs(int argc, char** argv) {
   Options o;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    const sim::ArgCursor arg{argc, argv, i, badInputHandler};
+    const sim::ArgCursor arg{argc, argv, i, badInput};
     if (a == "-h" || a == "--help") {
       usage(stdout);
       std::exit(kExitOk);
@@ -141,9 +140,9 @@ const char* modeName(proto::Mode m) {
 /// The task's push deadlines are on the task's time, which in lockstep is the sample's own time,
 /// not the port's clock: this forwards each frame with the same slack re-based onto the port's
 /// clock (deadline - task_now + port_now).
-class RebasedDeadlineBus final : public hal::ICanBus {
+class RebasedDeadlineBus final : public sim::ForwardingCanBus {
  public:
-  explicit RebasedDeadlineBus(hal::ICanBus& inner) : inner_(inner) {}
+  explicit RebasedDeadlineBus(hal::ICanBus& inner) : ForwardingCanBus(inner) {}
   ~RebasedDeadlineBus() = default;
   /// The now_us of the task call in progress; until set, deadlines are slack from time 0.
   void setTaskNow(const std::uint64_t* task_now_us) { task_now_us_ = task_now_us; }
@@ -151,18 +150,10 @@ class RebasedDeadlineBus final : public hal::ICanBus {
   hal::PushResult push(std::uint64_t deadline_us, const CanFrame& f) noexcept override {
     const std::uint64_t task_now = task_now_us_ != nullptr ? *task_now_us_ : 0U;
     const std::uint64_t slack = deadline_us > task_now ? deadline_us - task_now : 0U;
-    return inner_.push(hal::posixMonotonicNowUs() + slack, f);
+    return inner().push(hal::posixMonotonicNowUs() + slack, f);
   }
-  hal::PopResult pop(CanFrame& out) noexcept override { return inner_.pop(out); }
-  hal::FilterResult setFilters(const hal::CanFilter* f, std::size_t n) noexcept override {
-    return inner_.setFilters(f, n);
-  }
-  bool waitReadable(std::uint64_t d) noexcept override { return inner_.waitReadable(d); }
-  bool waitWritable(std::uint64_t d) noexcept override { return inner_.waitWritable(d); }
-  hal::CanBusStats stats() const noexcept override { return inner_.stats(); }
 
  private:
-  hal::ICanBus& inner_;
   const std::uint64_t* task_now_us_ = nullptr;
 };
 

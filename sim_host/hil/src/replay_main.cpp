@@ -58,8 +58,6 @@ exit status: 0 replayed (with --expect-commands: identical, and at least one com
   std::exit(kExitBadInput);
 }
 
-void badInputHandler(const std::string& msg) { badInput(msg); }
-
 struct Options {
   std::string log, scenario, iface;
   sim::ScalarKind scalar = sim::ScalarKind::kDouble;
@@ -164,7 +162,7 @@ int main(int argc, char** argv) {
   Options o;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    const sim::ArgCursor arg{argc, argv, i, badInputHandler};
+    const sim::ArgCursor arg{argc, argv, i, badInput};
     if (a == "-h" || a == "--help") {
       usage(stdout);
       return kExitOk;

@@ -273,7 +273,8 @@ def check_decoder(db, vectors):
 
     faults = ["SensorTimeout", "CrcErrorSeen", "CounterErrorSeen", "LengthErrorSeen",
               "RangeErrorSeen", "MismatchSeen", "DecouplingGuard", "OutputSaturated",
-              "NonFiniteOutput", "CycleOverrun", "BusError", "TxOverflow"]
+              "NonFiniteOutput", "CycleOverrun", "BusError", "TxOverflow", "StaleSampleSeen",
+              "LateSampleSeen"]
     for k in range(6):
         raw = {"Mode": k % 4, "SampleIndex": rng.randint(0, 65535), "SampleAge": rng.randint(0, 255)}
         raw.update({f: rng.randint(0, 1) for f in faults})

@@ -52,6 +52,13 @@ std::uint8_t frameCrc(std::uint16_t data_id, const CanFrame& frame) noexcept {
   return static_cast<std::uint8_t>(crc ^ kCrcXorOut);
 }
 
+namespace {
+/// Forward step from a to b modulo the counter modulo, 0..14.
+unsigned counterStep(std::uint8_t a, std::uint8_t b) {
+  return (static_cast<unsigned>(b) + kCounterModulo - static_cast<unsigned>(a)) % kCounterModulo;
+}
+}  // namespace
+
 void protect(const Config& config, ProtectState& state, CanFrame& frame) noexcept {
   const std::uint8_t counter = state.counter <= kCounterMax ? state.counter : 0U;
   frame.len = static_cast<std::uint8_t>(kProtectedLen);
@@ -74,22 +81,33 @@ Status check(const Config& config, CheckState& state, const CanFrame& frame) noe
   if (!state.synced) {
     state.synced = true;
     state.last_counter = counter;
+    state.have_candidate = false;
     return Status::Initial;
   }
-  const unsigned delta =
-      (static_cast<unsigned>(counter) + kCounterModulo - static_cast<unsigned>(state.last_counter)) %
-      kCounterModulo;
   unsigned max_delta = config.max_delta_counter;
   if (max_delta == 0U) max_delta = 1U;
   if (max_delta > kCounterMax) max_delta = kCounterMax;
+  const unsigned delta = counterStep(state.last_counter, counter);
   if (delta == 0U) {
     return Status::Repeated;
   }
-  state.last_counter = counter;
-  if (delta == 1U) {
-    return Status::Ok;
+  if (delta <= max_delta) {
+    state.last_counter = counter;
+    state.have_candidate = false;
+    return delta == 1U ? Status::Ok : Status::OkSomeLost;
   }
-  return delta <= max_delta ? Status::OkSomeLost : Status::Skipped;
+  // Out of sequence. Moving the sequence to this frame would make a single late or replayed
+  // frame cost the good frame after it; only a second frame in sequence with it resyncs.
+  if (state.have_candidate) {
+    const unsigned from_candidate = counterStep(state.candidate, counter);
+    if (from_candidate != 0U && from_candidate <= max_delta) {
+      state.last_counter = counter;
+      state.have_candidate = false;
+      return Status::Initial;
+    }
+  }
+  state.candidate = counter;
+  state.have_candidate = true;
+  return Status::Skipped;
 }
-
 }  // namespace auv::e2e

@@ -75,6 +75,9 @@ void countError(ErrorCounters& c, FrameStatus st) noexcept {
     case FrameStatus::Mismatch:
       saturatingIncrement(c.mismatch);
       break;
+    case FrameStatus::Stale:
+      saturatingIncrement(c.stale);
+      break;
   }
 }
 
@@ -211,8 +214,12 @@ SensorSampleAssembler::SensorSampleAssembler(std::uint8_t max_delta_counter) noe
 FrameStatus SensorSampleAssembler::push(const CanFrame& f) noexcept {
   std::size_t slot = 0;
   if (!slotFor(f, kNavFirst, kNavFrameCount, slot)) return FrameStatus::NotHandled;
-  FrameStatus st = fromE2e(e2e::check(config_[slot], e2e_[slot], f));
+  // The sequence state is committed only for a frame that passes every check below (or is
+  // Skipped, which records its resync candidate): a dropped frame must not move it.
+  e2e::CheckState seq = e2e_[slot];
+  FrameStatus st = fromE2e(e2e::check(config_[slot], seq, f));
   if (st != FrameStatus::Accepted) {
+    if (st == FrameStatus::Skipped) e2e_[slot] = seq;
     countError(counters_, st);
     return st;
   }
@@ -244,11 +251,23 @@ FrameStatus SensorSampleAssembler::push(const CanFrame& f) noexcept {
     return st;
   }
   const std::uint16_t index = le::loadU16(&f.data[6]);
+  if (window_) {
+    const auto ahead = static_cast<std::uint16_t>(index - window_base_);
+    if (ahead == 0U || ahead > window_ahead_) {
+      countError(counters_, FrameStatus::Stale);
+      return FrameStatus::Stale;
+    }
+  }
   const auto bit = static_cast<std::uint8_t>(1U << slot);
-  switch (tracker_.add(index, bit, kNavFullMask, counters_)) {
+  const detail::SampleTracker::Result tracked = tracker_.add(index, bit, kNavFullMask, counters_);
+  if (tracked == detail::SampleTracker::Result::Mismatch) {
+    countError(counters_, FrameStatus::Mismatch);
+    return FrameStatus::Mismatch;
+  }
+  e2e_[slot] = seq;
+  switch (tracked) {
     case detail::SampleTracker::Result::Mismatch:
-      countError(counters_, FrameStatus::Mismatch);
-      return FrameStatus::Mismatch;
+      break;
     case detail::SampleTracker::Result::Added:
       partial_ = fields;
       partial_.sample_index = index;
@@ -270,11 +289,23 @@ bool SensorSampleAssembler::popSample(NavSampleRaw& out) noexcept {
 }
 
 void SensorSampleAssembler::reset() noexcept {
-  for (auto& s : e2e_) s = e2e::CheckState{};
+  resetSequences();
   tracker_.reset();
   partial_ = NavSampleRaw{};
   fresh_ = false;
 }
+
+void SensorSampleAssembler::resetSequences() noexcept {
+  for (auto& s : e2e_) s = e2e::CheckState{};
+}
+
+void SensorSampleAssembler::setIndexWindow(std::uint16_t base, std::uint16_t max_ahead) noexcept {
+  window_base_ = base;
+  window_ahead_ = max_ahead;
+  window_ = true;
+}
+
+void SensorSampleAssembler::clearIndexWindow() noexcept { window_ = false; }
 
 ThrusterCommandAssembler::ThrusterCommandAssembler(std::uint8_t thruster_count,
                                                    std::uint8_t max_delta_counter) noexcept
@@ -290,8 +321,10 @@ ThrusterCommandAssembler::ThrusterCommandAssembler(std::uint8_t thruster_count,
 FrameStatus ThrusterCommandAssembler::push(const CanFrame& f) noexcept {
   std::size_t slot = 0;
   if (!slotFor(f, kThrFirst, frames_, slot)) return FrameStatus::NotHandled;
-  FrameStatus st = fromE2e(e2e::check(config_[slot], e2e_[slot], f));
+  e2e::CheckState seq = e2e_[slot];  // committed only for a frame taken (see the sensor side)
+  FrameStatus st = fromE2e(e2e::check(config_[slot], seq, f));
   if (st != FrameStatus::Accepted) {
+    if (st == FrameStatus::Skipped) e2e_[slot] = seq;
     countError(counters_, st);
     return st;
   }
@@ -309,10 +342,15 @@ FrameStatus ThrusterCommandAssembler::push(const CanFrame& f) noexcept {
   fields.cmd[2U * slot + 1U] = b;
   fields.sample_index = index;
   fields.count = count_;
-  switch (tracker_.add(index, bit, full, counters_)) {
+  const detail::SampleTracker::Result tracked = tracker_.add(index, bit, full, counters_);
+  if (tracked == detail::SampleTracker::Result::Mismatch) {
+    countError(counters_, FrameStatus::Mismatch);
+    return FrameStatus::Mismatch;
+  }
+  e2e_[slot] = seq;
+  switch (tracked) {
     case detail::SampleTracker::Result::Mismatch:
-      countError(counters_, FrameStatus::Mismatch);
-      return FrameStatus::Mismatch;
+      break;
     case detail::SampleTracker::Result::Added:
       partial_ = fields;
       break;

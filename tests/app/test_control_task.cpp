@@ -5,13 +5,10 @@
 //
 // Every kind of bad frame is dropped, counted (CtrlErrors and the status fault flags) and never
 // acted upon: no step runs on it and no command answers it. Sensor timeout -> Failsafe with zero
-// commands; a good sample brings the task back with the command a freshly started task gives.
+// commands; a good sample brings the task back to Running (test_freshness.cpp: how it resumes).
 #include <cstdint>
 
-#include "auv/app/control_task.hpp"
-#include "auv/core/e2e.hpp"
-#include "auv/core/protocol.hpp"
-#include "auv/hal/memory_can.hpp"
+#include "task_rig.hpp"
 
 #include <CppUTest/TestHarness.h>
 
@@ -23,122 +20,8 @@ using proto::fault::kMismatchSeen;
 using proto::fault::kRangeErrorSeen;
 using proto::fault::kSensorTimeout;
 
-namespace {
+using namespace auv::testing;
 
-constexpr std::uint64_t kPeriodUs = 50000;
-constexpr std::size_t kNav = proto::kNavFrameCount;
-constexpr std::size_t kMaxLog = 256;
-
-/// A navigation node written from the catalogue: per-message alive counters it owns.
-class NavSender {
- public:
-  CanFrame frame(std::size_t slot, const proto::NavSampleRaw& s) {
-    CanFrame f;
-    f.id = proto::kMessages[slot].can_id;
-    f.len = 8;
-    if (slot == 3) {
-      le::storeI16(&f.data[2], s.theta);
-      le::storeI16(&f.data[4], s.psi);
-    } else {
-      le::storeI32(&f.data[2], slot == 0 ? s.x : (slot == 1 ? s.y : s.z));
-    }
-    le::storeU16(&f.data[6], s.sample_index);
-    e2e::protect(e2e::Config{proto::kMessages[slot].data_id, 2}, state_[slot], f);
-    return f;
-  }
-  /// Re-protects f with a chosen counter (the sender's own sequence is not advanced).
-  static void protectWithCounter(std::size_t slot, std::uint8_t counter, CanFrame& f) {
-    e2e::ProtectState st{counter};
-    e2e::protect(e2e::Config{proto::kMessages[slot].data_id, 2}, st, f);
-  }
-  std::uint8_t nextCounter(std::size_t slot) const { return state_[slot].counter; }
-
- private:
-  e2e::ProtectState state_[kNav]{};
-};
-
-proto::NavSampleRaw sampleAt(std::uint16_t k) {
-  proto::NavSampleRaw s;
-  s.sample_index = k;
-  s.x = 1000 + 100 * static_cast<std::int32_t>(k);  // 0.1 m + 1 cm per sample
-  s.y = -2000;
-  s.z = 3000;
-  s.theta = 100;
-  s.psi = -200;
-  return s;
-}
-
-/// The task on one end of an in-memory bus; on the other end the test's NAV node, an ESC and a
-/// monitor. Time is whatever the test passes (sample k at k * 50 ms).
-struct Rig {
-  hal::MemoryCanBus<2, 64> bus;
-  app::TaskConfig<double> cfg = app::defaultTaskConfig<double>(LawKind::kNtsm);
-  app::ControlTask<double> task{bus.endpoint(1), cfg};
-  NavSender nav;
-  proto::ThrusterCommandAssembler esc{static_cast<std::uint8_t>(kNumThrusters)};
-  proto::StatusReceiver monitor;
-  proto::ThrusterCommandRaw commands[kMaxLog];
-  std::size_t n_commands = 0;
-  proto::ControllerStatus statuses[kMaxLog];
-  std::size_t n_statuses = 0;
-  proto::ErrorCounters errors{};
-  std::size_t n_errors = 0;
-
-  bool start() { return task.start(0); }
-
-  void feed(const CanFrame& f, std::uint64_t now_us) {
-    CHECK(hal::PushResult::Accepted == bus.endpoint(0).push(~0ULL, f));
-    CanFrame got;
-    while (bus.endpoint(1).pop(got) == hal::PopResult::Received) (void)task.onFrame(got, now_us);
-    collect();
-  }
-  void sendSample(const proto::NavSampleRaw& s, std::uint64_t now_us) {
-    for (std::size_t i = 0; i < kNav; ++i) feed(nav.frame(i, s), now_us);
-  }
-  /// Sample k at its time, then the period's tick (the order auv-sim and auv-ctl use).
-  void period(std::uint16_t k) {
-    sendSample(sampleAt(k), k * kPeriodUs);
-    tick(k * kPeriodUs);
-  }
-  void tick(std::uint64_t now_us) {
-    task.onTick(now_us);
-    collect();
-  }
-  void collect() {
-    CanFrame f;
-    while (bus.endpoint(0).pop(f) == hal::PopResult::Received) {
-      (void)esc.push(f);
-      (void)monitor.push(f);
-      proto::ThrusterCommandRaw c;
-      if (esc.popCommand(c) && n_commands < kMaxLog) commands[n_commands++] = c;
-      proto::ControllerStatus st;
-      if (monitor.popStatus(st) && n_statuses < kMaxLog) statuses[n_statuses++] = st;
-      proto::ErrorCounters e;
-      if (monitor.popErrors(e)) {
-        errors = e;
-        ++n_errors;
-      }
-    }
-  }
-  bool answered(std::uint16_t k) const {
-    for (std::size_t i = 0; i < n_commands; ++i)
-      if (commands[i].sample_index == k) return true;
-    return false;
-  }
-  /// Fault bits of every status frame received so far, or-ed.
-  std::uint16_t faultsSeen() const {
-    std::uint16_t f = 0;
-    for (std::size_t i = 0; i < n_statuses; ++i) f = static_cast<std::uint16_t>(f | statuses[i].faults);
-    return f;
-  }
-  /// Runs ticks up to the next CtrlErrors frame (sent every 500 ms) after time from_us.
-  void tickUntilErrorsFrame(std::uint64_t from_us) {
-    const std::size_t before = n_errors;
-    for (std::uint64_t t = from_us; n_errors == before && t < from_us + 2000000; t += kPeriodUs) tick(t);
-  }
-};
-
-}  // namespace
 
 TEST_GROUP(ControlTaskBadFrames) {
   Rig* rig = nullptr;
@@ -242,18 +125,28 @@ TEST(ControlTaskBadFrames, OutOfRangeValueIsDroppedCountedAndNeverActedOn) {
   UNSIGNED_LONGS_EQUAL(1, rig->errors.range);
 }
 
-TEST(ControlTaskBadFrames, SampleWhoseFramesDoNotMatchIsDroppedCountedAndNeverActedOn) {
-  // Sample 4 with a NavDepth frame of sample 3 (the older sample's index, valid E2E).
+TEST(ControlTaskBadFrames, FrameOfAnAlreadyUsedSampleIsStaleCountedAndNeverActedOn) {
+  // Sample 4 with a NavDepth frame of sample 3 (acted on already; valid E2E): outside the
+  // index window, dropped before it touches the pending sample or the E2E sequence.
   const CanFrame bad = rig->nav.frame(2, sampleAt(3));
   const std::uint32_t steps = rig->task.stepsRun();
   sampleWithBadFrame(4, 2, bad);
-  UNSIGNED_LONGS_EQUAL(1, rig->task.counters().mismatch);
+  UNSIGNED_LONGS_EQUAL(1, rig->task.counters().stale);
+  UNSIGNED_LONGS_EQUAL(0, rig->task.counters().counter);
   checkNotActedOn(4, steps);
   UNSIGNED_LONGS_EQUAL(1, rig->task.counters().incomplete);  // sample 4 was abandoned by sample 5
-  CHECK((rig->faultsSeen() & kMismatchSeen) != 0U);
+  CHECK((rig->faultsSeen() & proto::fault::kStaleSampleSeen) != 0U);
   rig->tickUntilErrorsFrame(5 * kPeriodUs);
-  UNSIGNED_LONGS_EQUAL(1, rig->errors.mismatch);
   UNSIGNED_LONGS_EQUAL(1, rig->errors.incomplete);
+}
+
+TEST(ControlTaskBadFrames, SecondCopyOfAFrameOfThePendingSampleIsMismatch) {
+  const proto::NavSampleRaw s = sampleAt(4);
+  const CanFrame first = rig->nav.frame(0, s);
+  rig->feed(first, 4 * kPeriodUs);
+  rig->feed(rig->nav.frame(0, s), 4 * kPeriodUs);  // same frame again, fresh counter
+  UNSIGNED_LONGS_EQUAL(1, rig->task.counters().mismatch);
+  CHECK((rig->task.faults() & kMismatchSeen) != 0U);
 }
 
 TEST(ControlTaskBadFrames, ErrorFrameFromThePortIsIgnored) {
@@ -308,7 +201,7 @@ TEST(ControlTaskFailsafe, NoSampleForTheConfiguredPeriodsGivesFailsafeWithZeroCo
   CHECK(st.sample_age >= rig->cfg.sensor_timeout_periods);
 }
 
-TEST(ControlTaskFailsafe, GoodSampleAfterFailsafeResumesWithTheCommandOfAFreshlyStartedTask) {
+TEST(ControlTaskFailsafe, GoodSampleAfterFailsafeResumesRunningAndIsAnswered) {
   const std::uint16_t k_fs = starve();
   const std::uint16_t k = static_cast<std::uint16_t>(k_fs + 2);
   rig->tick(static_cast<std::uint16_t>(k_fs + 1) * kPeriodUs);
@@ -317,24 +210,17 @@ TEST(ControlTaskFailsafe, GoodSampleAfterFailsafeResumesWithTheCommandOfAFreshly
   UNSIGNED_LONGS_EQUAL(steps + 1, rig->task.stepsRun());
   CHECK(proto::Mode::Running == rig->task.mode());
   CHECK((rig->task.faults() & kSensorTimeout) == 0U);
+  // Answered, and taken by an ESC that saw the zero sets before (numbered below it).
   CHECK(rig->answered(k));
-
-  Rig fresh;
-  CHECK(fresh.start());
-  fresh.period(k);
-  CHECK(fresh.answered(k));
-  const proto::ThrusterCommandRaw& got = rig->commands[rig->n_commands - 1];
-  const proto::ThrusterCommandRaw& want = fresh.commands[fresh.n_commands - 1];
-  UNSIGNED_LONGS_EQUAL(k, got.sample_index);
-  for (std::size_t j = 0; j < kNumThrusters; ++j) LONGS_EQUAL(want.cmd[j], got.cmd[j]);
-  for (Eigen::Index j = 0; j < 5; ++j) {
-    DOUBLES_EQUAL(fresh.task.lastStep().output.tau(j), rig->task.lastStep().output.tau(j), 0.0);
-  }
-  // And the status says Running again without the timeout flag.
-  rig->tick(static_cast<std::uint16_t>(k + 2) * kPeriodUs);
+  UNSIGNED_LONGS_EQUAL(0, rig->esc.counters().mismatch);
+  // The reference step is the sample's: 9 periods of track plus the outage, no more.
+  UNSIGNED_LONGS_EQUAL(k, rig->task.lastStep().step);
+  UNSIGNED_LONGS_EQUAL(k - 9U, rig->task.lastStep().gap_periods);
+  // A status frame left at the mode change, saying Running without the timeout flag.
   const proto::ControllerStatus& st = rig->statuses[rig->n_statuses - 1];
   CHECK(proto::Mode::Running == st.mode);
   CHECK((st.faults & kSensorTimeout) == 0U);
+  UNSIGNED_LONGS_EQUAL(1, rig->task.navHealth().failsafe_entries);
 }
 
 TEST(ControlTaskFailsafe, FramesOfAnIncompleteSampleNeverEndTheFailsafe) {

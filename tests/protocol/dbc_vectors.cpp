@@ -40,6 +40,7 @@ const char* statusName(proto::FrameStatus s) {
     case proto::FrameStatus::Skipped: return "Skipped";
     case proto::FrameStatus::OutOfRange: return "OutOfRange";
     case proto::FrameStatus::Mismatch: return "Mismatch";
+    case proto::FrameStatus::Stale: return "Stale";
   }
   return "?";
 }
@@ -63,14 +64,15 @@ std::string kv(const char* name, double v) {
   return buf;
 }
 
-const char* const kFaultNames[12] = {"SensorTimeout", "CrcErrorSeen", "CounterErrorSeen",
+const char* const kFaultNames[14] = {"SensorTimeout", "CrcErrorSeen", "CounterErrorSeen",
                                      "LengthErrorSeen", "RangeErrorSeen", "MismatchSeen",
                                      "DecouplingGuard", "OutputSaturated", "NonFiniteOutput",
-                                     "CycleOverrun", "BusError", "TxOverflow"};
+                                     "CycleOverrun", "BusError", "TxOverflow",
+                                     "StaleSampleSeen", "LateSampleSeen"};
 
 std::string statusValues(const proto::ControllerStatus& s) {
   std::string v = kv("Mode", static_cast<double>(static_cast<unsigned>(s.mode)));
-  for (unsigned b = 0; b < 12; ++b) v += kv(kFaultNames[b], (s.faults >> b) & 1U);
+  for (unsigned b = 0; b < 14; ++b) v += kv(kFaultNames[b], (s.faults >> b) & 1U);
   v += kv("SampleIndex", s.sample_index);
   v += kv("SampleAge", s.sample_age);
   return v;

@@ -137,11 +137,22 @@ TEST(E2eProtectCheck, LostFramesWithinMaxDeltaAreOkSomeLost) {
   CHECK(e2e::Status::OkSomeLost == e2e::check(kCfg, rx, next()));
 }
 
-TEST(E2eProtectCheck, JumpBeyondMaxDeltaIsSkippedAndResyncsOnTheNextFrame) {
+TEST(E2eProtectCheck, JumpBeyondMaxDeltaIsSkippedAndResyncsOnTheNextFrameInSequenceWithIt) {
   CHECK(e2e::Status::Initial == e2e::check(kCfg, rx, next()));
   (void)next();
   (void)next();  // two lost: delta 3 > 2
   CHECK(e2e::Status::Skipped == e2e::check(kCfg, rx, next()));
+  // In sequence with the skipped frame, not with the last accepted one: a restarted sequence.
+  CHECK(e2e::Status::Initial == e2e::check(kCfg, rx, next()));
+  CHECK(e2e::Status::Ok == e2e::check(kCfg, rx, next()));
+}
+
+TEST(E2eProtectCheck, OneLateFrameCostsNoGoodFrameAfterIt) {
+  const CanFrame late = next();  // counter 0, delivered late
+  CHECK(e2e::Status::Initial == e2e::check(kCfg, rx, next()));   // counter 1
+  CHECK(e2e::Status::Ok == e2e::check(kCfg, rx, next()));        // counter 2
+  CHECK(e2e::Status::Skipped == e2e::check(kCfg, rx, late));     // goes back: dropped
+  CHECK(e2e::Status::Ok == e2e::check(kCfg, rx, next()));        // counter 3: still in sequence
   CHECK(e2e::Status::Ok == e2e::check(kCfg, rx, next()));
 }
 

@@ -278,15 +278,16 @@ TEST(SensorSampleAssembler, StaleCounterAfterTooManyLostFramesIsDroppedAndCounte
   CHECK(asmb.popSample(out));
   encode(41);  // lost on the bus
   encode(42);  // lost on the bus
-  encode(43);
+  encode(43);  // lost on the bus: counter step 4 > the default 3
+  encode(44);
   for (const auto& fr : f) CHECK(proto::FrameStatus::Skipped == asmb.push(fr));
   LONGS_EQUAL(4, asmb.counters().counter);
   CHECK_FALSE(asmb.popSample(out));
-  // Each sequence restarts from its dropped frame: the next sample is complete again.
-  encode(44);
+  // Each sequence restarts from a frame in sequence with its dropped one: complete again.
+  encode(45);
   pushAll();
   CHECK(asmb.popSample(out));
-  UNSIGNED_LONGS_EQUAL(44, out.sample_index);
+  UNSIGNED_LONGS_EQUAL(45, out.sample_index);
 }
 
 TEST(SensorSampleAssembler, OneLostSampleIsToleratedWithTheDefaultMaxDelta) {

@@ -50,6 +50,10 @@ struct ProtectState {
 struct CheckState {
   std::uint8_t last_counter = 0;
   bool synced = false;  ///< false: the next frame with a valid CRC and counter is Initial
+  /// Counter of the last Skipped frame: a frame in sequence after it (step 1..max_delta from
+  /// it, but not from last_counter) resynchronises the sequence, as a restarted sender does.
+  std::uint8_t candidate = 0;
+  bool have_candidate = false;
 };
 
 /// Writes the counter into the low nibble of data[1] (keeps the high nibble), the CRC into
@@ -65,8 +69,9 @@ enum class Status : std::uint8_t {
   BadCrc,         ///< CRC mismatch (corruption, or a frame of another message)
   BadCounter,     ///< counter value 15, never sent
   Repeated,       ///< same counter as the last accepted frame: a duplicate or a stuck sender
-  Skipped,        ///< counter jumped by more than max_delta_counter; the frame is dropped and
-                  ///< the sequence restarts from it (the next frame in sequence is Ok)
+  Skipped,        ///< counter jumped by more than max_delta_counter (or went back): the frame
+                  ///< is dropped and the sequence does NOT move, so one late or replayed frame
+                  ///< costs no good frame after it; the frame becomes the resync candidate
 };
 
 /// True for the statuses whose frame may be used: Ok, OkSomeLost, Initial.
@@ -75,8 +80,13 @@ constexpr bool accepted(Status s) {
 }
 
 /// Checks one received frame. Order: length, CRC, counter value, counter sequence. State is
-/// changed only by accepted frames and by Skipped (resync); a frame failing length, CRC or
-/// counter value checks leaves it untouched. Cannot fail otherwise.
+/// changed only by accepted frames (last_counter) and by Skipped (the candidate); a frame failing
+/// length, CRC or counter value checks leaves it untouched. A frame whose counter is 1..max_delta
+/// after the candidate (and not in sequence with last_counter) restarts the sequence from it and
+/// is Initial: a sender that really restarted costs one frame per message.
+/// A receiver that applies further checks (the sample index) checks against a copy of the state
+/// and keeps the copy only for frames it accepts, so a frame dropped later leaves no trace.
+/// Cannot fail otherwise.
 [[nodiscard]] Status check(const Config& config, CheckState& state, const CanFrame& frame) noexcept;
 
 }  // namespace auv::e2e

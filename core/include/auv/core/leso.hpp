@@ -14,6 +14,8 @@
 //   l1 = 1 - beta^3,  l2 = 3 (1 - beta)^2 (1 + beta) / (2 h),  l3 = (1 - beta)^3 / h^2.
 #pragma once
 
+#include <cstdint>
+
 #include "auv/core/scalar.hpp"
 
 namespace auv {
@@ -74,10 +76,40 @@ class Leso {
     const T a = z3_ + u_applied;
     const T p1 = z1_ + g_.h_s * z2_ + g_.half_h2_s2 * a;
     const T p2 = z2_ + g_.h_s * a;
-    const T innovation = y - p1;
-    z1_ = p1 + g_.l1 * innovation;
-    z2_ = p2 + g_.l2 * innovation;
-    z3_ = z3_ + g_.l3 * innovation;
+    correct(y, p1, p2);
+  }
+
+  /// As update(), for a sample taken `periods` periods after the last one (periods >= 1; a
+  /// sample was lost, or an outage was bridged): the exact ZOH prediction over periods * h with
+  /// u_applied and z3 held, then the usual correction. periods == 1 is update() bit for bit;
+  /// periods == 0 corrects without predicting (the state already refers to the sample's time).
+  void update(T y, T u_applied, std::uint32_t periods) {
+    if (periods == 1U || !initialised_) {
+      update(y, u_applied);
+      return;
+    }
+    if (periods > 1U) predict(u_applied, periods);
+    correct(y, z1_, z2_);
+  }
+
+  /// Prediction only, over `periods` periods with u_applied and z3 held (no measurement): the
+  /// state then refers to `periods` periods later. No-op before the first update().
+  void predict(T u_applied, std::uint32_t periods) {
+    if (!initialised_ || periods == 0U) return;
+    const T n = T(static_cast<int>(periods));
+    const T dt = g_.h_s * n;
+    const T a = z3_ + u_applied;
+    z1_ = z1_ + dt * z2_ + g_.half_h2_s2 * n * n * a;
+    z2_ = z2_ + dt * a;
+  }
+
+  /// Restart from a measurement with a known rate, keeping the disturbance estimate: z = [y,
+  /// rate, z3] (after a long outage, so that the law sees only the tracking error).
+  void resumeAt(T y, T rate) {
+    if (!initialised_) z3_ = T(0);
+    z1_ = y;
+    z2_ = rate;
+    initialised_ = true;
   }
 
   bool initialised() const { return initialised_; }
@@ -87,6 +119,14 @@ class Leso {
   const LesoGains<T>& gains() const { return g_; }
 
  private:
+  /// Correction with the measurement y against the prediction (p1, p2).
+  void correct(T y, T p1, T p2) {
+    const T innovation = y - p1;
+    z1_ = p1 + g_.l1 * innovation;
+    z2_ = p2 + g_.l2 * innovation;
+    z3_ = z3_ + g_.l3 * innovation;
+  }
+
   LesoGains<T> g_;
   T z1_{0}, z2_{0}, z3_{0};
   bool initialised_{false};

@@ -101,10 +101,15 @@ inline constexpr std::int16_t kThrusterRawMax = 8191;
 inline constexpr std::size_t kNavFrameCount = 4;
 inline constexpr std::size_t kMaxThrusters = 8;
 inline constexpr std::size_t kThrusterFrameMax = kMaxThrusters / 2;
-/// A frame whose sample index is 1..kStaleWindow behind the newest index seen is stale
-/// (Mismatch); a larger step back is taken as a restarted sender and starts a new sample.
+/// Without an index window (see SensorSampleAssembler::setIndexWindow), a frame whose sample
+/// index is 1..kStaleWindow behind the newest index seen is Mismatch; a larger step back starts
+/// a new sample (the receiver decides whether to use it). With a window, only indices inside
+/// it are taken at all.
 inline constexpr std::uint16_t kStaleWindow = 4;
-inline constexpr std::uint8_t kDefaultMaxDeltaCounter = 2;
+/// Alive-counter step accepted by default: 1 + the lost frames tolerated. The controller sets
+/// its own from its sensor timeout (firmware/app freshness rules); 3 is the step of the first
+/// sample after two lost ones, which is inside the default 3-period timeout.
+inline constexpr std::uint8_t kDefaultMaxDeltaCounter = 3;
 
 static_assert(kMaxThrusters % 2 == 0 && kThrusterFrameMax == 4, "two thrusters per ThrCmd frame");
 
@@ -188,7 +193,13 @@ inline constexpr std::uint16_t kNonFiniteOutput = 1U << 8U;
 inline constexpr std::uint16_t kCycleOverrun = 1U << 9U;
 inline constexpr std::uint16_t kBusError = 1U << 10U;
 inline constexpr std::uint16_t kTxOverflow = 1U << 11U;
-inline constexpr std::uint16_t kDefinedMask = 0x0FFFU;  ///< bits 12..15 reserved, sent as 0
+/// A stale, repeated, replayed or out-of-window navigation sample (or frame) was dropped since
+/// the previous CtrlStatus frame.
+inline constexpr std::uint16_t kStaleSampleSeen = 1U << 12U;
+/// A navigation sample older than the latency bound was dropped since the previous CtrlStatus
+/// frame (the link's latency is beyond what the controller acts on).
+inline constexpr std::uint16_t kLateSampleSeen = 1U << 13U;
+inline constexpr std::uint16_t kDefinedMask = 0x3FFFU;  ///< bits 14..15 reserved, sent as 0
 }  // namespace fault
 
 struct ControllerStatus {
@@ -206,6 +217,8 @@ struct ErrorCounters {
   std::uint8_t range = 0;       ///< OutOfRange
   std::uint8_t mismatch = 0;    ///< Mismatch
   std::uint8_t incomplete = 0;  ///< samples abandoned before all their frames arrived
+  std::uint8_t stale = 0;       ///< Stale: frames outside the receiver's index window (not in
+                                ///< CtrlErrors; the controller reports it in CtrlNavHealth)
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -222,6 +235,8 @@ enum class FrameStatus : std::uint8_t {
   Skipped,      ///< alive counter jumped by more than the allowed delta
   OutOfRange,   ///< a field outside its range (or a reserved value)
   Mismatch,     ///< sample index of an older sample, or a second copy of a frame of this one
+  Stale,        ///< sample index outside the receiver's index window (old, repeated, replayed
+                ///< or implausibly far ahead); its E2E counter is not taken into the sequence
 };
 
 /// Increments the counter that st belongs to (saturating at 255); no-op for Accepted and
@@ -307,14 +322,30 @@ class SensorSampleAssembler {
   /// untouched). Only the newest complete sample is kept.
   [[nodiscard]] bool popSample(NavSampleRaw& out) noexcept;
 
-  /// Forgets the pending sample and the E2E sequences, not the counters. Call after a sensor
-  /// timeout: the next frame of each message is then accepted as Initial.
+  /// Forgets the pending sample, the completed-index memory and the E2E sequences, not the
+  /// counters or the window.
   void reset() noexcept;
+
+  /// Forgets only the E2E sequences. Call after a sensor timeout: the next frame of each
+  /// message is then accepted as Initial, while a sample index already completed stays
+  /// completed (a navigation source stuck on one index is never taken twice).
+  void resetSequences() noexcept;
+
+  /// Takes only frames whose sample index is base + 1 .. base + max_ahead (modulo 2^16); every
+  /// other frame is Stale, counted in counters().stale, and leaves no state behind (its E2E
+  /// counter does not enter the sequence, it does not abandon the pending sample).
+  /// max_ahead 0 rejects every frame.
+  void setIndexWindow(std::uint16_t base, std::uint16_t max_ahead) noexcept;
+  /// Takes frames of any index again (the rules of kStaleWindow).
+  void clearIndexWindow() noexcept;
 
   [[nodiscard]] const ErrorCounters& counters() const noexcept { return counters_; }
 
  private:
   e2e::CheckState e2e_[kNavFrameCount]{};
+  std::uint16_t window_base_ = 0;
+  std::uint16_t window_ahead_ = 0;
+  bool window_ = false;
   e2e::Config config_[kNavFrameCount]{};
   detail::SampleTracker tracker_{};
   NavSampleRaw partial_{};

@@ -84,6 +84,35 @@ class TrackingController {
   /// output is zero with kStatusNonFinite, the observers and the heading keep their state (and
   /// are told that zero control was applied), and the next good sample continues from there.
   ControlOutput<T> update(const Measurement<T>& m, const ReferenceSample<T>& ref) {
+    return step(m, ref, 1U, false);
+  }
+
+  /// As update(), for a sample `periods` periods after the last one (a lost sample, or an
+  /// outage bridged by coast()): the observers predict across the whole gap with the control
+  /// applied over it, then correct. periods == 1 is update(); 0 corrects only.
+  ControlOutput<T> update(const Measurement<T>& m, const ReferenceSample<T>& ref,
+                          std::uint32_t periods) {
+    return step(m, ref, periods, false);
+  }
+
+  /// Advances the observers by `periods` periods of prediction with the control applied now
+  /// held (no measurement): for the part of an outage during which the thrusters kept the last
+  /// command. Report the control applied after it with setAppliedThrust().
+  void coast(std::uint32_t periods) {
+    for (std::size_t i = 0; i < kNumChannels; ++i) leso_[i].predict(u_applied_(Eigen::Index(i)), periods);
+  }
+
+  /// After an outage too long to bridge: each observer restarts from its measurement with the
+  /// reference's rate and keeps its disturbance estimate, so the law's output follows from the
+  /// tracking error alone (no kick from a rate estimate of zero on a moving vehicle, none from
+  /// a disturbance estimate dropped to zero). The heading branch is kept.
+  ControlOutput<T> resume(const Measurement<T>& m, const ReferenceSample<T>& ref) {
+    return step(m, ref, 0U, true);
+  }
+
+ private:
+  ControlOutput<T> step(const Measurement<T>& m, const ReferenceSample<T>& ref, std::uint32_t periods,
+                        bool restart) {
     using M = Math<T>;
     ControlOutput<T> out;
     if (!(M::isFinite(m.x_m) && M::isFinite(m.y_m) && M::isFinite(m.z_m) &&
@@ -99,7 +128,11 @@ class TrackingController {
     out.status = 0;
     for (std::size_t i = 0; i < kNumChannels; ++i) {
       const auto k = Eigen::Index(i);
-      leso_[i].update(y[i], u_applied_(k));
+      if (restart) {
+        leso_[i].resumeAt(y[i], ref.rd(k));
+      } else {
+        leso_[i].update(y[i], u_applied_(k), periods);
+      }
       const ChannelEstimate<T> z{leso_[i].z1(), leso_[i].z2(), leso_[i].z3()};
       const ChannelReference<T> r = ref.channel(i);
       out.u_virtual(k) = cfg_.law == LawKind::kNtsm ? ntsm_[i].update(z, r) : ladrc_[i].update(z, r);
@@ -119,6 +152,8 @@ class TrackingController {
     u_applied_ = out.u_virtual;
     return out;
   }
+
+ public:
 
   /// Reports the thrust actually applied after this step's update() (after saturation or
   /// allocation). The observers' next prediction uses B(theta, psi) tau_applied, with the

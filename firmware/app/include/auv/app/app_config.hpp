@@ -12,6 +12,18 @@ struct AppDefaults {
   /// 20 Hz): long enough to ride out one lost frame, short enough that the vehicle has moved
   /// less than 5 cm at the paper's 0.3 m/s.
   static constexpr std::uint16_t kSensorTimeoutPeriods = 3;
+  /// Freshness (firmware/app/include/auv/app/freshness.hpp has the rules and how these agree
+  /// with each other). A sample up to one period late on the controller's clock is acted on
+  /// (a frame arriving just after the control instant); an older one is late and dropped.
+  /// The bound is at most kSensorTimeoutPeriods - 2 so that failsafe zero sets never outnumber
+  /// the samples of a recovered link.
+  static constexpr std::uint16_t kMaxLatencyPeriods = 1;
+  /// A restarted navigation node is taken after this many consecutive samples in sequence.
+  static constexpr std::uint16_t kRestartConfirmSamples = 3;
+  /// Outages up to 1 s are bridged by the observers' prediction (the helix moves 0.3 m in it;
+  /// the prediction with the last disturbance estimate holds to millimetres); longer ones
+  /// restart the observers from the measurement and the reference rate.
+  static constexpr std::uint16_t kCoastMaxPeriods = 20;
   /// Status frame and error-counter frame periods (DBC GenMsgCycleTime of CtrlStatus and
   /// CtrlErrors).
   static constexpr std::uint32_t kStatusPeriodUs = 100000;

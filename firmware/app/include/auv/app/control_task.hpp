@@ -5,19 +5,27 @@
 // the in-memory bus, so there is one path from sensor frame to thruster frame.
 //
 // Per complete sample (onFrame()):
-//   1. decode to the scalar T; reference time t = (unwrapped sample index) * h;
-//   2. TrackingController::update() -> tau;
+//   1. freshness (freshness.hpp, the rules in one place): only a sample newer than the last
+//      one acted on, consistent with the controller's clock and not late is acted on; the
+//      reference step comes from the clock and the index step, never from the index alone.
+//      Stale, late and replayed samples are dropped and counted (navHealth(), fault bits
+//      kStaleSampleSeen / kLateSampleSeen);
+//   2. TrackingController::update() -> tau, the observers predicting across any lost samples
+//      with the elapsed periods;
 //   3. thrust allocation with direction-keeping saturation -> thruster forces;
 //   4. quantise to the bus's int16 commands; the forces those commands really produce give
 //      tau_applied, reported to the controller so the observers see what the plant gets;
 //   5. push the ThrCmd frames (deadline: one period).
 // Bad frames are dropped and counted by the assembler (never acted upon).
 //
-// Failsafe (onTick()): no complete sample for sensor_timeout_periods periods while running ->
-// mode Failsafe, zero commands every period (each set under a new sample index: the last sample's
-// plus the periods since it), fault kSensorTimeout in the status frame. The next
-// complete sample re-initialises the observers from its measurement (TrackingController::reset)
-// and resumes: no thrust from stale estimates.
+// Failsafe (onTick()): no fresh sample for sensor_timeout_periods periods while running ->
+// mode Failsafe, zero commands every period (each set numbered after the last set sent), fault
+// kSensorTimeout. The observers are carried across the outage: predicted over the periods the
+// thrusters held the last command, then with zero thrust. A fresh sample within
+// coast_max_periods of the last continues from that prediction; after a longer outage, or from
+// a restarted navigation node, the observers restart from the measurement and the reference
+// rate with their disturbance estimates kept (TrackingController::resume): no thrust kick from
+// stale estimates. A CtrlStatus frame goes out at once on every mode change.
 //
 // Time: every call takes now_us from the caller's clock (the task reads none). In lockstep
 // simulation the caller passes the sample's own time, which makes a run deterministic.
@@ -27,6 +35,7 @@
 #include <cstdint>
 
 #include "auv/app/app_config.hpp"
+#include "auv/app/freshness.hpp"
 #include "auv/app/scalar_io.hpp"
 #include "auv/core/paper_params.hpp"
 #include "auv/core/protocol.hpp"
@@ -46,6 +55,10 @@ struct TaskConfig {
   ThrusterSpec<T> thrusters[kNumThrusters];
   std::uint32_t period_us;
   std::uint16_t sensor_timeout_periods;
+  std::uint16_t max_latency_periods;      ///< freshness.hpp, rule 3
+  std::uint16_t restart_confirm_samples;  ///< freshness.hpp, rule 4
+  std::uint16_t coast_max_periods;        ///< outages bridged by prediction
+
   std::uint32_t status_period_us;
   std::uint32_t errors_period_us;
   /// Feed the observers the thrust the quantised, saturated commands really produce (true,
@@ -67,17 +80,47 @@ TaskConfig<T> defaultTaskConfig(LawKind law, T max_force_n = sc<T>(AppDefaults::
   defaultThrusterLayout(c.thrusters, max_force_n);
   c.period_us = AppDefaults::kPeriodUs;
   c.sensor_timeout_periods = AppDefaults::kSensorTimeoutPeriods;
+  c.max_latency_periods = AppDefaults::kMaxLatencyPeriods;
+  c.restart_confirm_samples = AppDefaults::kRestartConfirmSamples;
+  c.coast_max_periods = AppDefaults::kCoastMaxPeriods;
   c.status_period_us = AppDefaults::kStatusPeriodUs;
   c.errors_period_us = AppDefaults::kErrorsPeriodUs;
   c.observe_applied_thrust = true;
   return c;
 }
 
+/// The freshness rules of a task configuration.
+template <class T>
+FreshnessConfig freshnessOf(const TaskConfig<T>& c) {
+  FreshnessConfig f;
+  f.period_us = c.period_us;
+  f.timeout_periods = c.sensor_timeout_periods;
+  f.max_latency_periods = c.max_latency_periods;
+  f.restart_confirm_samples = c.restart_confirm_samples;
+  f.coast_max_periods = c.coast_max_periods;
+  return f;
+}
+
+/// What the navigation link did since start (saturating counters).
+struct NavHealth {
+  std::uint32_t stale_samples = 0;     ///< complete samples dropped as stale or repeated
+  std::uint32_t late_samples = 0;      ///< complete samples dropped as late
+  std::uint32_t restart_candidates = 0;///< samples counted towards a navigation restart
+  std::uint32_t restarts = 0;          ///< navigation restarts recognised
+  std::uint32_t lost_samples = 0;      ///< samples never received between two acted on
+  std::uint32_t failsafe_entries = 0;
+  std::uint32_t failsafe_periods = 0;  ///< zero command sets sent in failsafe
+  std::uint16_t last_latency_periods = 0;
+  std::uint16_t max_latency_periods = 0;  ///< of the samples acted on or dropped as late
+};
+
 /// What the last control step did (for logs and tests).
 template <class T>
 struct StepInfo {
   std::uint16_t sample_index = 0;
-  std::uint32_t step = 0;  ///< unwrapped sample index
+  std::uint32_t step = 0;  ///< reference step: reference time = step * period from the first sample
+  std::uint32_t gap_periods = 0;      ///< steps since the step before (1 when none was lost)
+  std::uint16_t latency_periods = 0;  ///< how late the sample was on the controller's clock
   ControlOutput<T> output{};
   Vec5<T> tau_applied = Vec5<T>::Zero();
   proto::ThrusterCommandRaw commands{};
@@ -89,7 +132,12 @@ class ControlTask {
   using Allocator = ThrustAllocator<T, kNumThrusters>;
 
   ControlTask(hal::ICanBus& bus, const TaskConfig<T>& cfg)
-      : bus_(bus), cfg_(cfg), ctl_(cfg.controller), traj_(cfg.reference, cfg.reference_period_s) {}
+      : bus_(bus),
+        cfg_(cfg),
+        ctl_(cfg.controller),
+        traj_(cfg.reference, cfg.reference_period_s),
+        fresh_(freshnessOf(cfg)),
+        assembler_(maxCounterStep(freshnessOf(cfg))) {}
 
   ControlTask(const ControlTask&) = delete;
   ControlTask& operator=(const ControlTask&) = delete;
@@ -100,6 +148,7 @@ class ControlTask {
     last_status_us_ = now_us;
     last_errors_us_ = now_us;
     mode_ = proto::Mode::Stopped;
+    if (validate(freshnessOf(cfg_)) != FreshnessError::kOk) return false;
     if (alloc_.configure(cfg_.thrusters) != AllocStatus::kOk) return false;
     for (std::size_t i = 0; i < kNumThrusters; ++i) {
       const T f = cfg_.thrusters[i].max_force_n;
@@ -112,50 +161,55 @@ class ControlTask {
     return true;
   }
 
-  /// Feeds one received frame. Returns true if it completed a sample and a step ran.
+  /// Feeds one received frame. Returns true if it completed a fresh sample and a step ran.
   bool onFrame(const CanFrame& frame, std::uint64_t now_us) {
     if (mode_ == proto::Mode::Stopped) return false;
+    std::uint16_t base = 0;
+    std::uint16_t ahead = 0;
+    if (fresh_.indexWindow(now_us, base, ahead)) {
+      assembler_.setIndexWindow(base, ahead);
+    } else {
+      assembler_.clearIndexWindow();
+    }
     (void)assembler_.push(frame);
     proto::NavSampleRaw s;
     if (!assembler_.popSample(s)) return false;
-    if (mode_ != proto::Mode::Running) {
-      ctl_.reset();
-      have_index_ = false;
-      faults_ &= static_cast<std::uint16_t>(~proto::fault::kSensorTimeout);
-      mode_ = proto::Mode::Running;
+    const SampleDecision d = fresh_.classify(s.sample_index, now_us);
+    switch (d.verdict) {
+      case SampleVerdict::kStale:
+        saturatingAdd(health_.stale_samples, 1U);
+        return false;
+      case SampleVerdict::kLate:
+        saturatingAdd(health_.late_samples, 1U);
+        noteLatency(d.latency_periods);
+        return false;
+      case SampleVerdict::kRestartPending:
+        saturatingAdd(health_.restart_candidates, 1U);
+        return false;
+      case SampleVerdict::kFresh:
+      case SampleVerdict::kRestarted:
+        break;
     }
-    runStep(s, now_us);
+    runStep(s, d, now_us);
     return true;
   }
 
   /// Housekeeping; call at least once per period. Detects the sensor timeout, keeps sending
   /// zero commands in failsafe, and sends the status frames when due.
   void onTick(std::uint64_t now_us) {
-    const std::uint64_t timeout_us =
-        static_cast<std::uint64_t>(cfg_.sensor_timeout_periods) * cfg_.period_us;
-    if (mode_ == proto::Mode::Running && now_us - last_sample_us_ >= timeout_us) {
-      mode_ = proto::Mode::Failsafe;
-      faults_ |= proto::fault::kSensorTimeout;
-      assembler_.reset();
-      last_zero_us_ = now_us - cfg_.period_us;
-    }
+    if (mode_ == proto::Mode::Running && fresh_.timedOut(now_us)) enterFailsafe(now_us);
     if ((mode_ == proto::Mode::Failsafe || mode_ == proto::Mode::Stopped) &&
         now_us - last_zero_us_ >= cfg_.period_us) {
       last_zero_us_ = now_us;
       proto::ThrusterCommandRaw zero{};
-      // A fresh index per zero set: receivers drop a command set under an index they have
-      // already completed (ThrusterCommandAssembler, as every ESC on this bus), so zero sets
-      // repeating the last sample's index never reached the thrusters. The index is the sample
-      // the navigation would be at now: the last one plus the whole periods since it.
-      const std::uint64_t periods = cfg_.period_us == 0 ? 1U : (now_us - last_sample_us_) / cfg_.period_us;
-      zero.sample_index = static_cast<std::uint16_t>(last_.sample_index + periods);
+      // Numbered after the last set sent: a receiver drops a set under an index it has already
+      // completed, and freshness rule 5 keeps these below the next real set's index.
+      zero.sample_index = ++last_sent_index_;
       zero.count = static_cast<std::uint8_t>(kNumThrusters);
+      if (mode_ == proto::Mode::Failsafe) saturatingAdd(health_.failsafe_periods, 1U);
       sendCommands(zero, now_us);
     }
-    if (now_us - last_status_us_ >= cfg_.status_period_us) {
-      last_status_us_ = now_us;
-      sendStatus(now_us);
-    }
+    if (now_us - last_status_us_ >= cfg_.status_period_us) sendStatus(now_us);
     if (now_us - last_errors_us_ >= cfg_.errors_period_us) {
       last_errors_us_ = now_us;
       CanFrame f;
@@ -168,24 +222,44 @@ class ControlTask {
   std::uint16_t faults() const { return faults_ | errorFaults(); }
   const proto::ErrorCounters& counters() const { return assembler_.counters(); }
   const StepInfo<T>& lastStep() const { return last_; }
+  const NavHealth& navHealth() const { return health_; }
+  const SampleFreshness& freshness() const { return fresh_; }
   std::uint32_t stepsRun() const { return steps_run_; }
   std::uint32_t txFailures() const { return tx_failures_; }
   const TrackingController<T>& controller() const { return ctl_; }
 
  private:
-  void runStep(const proto::NavSampleRaw& s, std::uint64_t now_us) {
+  void runStep(const proto::NavSampleRaw& s, const SampleDecision& d, std::uint64_t now_us) {
     using Io = ScalarIo<T>;
-    if (!have_index_) {
-      step_ = s.sample_index;
-      have_index_ = true;
-    } else {
-      step_ += static_cast<std::uint16_t>(s.sample_index - last_.sample_index);
+    const proto::Mode before = mode_;
+    fresh_.accept(s.sample_index, d, now_us);
+    if (d.verdict == SampleVerdict::kRestarted) saturatingAdd(health_.restarts, 1U);
+    if (!d.first && d.gap_periods > 1U && before == proto::Mode::Running) {
+      saturatingAdd(health_.lost_samples, d.gap_periods - 1U);
     }
-    last_sample_us_ = now_us;
+    noteLatency(d.latency_periods);
     const Measurement<T> m{Io::fromTenThousandths(s.x), Io::fromTenThousandths(s.y),
                            Io::fromTenThousandths(s.z), Io::fromTenThousandths(s.theta),
                            Io::fromTenThousandths(s.psi)};
-    const ControlOutput<T> out = ctl_.update(m, traj_.sampleStep(static_cast<std::int32_t>(step_)));
+    const ReferenceSample<T> ref = traj_.sampleStep(static_cast<std::int32_t>(d.step));
+    ControlOutput<T> out;
+    if (d.first) {
+      ctl_.reset();
+      out = ctl_.update(m, ref);
+    } else if (before == proto::Mode::Running) {
+      out = ctl_.update(m, ref, d.gap_periods);
+    } else if (d.verdict == SampleVerdict::kRestarted || d.gap_periods > cfg_.coast_max_periods) {
+      out = ctl_.resume(m, ref);
+    } else {
+      // The observers were predicted up to failsafe entry (held_periods_) with the last
+      // command; from there the thrusters had zero.
+      const std::uint32_t rest = d.gap_periods > held_periods_ ? d.gap_periods - held_periods_ : 0U;
+      out = ctl_.update(m, ref, rest);
+    }
+    if (before != proto::Mode::Running) {
+      faults_ &= static_cast<std::uint16_t>(~proto::fault::kSensorTimeout);
+      mode_ = proto::Mode::Running;
+    }
     // tau_applied comes from the quantised commands below, not from the allocator's forces.
     typename Allocator::Result a;
     (void)alloc_.allocateForces(out.tau, a);
@@ -213,12 +287,38 @@ class ControlTask {
     faults_ = f;
 
     last_.sample_index = s.sample_index;
-    last_.step = step_;
+    last_.step = d.step;
+    last_.gap_periods = d.gap_periods;
+    last_.latency_periods = d.latency_periods;
     last_.output = out;
     last_.tau_applied = tau_applied;
     last_.commands = cmd;
     ++steps_run_;
+    last_sent_index_ = cmd.sample_index;
     sendCommands(cmd, now_us);
+    if (mode_ != before) sendStatus(now_us);
+  }
+
+  void enterFailsafe(std::uint64_t now_us) {
+    mode_ = proto::Mode::Failsafe;
+    faults_ |= proto::fault::kSensorTimeout;
+    saturatingAdd(health_.failsafe_entries, 1U);
+    // The thrusters held the last command until now; from now on they get zero.
+    held_periods_ = fresh_.periodsSinceLast(now_us);
+    ctl_.coast(held_periods_);
+    ctl_.setAppliedThrust(Vec5<T>::Zero());
+    assembler_.resetSequences();
+    last_zero_us_ = now_us - cfg_.period_us;
+    sendStatus(now_us);
+  }
+
+  void noteLatency(std::uint16_t latency_periods) {
+    health_.last_latency_periods = latency_periods;
+    if (latency_periods > health_.max_latency_periods) health_.max_latency_periods = latency_periods;
+  }
+
+  static void saturatingAdd(std::uint32_t& c, std::uint32_t n) {
+    c = c > 0xFFFFFFFFU - n ? 0xFFFFFFFFU : c + n;
   }
 
   void sendCommands(const proto::ThrusterCommandRaw& cmd, std::uint64_t now_us) {
@@ -232,12 +332,16 @@ class ControlTask {
     st.mode = mode_;
     st.faults = faults();
     st.sample_index = last_.sample_index;
-    const std::uint64_t age = cfg_.period_us == 0 ? 0 : (now_us - last_sample_us_) / cfg_.period_us;
-    st.sample_age = static_cast<std::uint8_t>(age > 255 ? 255 : age);
+    const std::uint32_t age = fresh_.periodsSinceLast(now_us);
+    st.sample_age = static_cast<std::uint8_t>(age > 255U ? 255U : age);
     CanFrame f;
     status_enc_.encodeStatus(st, f);
-    // The "error seen" flags are cleared only once a status frame carrying them has left.
-    if (push(f, now_us)) reported_ = assembler_.counters();
+    last_status_us_ = now_us;
+    // The "seen" flags are cleared only once a status frame carrying them has left.
+    if (push(f, now_us)) {
+      reported_ = assembler_.counters();
+      reported_health_ = health_;
+    }
   }
 
   bool push(const CanFrame& f, std::uint64_t now_us) {
@@ -257,6 +361,10 @@ class ControlTask {
     if (c.range != reported_.range) f |= proto::fault::kRangeErrorSeen;
     if (c.mismatch != reported_.mismatch || c.incomplete != reported_.incomplete)
       f |= proto::fault::kMismatchSeen;
+    if (c.stale != reported_.stale || health_.stale_samples != reported_health_.stale_samples ||
+        health_.restart_candidates != reported_health_.restart_candidates)
+      f |= proto::fault::kStaleSampleSeen;
+    if (health_.late_samples != reported_health_.late_samples) f |= proto::fault::kLateSampleSeen;
     return f;
   }
 
@@ -264,19 +372,21 @@ class ControlTask {
   TaskConfig<T> cfg_;
   TrackingController<T> ctl_;
   HelixTrajectory<T> traj_;
+  SampleFreshness fresh_;
   Allocator alloc_;
   T to_raw_[kNumThrusters]{};
   T from_raw_[kNumThrusters]{};
   proto::SensorSampleAssembler assembler_;
+  NavHealth health_{};
+  NavHealth reported_health_{};
+  std::uint32_t held_periods_ = 0;
+  std::uint16_t last_sent_index_ = 0;
   proto::ThrusterCommandEncoder thr_enc_;
   proto::StatusEncoder status_enc_;
   proto::ErrorCounters reported_{};
   proto::Mode mode_ = proto::Mode::Stopped;
   std::uint16_t faults_ = 0;
   StepInfo<T> last_{};
-  std::uint32_t step_ = 0;
-  bool have_index_ = false;
-  std::uint64_t last_sample_us_ = 0;
   std::uint64_t last_zero_us_ = 0;
   std::uint64_t last_status_us_ = 0;
   std::uint64_t last_errors_us_ = 0;

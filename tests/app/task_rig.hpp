@@ -47,7 +47,7 @@ class NavSender {
   e2e::ProtectState state_[kNav]{};
 };
 
-proto::NavSampleRaw sampleAt(std::uint16_t k) {
+inline proto::NavSampleRaw sampleAt(std::uint16_t k) {
   proto::NavSampleRaw s;
   s.sample_index = k;
   s.x = 1000 + 100 * static_cast<std::int32_t>(k);  // 0.1 m + 1 cm per sample

@@ -1,0 +1,313 @@
+// The freshness rules (firmware/app/include/auv/app/freshness.hpp) through ControlTask's public
+// interface, over the bus: replayed, repeated, delayed and frozen samples, lost samples, a
+// restarted navigation node, and the relation between the rules' parameters. Each test states
+// the rule it checks.
+#include <cstdint>
+
+#include "auv/app/freshness.hpp"
+#include "task_rig.hpp"
+
+#include <CppUTest/TestHarness.h>
+
+using namespace auv;
+using namespace auv::testing;
+
+namespace {
+
+/// Frames of sample k exactly as a sender emitted them (captured for a later replay).
+struct Captured {
+  CanFrame f[kNav];
+};
+
+Captured capture(Rig& r, std::uint16_t k) {
+  Captured c;
+  const proto::NavSampleRaw s = sampleAt(k);
+  for (std::size_t i = 0; i < kNav; ++i) c.f[i] = r.nav.frame(i, s);
+  return c;
+}
+
+}  // namespace
+
+TEST_GROUP(Freshness) {
+  Rig* rig = nullptr;
+  void setup() override {
+    rig = new Rig;
+    CHECK(rig->start());
+  }
+  void teardown() override { delete rig; }
+  void run(std::uint16_t from, std::uint16_t to) {
+    for (std::uint16_t k = from; k < to; ++k) rig->period(k);
+  }
+};
+
+// Rule 2: a sample replayed any number of periods later (its own frames, valid CRC and
+// counters that the 4-bit alive counter cannot tell from new ones) is never acted on and never
+// moves the reference.
+TEST(Freshness, ReplayedSampleIsNeverActedOnWhateverItsAge) {
+  Captured old[41];
+  for (std::uint16_t k = 0; k <= 40; ++k) {
+    old[k] = capture(*rig, k);
+    for (const CanFrame& f : old[k].f) rig->feed(f, k * kPeriodUs);
+    rig->tick(k * kPeriodUs);
+  }
+  std::uint16_t k = 41;
+  for (std::uint16_t age = 1; age <= 40; ++age, ++k) {
+    const std::uint32_t steps = rig->task.stepsRun();
+    const Captured& replay = old[41 - age];
+    for (const CanFrame& f : replay.f) rig->feed(f, k * kPeriodUs);
+    UNSIGNED_LONGS_EQUAL(steps, rig->task.stepsRun());
+    UNSIGNED_LONGS_EQUAL(k - 1U, rig->task.lastStep().step);
+    rig->period(k);  // the real sample of this period still goes through
+    UNSIGNED_LONGS_EQUAL(steps + 1, rig->task.stepsRun());
+    UNSIGNED_LONGS_EQUAL(k, rig->task.lastStep().step);
+    UNSIGNED_LONGS_EQUAL(1, rig->task.lastStep().gap_periods);
+  }
+  CHECK(rig->task.counters().stale > 0U);
+  CHECK((rig->faultsSeen() & proto::fault::kStaleSampleSeen) != 0U);
+  CHECK(proto::Mode::Running == rig->task.mode());
+}
+
+// The exact frames: sample 27's four frames after sample 40.
+TEST(Freshness, SampleTwentySevenAfterFortyDoesNotMoveTheStepCount) {
+  Captured c27;
+  for (std::uint16_t k = 0; k <= 40; ++k) {
+    const Captured c = capture(*rig, k);
+    if (k == 27) c27 = c;
+    for (const CanFrame& f : c.f) rig->feed(f, k * kPeriodUs);
+    rig->tick(k * kPeriodUs);
+  }
+  for (const CanFrame& f : c27.f) rig->feed(f, 41 * kPeriodUs);
+  UNSIGNED_LONGS_EQUAL(40, rig->task.lastStep().step);
+  UNSIGNED_LONGS_EQUAL(41, rig->task.stepsRun());
+}
+
+// Rule 2 and the tracker: a source stuck on one index with fresh counters is acted on once,
+// then never again, and after the timeout the task stays in Failsafe however long it lasts.
+TEST(Freshness, FrozenIndexIsNeverActedOnAgainNorReportedRunning) {
+  run(0, 10);
+  const proto::NavSampleRaw stuck = sampleAt(9);
+  for (std::uint16_t k = 10; k < 30; ++k) {
+    rig->sendSample(stuck, k * kPeriodUs);
+    rig->tick(k * kPeriodUs);
+    UNSIGNED_LONGS_EQUAL(10, rig->task.stepsRun());
+    if (k >= 12) CHECK(proto::Mode::Failsafe == rig->task.mode());
+  }
+  for (std::size_t i = 0; i < rig->n_statuses; ++i) {
+    if (rig->statuses[i].sample_index == 9 && rig->statuses[i].sample_age >= 3)
+      CHECK(proto::Mode::Running != rig->statuses[i].mode);
+  }
+  // The source recovers: the next real sample is taken.
+  rig->period(30);
+  CHECK(proto::Mode::Running == rig->task.mode());
+  UNSIGNED_LONGS_EQUAL(30, rig->task.lastStep().step);
+}
+
+// Rule 3: a sample delayed by more than max_latency_periods is late: dropped, counted, flagged;
+// one delayed by one period is still acted on, at its own (earlier) step.
+TEST(Freshness, DelayedSampleBeyondTheLatencyBoundIsLateAndFlagged) {
+  run(0, 10);
+  const Captured c10 = capture(*rig, 10);
+  rig->tick(10 * kPeriodUs);
+  rig->period(11);
+  rig->tick(12 * kPeriodUs);
+  const std::uint32_t steps = rig->task.stepsRun();
+  for (const CanFrame& f : c10.f) rig->feed(f, 12 * kPeriodUs);  // older than sample 11: stale
+  UNSIGNED_LONGS_EQUAL(steps, rig->task.stepsRun());
+  // Sample 12 arrives at period 14 (two periods late): late.
+  const Captured c12 = capture(*rig, 12);
+  for (const CanFrame& f : c12.f) rig->feed(f, 14 * kPeriodUs);
+  UNSIGNED_LONGS_EQUAL(steps, rig->task.stepsRun());
+  UNSIGNED_LONGS_EQUAL(1, rig->task.navHealth().late_samples);
+  UNSIGNED_LONGS_EQUAL(2, rig->task.navHealth().max_latency_periods);
+  rig->tick(14 * kPeriodUs);
+  rig->tick(16 * kPeriodUs);
+  CHECK((rig->faultsSeen() & proto::fault::kLateSampleSeen) != 0U);
+  // Sample 15 one period late (at 16): acted on, at step 15.
+  const Captured c15 = capture(*rig, 15);
+  for (const CanFrame& f : c15.f) rig->feed(f, 16 * kPeriodUs);
+  UNSIGNED_LONGS_EQUAL(15, rig->task.lastStep().step);
+  UNSIGNED_LONGS_EQUAL(1, rig->task.lastStep().latency_periods);
+}
+
+// Rule 3: a persistent latency beyond the bound is never acted on: the task goes to Failsafe
+// and says why in the status frame.
+TEST(Freshness, PersistentLatencyIsDetectedAndNeverActedOn) {
+  run(0, 10);
+  const std::uint32_t steps = rig->task.stepsRun();
+  for (std::uint16_t k = 10; k < 40; ++k) {
+    const Captured c = capture(*rig, k);
+    for (const CanFrame& f : c.f) rig->feed(f, (k + 5U) * kPeriodUs);
+    rig->tick((k + 5U) * kPeriodUs);
+  }
+  UNSIGNED_LONGS_EQUAL(steps, rig->task.stepsRun());
+  CHECK(proto::Mode::Failsafe == rig->task.mode());
+  CHECK(rig->task.navHealth().late_samples >= 25U);
+  CHECK((rig->statuses[rig->n_statuses - 1].faults & proto::fault::kLateSampleSeen) != 0U);
+  UNSIGNED_LONGS_EQUAL(0, rig->task.navHealth().restarts);
+}
+
+// Lost samples: the observers predict across the real elapsed time, and the E2E tolerance
+// agrees with the timeout (the first sample after two lost ones is taken: counter step 3).
+TEST(Freshness, TwoLostSamplesInsideTheTimeoutAreBridged) {
+  run(0, 10);
+  (void)capture(*rig, 10);  // lost: the sender's counters advance
+  rig->tick(10 * kPeriodUs);
+  (void)capture(*rig, 11);
+  rig->tick(11 * kPeriodUs);
+  rig->period(12);
+  CHECK(proto::Mode::Running == rig->task.mode());
+  UNSIGNED_LONGS_EQUAL(12, rig->task.lastStep().step);
+  UNSIGNED_LONGS_EQUAL(3, rig->task.lastStep().gap_periods);
+  UNSIGNED_LONGS_EQUAL(2, rig->task.navHealth().lost_samples);
+  UNSIGNED_LONGS_EQUAL(0, rig->task.counters().counter);
+}
+
+// Rule 4: a navigation node that restarts from index 0 is taken after the timeout and three
+// samples in sequence; the reference continues with the controller's clock.
+TEST(Freshness, RestartedNavigationNodeIsRecognisedByTheDocumentedRule) {
+  run(0, 200);
+  NavSender restarted;
+  std::uint16_t k = 200;
+  for (; k < 204; ++k) rig->tick(k * kPeriodUs);  // the old node is gone
+  CHECK(proto::Mode::Failsafe == rig->task.mode());
+  const std::uint32_t steps = rig->task.stepsRun();
+  for (std::uint16_t i = 0; i < 3; ++i, ++k) {
+    const proto::NavSampleRaw s = sampleAt(i);
+    for (std::size_t j = 0; j < kNav; ++j) rig->feed(restarted.frame(j, s), k * kPeriodUs);
+    rig->tick(k * kPeriodUs);
+    UNSIGNED_LONGS_EQUAL(i < 2 ? steps : steps + 1, rig->task.stepsRun());
+  }
+  CHECK(proto::Mode::Running == rig->task.mode());
+  UNSIGNED_LONGS_EQUAL(1, rig->task.navHealth().restarts);
+  UNSIGNED_LONGS_EQUAL(k - 1U, rig->task.lastStep().step);
+}
+
+// Rule 4: while the link is healthy, a burst of samples under other indices never restarts.
+TEST(Freshness, NoRestartWhileTheLinkIsHealthy) {
+  run(0, 50);
+  NavSender other;
+  for (std::uint16_t k = 50; k < 60; ++k) {
+    const proto::NavSampleRaw s = sampleAt(static_cast<std::uint16_t>(1000 + k));
+    for (std::size_t j = 0; j < kNav; ++j) rig->feed(other.frame(j, s), k * kPeriodUs);
+    rig->period(k);
+  }
+  UNSIGNED_LONGS_EQUAL(0, rig->task.navHealth().restarts);
+  UNSIGNED_LONGS_EQUAL(59, rig->task.lastStep().step);
+}
+
+// Rule 5: after an outage, with navigation one period late, the ESC takes the first real
+// command set (the zero sets never outnumber the samples).
+TEST(Freshness, RealCommandsAfterRecoveryAreNeverDroppedByTheEsc) {
+  run(0, 10);
+  for (std::uint16_t k = 10; k < 20; ++k) {
+    (void)capture(*rig, k);
+    rig->tick(k * kPeriodUs);
+  }
+  CHECK(proto::Mode::Failsafe == rig->task.mode());
+  const Captured c = capture(*rig, 20);
+  for (const CanFrame& f : c.f) rig->feed(f, 21 * kPeriodUs);
+  rig->tick(21 * kPeriodUs);
+  CHECK(proto::Mode::Running == rig->task.mode());
+  CHECK(rig->answered(20));
+  UNSIGNED_LONGS_EQUAL(0, rig->esc.counters().mismatch);
+}
+
+// After an outage longer than coast_max_periods the observers restart from the measurement
+// and the reference's rate, keeping their disturbance estimates.
+TEST(Freshness, LongOutageResumesFromMeasurementAndReferenceRate) {
+  run(0, 10);
+  const double z3_before = rig->task.controller().observer(0).z3();
+  const std::uint16_t k = static_cast<std::uint16_t>(10 + rig->cfg.coast_max_periods + 5);
+  for (std::uint16_t t = 10; t < k; ++t) {
+    (void)capture(*rig, t);
+    rig->tick(t * kPeriodUs);
+  }
+  rig->period(k);
+  CHECK(proto::Mode::Running == rig->task.mode());
+  const Leso<double>& x = rig->task.controller().observer(0);
+  DOUBLES_EQUAL(sampleAt(k).x * 1e-4, x.z1(), 1e-12);
+  const HelixTrajectory<double> helix(rig->cfg.reference, rig->cfg.reference_period_s);
+  DOUBLES_EQUAL(helix.sampleStep(k).rd(0), x.z2(), 1e-12);
+  DOUBLES_EQUAL(z3_before, x.z3(), 1e-12);
+}
+
+TEST_GROUP(FreshnessConfig){};
+
+// The parameters agree with each other or the task does not start.
+TEST(FreshnessConfig, ParametersThatDisagreeAreRejected) {
+  app::FreshnessConfig c;
+  CHECK(app::FreshnessError::kOk == app::validate(c));
+  UNSIGNED_LONGS_EQUAL(4, app::maxCounterStep(c));  // 3 periods of timeout + 1 of latency
+  c.max_latency_periods = 2;
+  CHECK(app::FreshnessError::kLatency == app::validate(c));
+  c = app::FreshnessConfig{};
+  c.timeout_periods = 1;
+  CHECK(app::FreshnessError::kTimeout == app::validate(c));
+  c = app::FreshnessConfig{};
+  c.timeout_periods = 14;
+  c.max_latency_periods = 1;
+  CHECK(app::FreshnessError::kCounterStep == app::validate(c));
+  c = app::FreshnessConfig{};
+  c.restart_confirm_samples = 1;
+  CHECK(app::FreshnessError::kRestartConfirm == app::validate(c));
+  c = app::FreshnessConfig{};
+  c.period_us = 0;
+  CHECK(app::FreshnessError::kPeriod == app::validate(c));
+
+  hal::MemoryCanBus<2, 64> bus;
+  app::TaskConfig<double> cfg = app::defaultTaskConfig<double>(LawKind::kNtsm);
+  cfg.max_latency_periods = 2;  // with a 3-period timeout
+  app::ControlTask<double> task(bus.endpoint(1), cfg);
+  CHECK_FALSE(task.start(0));
+}
+
+// The designed defaults: 150 ms timeout, one period of latency, three samples to restart, 1 s
+// bridged.
+TEST(FreshnessConfig, DesignedDefaults) {
+  UNSIGNED_LONGS_EQUAL(50000, app::AppDefaults::kPeriodUs);
+  UNSIGNED_LONGS_EQUAL(3, app::AppDefaults::kSensorTimeoutPeriods);
+  UNSIGNED_LONGS_EQUAL(1, app::AppDefaults::kMaxLatencyPeriods);
+  UNSIGNED_LONGS_EQUAL(3, app::AppDefaults::kRestartConfirmSamples);
+  UNSIGNED_LONGS_EQUAL(20, app::AppDefaults::kCoastMaxPeriods);
+}
+
+// The assembler's index window: only base+1 .. base+max_ahead are taken; a frame outside it
+// leaves no trace (the pending sample and the E2E sequence are untouched).
+TEST_GROUP(AssemblerWindow) {
+  proto::SensorSampleAssembler asmb;
+  proto::NavEncoder enc;
+  CanFrame f[kNav];
+  proto::NavSampleRaw out;
+  void encode(std::uint16_t k) { enc.encode(sampleAt(k), f); }
+};
+
+TEST(AssemblerWindow, EdgesOfTheWindow) {
+  asmb.setIndexWindow(100, 3);
+  encode(100);  // base itself: stale
+  for (const CanFrame& fr : f) CHECK(proto::FrameStatus::Stale == asmb.push(fr));
+  encode(104);  // base + 4: beyond
+  for (const CanFrame& fr : f) CHECK(proto::FrameStatus::Stale == asmb.push(fr));
+  UNSIGNED_LONGS_EQUAL(8, asmb.counters().stale);
+  UNSIGNED_LONGS_EQUAL(0, asmb.counters().counter);
+  encode(103);  // base + 3: the edge, taken; its counter step (3 from the first) is in sequence
+  for (const CanFrame& fr : f) CHECK(proto::FrameStatus::Accepted == asmb.push(fr));
+  CHECK(asmb.popSample(out));
+  UNSIGNED_LONGS_EQUAL(103, out.sample_index);
+  asmb.setIndexWindow(103, 1);
+  encode(104);  // base + 1: taken
+  for (const CanFrame& fr : f) CHECK(proto::FrameStatus::Accepted == asmb.push(fr));
+  CHECK(asmb.popSample(out));
+  asmb.clearIndexWindow();
+  encode(50);  // without a window: a far step back starts a new sample (the caller decides)
+  for (const CanFrame& fr : f) CHECK(proto::FrameStatus::Accepted == asmb.push(fr));
+  CHECK(asmb.popSample(out));
+  UNSIGNED_LONGS_EQUAL(50, out.sample_index);
+}
+
+TEST(AssemblerWindow, WindowAcrossTheIndexWrap) {
+  asmb.setIndexWindow(65534, 4);
+  encode(1);  // 65534 + 3 modulo 2^16
+  for (const CanFrame& fr : f) CHECK(proto::FrameStatus::Accepted == asmb.push(fr));
+  CHECK(asmb.popSample(out));
+  UNSIGNED_LONGS_EQUAL(1, out.sample_index);
+}

@@ -92,7 +92,7 @@ void PlantNode::advance() {
 }
 
 CaseResult PlantNode::result(LawKind law, ScalarKind scalar) const {
-  CaseResult r{sc_.name, law, scalar, rows_, {}};
+  CaseResult r{sc_.name, law, scalar, rows_, {}, {}};
   std::vector<double> ts, es;
   ts.reserve(rows_.size());
   es.reserve(rows_.size());

@@ -18,7 +18,7 @@ std::string caseJson(const CaseResult& r, const std::string& extra_fields) {
                 "\"samples_in_window\": %d, \"max_between_samples_m\": %.9g",
                 r.scenario.c_str(), lawName(r.law), scalarName(r.scalar), m.max_m, m.min_m, m.avg_m, conv,
                 m.window_start_s, m.samples_in_window, m.max_fine_m);
-  return std::string(buf) + extra_fields + "}";
+  return std::string(buf) + r.fault_json + extra_fields + "}";
 }
 
 void printJson(const CaseResult& r) { std::printf("%s\n", caseJson(r).c_str()); }

@@ -7,6 +7,8 @@
 #include "auv/core/fixed_eigen.hpp"
 #include "auv/core/fixed_math.hpp"
 #include "auv/hal/memory_can.hpp"
+#include "auv/sim/fault.hpp"
+#include "auv/sim/fault_metrics.hpp"
 #include "auv/sim/forwarding_bus.hpp"
 #include "auv/sim/plant_node.hpp"
 #include "auv/sim/task_config.hpp"
@@ -70,18 +72,38 @@ CaseResult runTyped(const Scenario& sc, LawKind law, ScalarKind scalar, IFrameTa
   PlantNode node(sc);
   if (!task.start(0)) return node.result(law, scalar);
   const std::uint64_t period_us = static_cast<std::uint64_t>(std::lround(sc.control_period_s * 1e6));
+  // Faults sit between the nodes: on the navigation frames before the controller's port, on the
+  // thruster commands after the plant's (docs/faults.md). Without a plan, frames pass untouched.
+  FaultInjector faults(sc.faults, period_us);
+  FaultMonitor monitor(faults, period_us);
+  std::vector<CanFrame> nav, sent_cmd, cmd;
   while (!node.finished()) {
-    now_us = static_cast<std::uint64_t>(node.sampleIndex()) * period_us;
+    const long k = node.sampleIndex();
+    now_us = static_cast<std::uint64_t>(k) * period_us;
     CanFrame frames[proto::kNavFrameCount];
     node.sensorFrames(frames);
-    for (const CanFrame& f : frames) (void)plant_port.push(now_us + period_us, f);
+    nav.clear();
+    faults.apply(FaultDirection::kNav, now_us, frames, proto::kNavFrameCount, nav);
+    for (const CanFrame& f : nav) (void)plant_port.push(now_us + period_us, f);
     CanFrame f;
     while (ctl_port.pop(f) == hal::PopResult::Received) task.onFrame(f, now_us);
     task.onTick(now_us);
-    while (plant_port.pop(f) == hal::PopResult::Received) node.onFrame(f);
+    sent_cmd.clear();
+    cmd.clear();
+    while (plant_port.pop(f) == hal::PopResult::Received) {
+      monitor.onControllerFrame(k, f);
+      if (inFaultDirection(FaultDirection::kCmd, f)) sent_cmd.push_back(f);
+      else node.onFrame(f);
+    }
+    faults.apply(FaultDirection::kCmd, now_us, sent_cmd.data(), sent_cmd.size(), cmd);
+    for (const CanFrame& c : cmd) node.onFrame(c);
+    monitor.onControllerStep(k, task.lastStep().step, task.stepsRun());
+    monitor.endPeriod(k, node.commandsForCurrentSample());
     node.advance();
   }
-  return node.result(law, scalar);
+  CaseResult r = node.result(law, scalar);
+  if (!sc.faults.empty()) r.fault_json = monitor.jsonFields(r.rows);
+  return r;
 }
 
 }  // namespace

@@ -187,6 +187,11 @@ bool parseScenario(const std::string& text, const std::string& source, Scenario&
       s.name = val;
       continue;
     }
+    if (isFaultKey(key)) {  // fault.* and expect.*: sim_host/src/fault_keys.cpp
+      std::string why;
+      if (!parseFaultKey(key, val, lineno, s.faults, why)) return fail(why);
+      continue;
+    }
     double v = 0;
     if (!parseNumber(val, v)) return fail("value of '" + key + "' is not a finite number: '" + val + "'");
     if (setPaperKey(key, v, s)) continue;
@@ -213,6 +218,7 @@ bool parseScenario(const std::string& text, const std::string& source, Scenario&
     error = lineno > 0 ? source + ":" + std::to_string(lineno) + ": " + what : source + ": " + what;
     return false;
   };
+  if (std::string why; !finishFaultPlan(s.faults, why, lineno)) return fail(why);
   if (s.plant_step_s > s.control_period_s)
     return failKeys("plant_step_s", "control_period_s", "plant_step_s must not exceed control_period_s");
   const double period_us = s.control_period_s * 1e6;

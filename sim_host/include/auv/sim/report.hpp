@@ -12,7 +12,8 @@ namespace auv::sim {
 
 /// The case as one JSON object, without a newline: keys scenario, controller, scalar, max_m,
 /// min_m, avg_m, converge_s (null if never), window_start_s, samples_in_window,
-/// max_between_samples_m, then extra_fields verbatim (each ", \"key\": value").
+/// max_between_samples_m, then the fault metrics (r.fault_json, with a fault plan only), then
+/// extra_fields verbatim (each ", \"key\": value").
 std::string caseJson(const CaseResult& r, const std::string& extra_fields = "");
 
 /// caseJson() and a newline on stdout.

@@ -36,6 +36,8 @@ struct CaseResult {
   ScalarKind scalar;
   std::vector<SampleRow> rows;
   Metrics metrics;
+  /// With a fault plan: the fault metrics as JSON fields (FaultMonitor::jsonFields); else empty.
+  std::string fault_json;
 };
 
 /// Sees every frame pushed onto the in-memory bus of a case (by the plant node and by the

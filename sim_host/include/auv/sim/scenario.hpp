@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include "auv/sim/fault.hpp"
 #include "auv/sim/plant.hpp"
 
 namespace auv::sim {
@@ -53,6 +54,9 @@ struct Scenario {
   bool observe_applied_thrust = true;
 
   PaperFigures paper_ntsm, paper_ladrc;
+
+  /// fault.* and expect.* keys (docs/faults.md); empty: no fault injection.
+  FaultPlan faults;
 };
 
 /// Parses scenario text. On error returns false and sets `error` to one line naming the

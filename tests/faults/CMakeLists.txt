@@ -1,0 +1,18 @@
+# Fault injection (docs/faults.md): the injector's unit suite, and the fault catalogue
+# (sim_host/scenarios/faults/*.scn) run through auv-sim and checked against each case's expect.*
+# keys, once per controller scalar. `ctest -L faults` runs them alone.
+auv_add_cpputest(
+  NAME test_faults
+  SOURCES test_fault_injector.cpp
+  LIBS auv_sim auv_core
+  LABELS faults)
+
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+foreach(_scalar double float fixed)
+  add_test(NAME fault_catalogue_${_scalar}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_faults.py
+            --auv-sim $<TARGET_FILE:auv-sim> --scalar ${_scalar}
+            --work ${CMAKE_CURRENT_BINARY_DIR}/work-${_scalar}
+            ${PROJECT_SOURCE_DIR}/sim_host/scenarios/faults)
+  set_tests_properties(fault_catalogue_${_scalar} PROPERTIES LABELS "faults;closed_loop" TIMEOUT 300)
+endforeach()

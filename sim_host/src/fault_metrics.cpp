@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "auv/core/vehicle.hpp"
+#include "auv/core/e2e.hpp"
 
 namespace auv::sim {
 namespace {
@@ -33,22 +33,29 @@ std::string statsJson(const FaultStats& s) {
 }  // namespace
 
 FaultMonitor::FaultMonitor(const FaultInjector& inj, std::uint64_t period_us)
-    : inj_(inj), period_us_(period_us), cmd_rx_(static_cast<std::uint8_t>(kNumThrusters)) {}
+    : inj_(inj), period_us_(period_us) {}
 
 void FaultMonitor::onControllerFrame(long k, const CanFrame& f) {
   const std::uint64_t now_us = static_cast<std::uint64_t>(k) * period_us_;
   if (peak_.size() <= static_cast<std::size_t>(k)) peak_.resize(static_cast<std::size_t>(k) + 1, 0);
   if (inFaultDirection(FaultDirection::kCmd, f)) {
-    proto::ThrusterCommandRaw c;
-    if (cmd_rx_.push(f) != proto::FrameStatus::Accepted || !cmd_rx_.popCommand(c)) return;
-    int peak = 0;
-    for (std::size_t i = 0; i < c.count && i < proto::kMaxThrusters; ++i) peak = std::max(peak, std::abs(int{c.cmd[i]}));
+    // Each frame on its own (CRC only): an ESC drops a set under an index it has already
+    // completed, but the controller did act on that sample, and that is what is measured.
+    proto::Message m{};
+    if (f.len != e2e::kProtectedLen || !proto::messageForId(f.id, m) ||
+        e2e::frameCrc(proto::info(m).data_id, f) != f.data[0])
+      return;
+    const std::uint16_t index = le::loadU16(&f.data[6]);
+    const int peak = std::max(std::abs(int{le::loadI16(&f.data[2])}), std::abs(int{le::loadI16(&f.data[4])}));
     peak_[static_cast<std::size_t>(k)] = std::max(peak_[static_cast<std::size_t>(k)], peak);
-    const long lag = static_cast<std::int16_t>(static_cast<std::uint16_t>(static_cast<std::uint16_t>(k & 0xFFFF) - c.sample_index));
+    const long lag = static_cast<std::int16_t>(static_cast<std::uint16_t>(static_cast<std::uint16_t>(k & 0xFFFF) - index));
     max_answer_lag_ = std::max(max_answer_lag_, std::labs(lag));
     const auto& frozen = inj_.frozenIndices(FaultDirection::kNav);
-    const auto it = frozen.find(c.sample_index);
-    if (peak != 0 && it != frozen.end() && it->second <= now_us) ++frozen_acted_on_;
+    const auto it = frozen.find(index);
+    if (peak != 0 && it != frozen.end() && it->second <= now_us && acted_period_ != k) {
+      ++frozen_acted_on_;
+      acted_period_ = k;
+    }
     return;
   }
   if (status_rx_.push(f) != proto::FrameStatus::Accepted) return;

@@ -86,7 +86,9 @@ CaseResult runTyped(const Scenario& sc, LawKind law, ScalarKind scalar, IFrameTa
     faults.apply(FaultDirection::kNav, now_us, frames, proto::kNavFrameCount, nav);
     for (const CanFrame& f : nav) (void)plant_port.push(now_us + period_us, f);
     CanFrame f;
-    while (ctl_port.pop(f) == hal::PopResult::Received) task.onFrame(f, now_us);
+    while (ctl_port.pop(f) == hal::PopResult::Received) {
+      if (task.onFrame(f, now_us)) monitor.onControllerStep(k, task.lastStep().step, task.stepsRun());
+    }
     task.onTick(now_us);
     sent_cmd.clear();
     cmd.clear();
@@ -97,7 +99,6 @@ CaseResult runTyped(const Scenario& sc, LawKind law, ScalarKind scalar, IFrameTa
     }
     faults.apply(FaultDirection::kCmd, now_us, sent_cmd.data(), sent_cmd.size(), cmd);
     for (const CanFrame& c : cmd) node.onFrame(c);
-    monitor.onControllerStep(k, task.lastStep().step, task.stepsRun());
     monitor.endPeriod(k, node.commandsForCurrentSample());
     node.advance();
   }

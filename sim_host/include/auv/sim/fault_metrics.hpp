@@ -48,7 +48,6 @@ class FaultMonitor {
   const FaultInjector& inj_;
   std::uint64_t period_us_;
   proto::StatusReceiver status_rx_;
-  proto::ThrusterCommandAssembler cmd_rx_;
   bool have_mode_ = false;
   proto::Mode mode_ = proto::Mode::Init;
   bool have_errors_ = false;
@@ -56,7 +55,8 @@ class FaultMonitor {
   std::uint32_t fault_bits_ = 0;
   long failsafe_entries_ = 0, failsafe_periods_ = 0, stale_periods_ = 0;
   long running_in_freeze_ = 0;  ///< status frames with mode Running during a freeze window
-  long frozen_acted_on_ = 0;    ///< non-zero command sets answering a frozen sample
+  long frozen_acted_on_ = 0;    ///< periods with non-zero commands answering a frozen sample
+  long acted_period_ = -1;
   long max_answer_lag_ = 0;     ///< periods between a sample and a command set answering it
   bool have_step_ = false;
   long max_ref_shift_ = 0;

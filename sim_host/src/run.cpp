@@ -66,7 +66,10 @@ template <class T>
 CaseResult runTyped(const Scenario& sc, LawKind law, ScalarKind scalar, IFrameTap* tap) {
   hal::MemoryCanBus<2, 64> bus;
   std::uint64_t now_us = 0;
-  TappedBus plant_port(bus.endpoint(0), tap, now_us);
+  // The tap sees what each node sent, before any fault: the plant's frames as it sends them
+  // (below), the controller's through its port. Replaying such a log with the same scenario
+  // (auv-replay) injects the same faults again and gives the same commands.
+  hal::ICanBus& plant_port = bus.endpoint(0);
   TappedBus ctl_port(bus.endpoint(1), tap, now_us);
   app::ControlTask<T> task(ctl_port, taskConfigFromScenario<T>(sc, law));
   PlantNode node(sc);
@@ -82,6 +85,8 @@ CaseResult runTyped(const Scenario& sc, LawKind law, ScalarKind scalar, IFrameTa
     now_us = static_cast<std::uint64_t>(k) * period_us;
     CanFrame frames[proto::kNavFrameCount];
     node.sensorFrames(frames);
+    if (tap != nullptr)
+      for (const CanFrame& f : frames) tap->onFrame(now_us, f);
     nav.clear();
     faults.apply(FaultDirection::kNav, now_us, frames, proto::kNavFrameCount, nav);
     for (const CanFrame& f : nav) (void)plant_port.push(now_us + period_us, f);

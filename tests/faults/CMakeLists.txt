@@ -1,6 +1,6 @@
 # Fault injection (docs/faults.md): the injector's unit suite, and the fault catalogue
 # (sim_host/scenarios/faults/*.scn) run through auv-sim and checked against each case's expect.*
-# keys, once per controller scalar. `ctest -L faults` runs them alone.
+# keys, once per controller scalar; each case's log is replayed by auv-replay with the same faults. `ctest -L faults` runs them alone.
 auv_add_cpputest(
   NAME test_faults
   SOURCES test_fault_injector.cpp
@@ -13,6 +13,19 @@ foreach(_scalar double float fixed)
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_faults.py
             --auv-sim $<TARGET_FILE:auv-sim> --scalar ${_scalar}
             --work ${CMAKE_CURRENT_BINARY_DIR}/work-${_scalar}
+            --auv-replay $<TARGET_FILE:auv-replay>
+            --paper ${PROJECT_SOURCE_DIR}/sim_host/scenarios/paper-undisturbed.scn
             ${PROJECT_SOURCE_DIR}/sim_host/scenarios/faults)
   set_tests_properties(fault_catalogue_${_scalar} PROPERTIES LABELS "faults;closed_loop" TIMEOUT 300)
 endforeach()
+
+# The injector's own checks on the same catalogue (replay bit for bit, seeds, bad keys, no nan in
+# the JSON) without the expectations, so they stay visible while the controller misses targets.
+add_test(NAME fault_injection_checks
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_faults.py --no-fail
+          --auv-sim $<TARGET_FILE:auv-sim> --scalar double
+          --work ${CMAKE_CURRENT_BINARY_DIR}/work-checks
+          --auv-replay $<TARGET_FILE:auv-replay>
+          --paper ${PROJECT_SOURCE_DIR}/sim_host/scenarios/paper-undisturbed.scn
+          ${PROJECT_SOURCE_DIR}/sim_host/scenarios/faults)
+set_tests_properties(fault_injection_checks PROPERTIES LABELS "faults" TIMEOUT 300)

@@ -3,15 +3,19 @@
 case's expect.* keys against its --json line (docs/faults.md "Expectations").
 
 usage: check_faults.py --auv-sim PATH --scalar double|float|fixed --work DIR [--table]
-                       [--no-fail] SCENARIO_DIR_OR_FILE...
+                       [--no-fail] [--auv-replay PATH [--paper SCN]] SCENARIO_DIR_OR_FILE...
 
 Per case: auv-sim --json --no-plots --controller ntsm --scalar S --out DIR FILE, one line per
 case (PASS / FAIL and the figures). Also checks, once per call, that the JSON holds no nan or
 inf, that a case with a fault.seed runs bit for bit the same twice (CSV and JSON), and that a bad
 fault key is refused with one error line naming it and exit status 2.
 
+With --auv-replay, every case is also run with --log and its log replayed by auv-replay with the
+same scenario (--expect-commands: the faults act the same there, bit for bit); with --paper (the
+fault-free scenario) the first case's log must NOT replay identically without its faults.
+
 --table prints the catalogue as a Markdown table (docs/faults.md) after the cases; --no-fail exits
-0 even when expectations fail (to measure "before" figures).
+0 even when expect.* keys fail (to measure "before" figures; the other checks still count).
 exit status: 0 every expectation holds, 1 one does not (or a run failed), 2 bad usage.
 """
 import argparse
@@ -69,9 +73,10 @@ def no_nonfinite(text):
     return json.loads(text, parse_constant=refuse)
 
 
-def run_case(auv_sim, scalar, work, path):
+def run_case(auv_sim, scalar, work, path, log=False):
     r = subprocess.run([auv_sim, "--json", "--no-plots", "--controller", "ntsm", "--scalar", scalar,
-                        "--out", work, path], capture_output=True, text=True, timeout=240)
+                        "--out", work] + (["--log", work] if log else []) + [path],
+                       capture_output=True, text=True, timeout=240)
     if r.returncode != 0:
         raise RuntimeError("%s: auv-sim exit %d: %s" % (path, r.returncode, r.stderr.strip()))
     lines = [l for l in r.stdout.splitlines() if l.startswith("{")]
@@ -87,6 +92,18 @@ def csv_of(work, j):
 
 def fmt(v, f="%.4g"):
     return "null" if v is None else f % v
+
+
+def check_replay(auv_replay, scalar, work, j, scenario, want_identical):
+    log = os.path.join(work, "%s_ntsm_%s.log" % (j["scenario"], scalar))
+    r = subprocess.run([auv_replay, "--log", log, "--scalar", scalar, "--scenario", scenario, "--expect-commands"],
+                       capture_output=True, text=True, timeout=240)
+    ok = r.returncode == (0 if want_identical else 1)
+    what = "replays identically with its faults" if want_identical else "differs when replayed without its faults"
+    print("%s %s: the log %s (auv-replay exit %d)" % ("PASS" if ok else "FAIL", j["scenario"], what, r.returncode))
+    if not ok:
+        print(r.stdout + r.stderr)
+    return ok
 
 
 def check_bad_key(auv_sim, work):
@@ -109,6 +126,8 @@ def main():
     ap.add_argument("--work", required=True, help="output folder for the runs' CSV")
     ap.add_argument("--table", action="store_true", help="print the catalogue as a Markdown table")
     ap.add_argument("--no-fail", action="store_true", help="exit 0 even if expectations fail")
+    ap.add_argument("--auv-replay", help="also replay each case's log with auv-replay")
+    ap.add_argument("--paper", help="the fault-free scenario, for the negative replay check")
     ap.add_argument("paths", nargs="+", help="scenario files or folders of *.scn")
     a = ap.parse_args()
     files = []
@@ -125,10 +144,11 @@ def main():
     ok = check_bad_key(a.auv_sim, a.work)
     rows = []
     repeat_done = False
+    expect_ok = True
     for path in files:
         desc, expect, seeded = read_case(path)
         try:
-            text, j = run_case(a.auv_sim, a.scalar, a.work, path)
+            text, j = run_case(a.auv_sim, a.scalar, a.work, path, log=bool(a.auv_replay))
         except (RuntimeError, ValueError, subprocess.TimeoutExpired) as e:
             print("FAIL %s" % e)
             ok = False
@@ -136,6 +156,10 @@ def main():
         if not expect:
             print("FAIL %s: no expect.* key (a catalogue case must assert something)" % path)
             ok = False
+        if a.auv_replay:
+            ok = check_replay(a.auv_replay, a.scalar, a.work, j, path, True) and ok
+            if a.paper and not rows:
+                ok = check_replay(a.auv_replay, a.scalar, a.work, j, a.paper, False) and ok
         if seeded and not repeat_done:
             first_csv = csv_of(a.work, j)
             text2, j2 = run_case(a.auv_sim, a.scalar, a.work, path)
@@ -149,7 +173,7 @@ def main():
             what, check = EXPECTATIONS[name]
             if not check(j, v):
                 failed.append(what.format(v=v))
-        ok = ok and not failed
+        expect_ok = expect_ok and not failed
         figures = ("max E after fault %s m, recovery peak %s / steady %s = ratio %s, failsafe entries %s, "
                    "fault bits 0x%x, ref shift %s, frozen acted on %s, running in freeze %s" %
                    (fmt(j["max_e_after_fault_m"]), fmt(j["recovery_peak_cmd_raw"], "%g"),
@@ -170,8 +194,9 @@ def main():
                 name, desc, exp, fmt(j["max_e_after_fault_m"]), fmt(j["recovery_peak_cmd_raw"], "%g"),
                 fmt(j["steady_peak_cmd_raw"], "%g"), fmt(j["recovery_peak_ratio"], "%.3g"),
                 "pass" if passed else "**fail**"))
-    print("check_faults: %d case(s), %s" % (len(rows), "all expectations hold" if ok else "FAILURES"))
-    return 0 if ok or a.no_fail else 1
+    print("check_faults: %d case(s); checks of the injector: %s; expectations: %s" %
+          (len(rows), "pass" if ok else "FAIL", "all hold" if expect_ok else "FAIL"))
+    return 0 if ok and (expect_ok or a.no_fail) else 1
 
 
 if __name__ == "__main__":

@@ -18,6 +18,7 @@
 #include "auv/host/candump.hpp"
 #include "auv/host/lockstep.hpp"
 #include "auv/host/scenario_cli.hpp"
+#include "auv/sim/fault.hpp"
 #include "auv/sim/run.hpp"
 #include "auv/sim/task_config.hpp"
 
@@ -37,6 +38,11 @@ Replays the navigation frames of a candump -L log (as recorded by `candump -L IF
 controller, offline, on lockstep time from the frames' sample indices, and prints the thruster
 command frames it produces as candump lines; with --expect-commands it compares them instead
 with the ThrCmd frames in the log, in order and byte for byte.
+
+With fault.* keys in the scenario (docs/faults.md) it runs auv-sim's loop period by period on
+the log's lockstep time, injecting those faults between the log's frames and the controller;
+a log of `auv-sim --log` with the same scenario then replays bit for bit. Without
+--expect-commands it also prints the commands after command-side faults ("replay-faulted").
 
 options:
   --log FILE               candump -L log; required
@@ -98,29 +104,72 @@ int run(const Options& o, const sim::Scenario& sc, const std::vector<host::Candu
   std::vector<CanFrame> expected;
   std::vector<CanFrame> produced;
   std::size_t fed = 0;
-  auto drain = [&] {
-    CanFrame f;
-    while (ctl_port.pop(f) == hal::PopResult::Received) feeder.feed(f);
-    while (nav_port.pop(f) == hal::PopResult::Received) {
-      if (isThrCmd(f)) produced.push_back(f);
-    }
-  };
-  for (const host::CandumpLine& l : lines) {
-    const CanFrame& f = l.frame;
-    if (fromController(f)) {
-      if (isThrCmd(f)) expected.push_back(f);
-      continue;
-    }
+  auto pushLogged = [&](const CanFrame& f) {
     ++fed;
     if ((f.flags & kCanFlagError) != 0U) {
       bus.endpoint(1).injectErrorFrame(f.id);
     } else if (nav_port.push(~0ULL, f) != hal::PushResult::Accepted) {
       badInput("a frame of the log is not a valid CAN frame: " + hexOf(f));
     }
+  };
+  if (!sc.faults.empty()) {
+    // Faults (docs/faults.md): the run loop of auv-sim, period by period on the log's lockstep
+    // time, with the scenario's faults between the log's frames and the controller, and on the
+    // commands it produces. The thruster frames compared or printed are the controller's, before
+    // command-side faults, as auv-sim --log records them; the faulted ones go to the
+    // "replay-faulted" lines.
+    sim::FaultInjector faults(sc.faults, cfg.period_us);
+    host::LockstepTime time(cfg.period_us);
+    std::vector<std::vector<CanFrame>> periods;
+    for (const host::CandumpLine& l : lines) {
+      if (fromController(l.frame)) {
+        if (isThrCmd(l.frame)) expected.push_back(l.frame);
+        continue;
+      }
+      (void)time.observe(l.frame);
+      if (periods.size() <= time.step()) periods.resize(time.step() + 1);
+      periods[time.step()].push_back(l.frame);
+    }
+    std::vector<CanFrame> nav, sent, cmd;
+    for (std::size_t k = 0; k < periods.size(); ++k) {
+      const std::uint64_t now_us = k * cfg.period_us;
+      nav.clear();
+      std::vector<CanFrame> own;
+      for (const CanFrame& f : periods[k]) (sim::inFaultDirection(sim::FaultDirection::kNav, f) ? own : nav).push_back(f);
+      faults.apply(sim::FaultDirection::kNav, now_us, own.data(), own.size(), nav);
+      for (const CanFrame& f : nav) pushLogged(f);
+      CanFrame f;
+      while (ctl_port.pop(f) == hal::PopResult::Received) (void)task.onFrame(f, now_us);
+      task.onTick(now_us);
+      sent.clear();
+      while (nav_port.pop(f) == hal::PopResult::Received)
+        if (isThrCmd(f)) sent.push_back(f);
+      produced.insert(produced.end(), sent.begin(), sent.end());
+      cmd.clear();
+      faults.apply(sim::FaultDirection::kCmd, now_us, sent.data(), sent.size(), cmd);
+      if (!o.expect)
+        for (const CanFrame& c : cmd) std::fputs(host::formatCandumpLine(now_us, "replay-faulted", c).c_str(), stdout);
+    }
+  } else {
+    auto drain = [&] {
+      CanFrame f;
+      while (ctl_port.pop(f) == hal::PopResult::Received) feeder.feed(f);
+      while (nav_port.pop(f) == hal::PopResult::Received) {
+        if (isThrCmd(f)) produced.push_back(f);
+      }
+    };
+    for (const host::CandumpLine& l : lines) {
+      const CanFrame& f = l.frame;
+      if (fromController(f)) {
+        if (isThrCmd(f)) expected.push_back(f);
+        continue;
+      }
+      pushLogged(f);
+      drain();
+    }
+    feeder.finish();
     drain();
   }
-  feeder.finish();
-  drain();
 
   if (!o.expect) {
     for (const CanFrame& f : produced) std::fputs(host::formatCandumpLine(0, "replay", f).c_str(), stdout);

@@ -21,10 +21,13 @@
 #include <vector>
 
 #include "auv/sim/cli.hpp"
+#include "auv/core/e2e.hpp"
 #include "auv/core/protocol.hpp"
 #include "auv/hal/posix_clock.hpp"
 #include "auv/hal/socketcan.hpp"
 #include "auv/host/scenario_cli.hpp"
+#include "auv/sim/fault.hpp"
+#include "auv/sim/fault_metrics.hpp"
 #include "auv/sim/plant_node.hpp"
 #include "auv/sim/report.hpp"
 #include "auv/sim/run.hpp"
@@ -49,7 +52,8 @@ void usage(std::FILE* f) {
 
 The plant side of a hardware-in-the-loop run over SocketCAN: publishes the navigation samples,
 receives the controller's thruster commands (auv-ctl, or the vehicle's controller), integrates
-the plant, and writes the same CSV (and --json line) as auv-sim.
+the plant, and writes the same CSV (and --json line) as auv-sim. The scenario's fault.* keys
+(docs/faults.md) inject faults on the navigation frames it sends and on the commands it gets.
 
 options:
   --can IFACE              SocketCAN interface; required
@@ -142,8 +146,7 @@ bool makeDir(const std::string& d) {
   return mkdir(d.c_str(), 0755) == 0;
 }
 
-hal::PushResult sendSample(hal::SocketCanBus& bus, const CanFrame (&frames)[proto::kNavFrameCount],
-                           std::uint64_t now_us) {
+hal::PushResult sendSample(hal::SocketCanBus& bus, const std::vector<CanFrame>& frames, std::uint64_t now_us) {
   for (const CanFrame& f : frames) {
     const hal::PushResult r = hal::pushUntil(bus, now_us + kMaxWaitUs, f);
     if (r != hal::PushResult::Accepted) return r;
@@ -172,20 +175,23 @@ class PlantRun {
   PlantRun(const Options& o, const Scenario& sc, hal::SocketCanBus& bus, hal::SocketCanBus* monitor)
       : o_(o), node_(sc), bus_(bus), monitor_(monitor),
         period_us_(static_cast<std::uint64_t>(std::lround(sc.control_period_s * 1e6))),
-        cmd_asm_(static_cast<std::uint8_t>(kNumThrusters)) {}
+        cmd_asm_(static_cast<std::uint8_t>(kNumThrusters)), faults_(sc.faults, period_us_),
+        fault_monitor_(faults_, period_us_), has_faults_(!sc.faults.empty()) {}
 
   /// Returns the exit status so far (0 or 1); the result is in node().
   int lockstep() {
     const std::uint64_t answer_us = secondsToUs(o_.answer_s);
     while (!node_.finished()) {
-      CanFrame frames[proto::kNavFrameCount];
-      node_.sensorFrames(frames);
+      const std::vector<CanFrame> frames = navFrames();
+      const std::uint16_t index = expected_index_;
+      answered_ = false;
       const bool first = node_.sampleIndex() == 0;
       std::uint64_t now = hal::posixMonotonicNowUs();
       if (sendSample(bus_, frames, now) != hal::PushResult::Accepted) return busFailed("send");
       const std::uint64_t deadline = now + (first ? secondsToUs(o_.start_s) : answer_us);
       std::uint64_t resend = now + kResendUs;
-      while (!node_.commandsForCurrentSample()) {
+      // With faults, wait only when a complete sample went out (docs/faults.md "auv-plant").
+      while (!answered_ && expecting_) {
         if (g_stop_signal != 0) return interrupted();
         now = hal::posixMonotonicNowUs();
         if (now >= deadline) break;
@@ -198,9 +204,11 @@ class PlantRun {
         }
         std::uint64_t wait = std::min(deadline, now + kMaxWaitUs);
         if (first) wait = std::min(wait, resend);
-        if (bus_.waitReadable(wait)) drain(nullptr);
+        if (bus_.waitReadable(wait)) drain(&index);
       }
-      if (!node_.commandsForCurrentSample()) {
+      drain(&index);
+      endPeriod();
+      if (!answered_ && expecting_) {
         if (first) {
           std::fprintf(stderr, "auv-plant: error: no controller answered sample 0 on %s within %.1f s\n",
                        o_.iface.c_str(), o_.start_s);
@@ -235,8 +243,7 @@ class PlantRun {
       const std::uint64_t release = t0 + k * period_us_;
       const std::uint64_t deadline = release + period_us_;
       clock.sleepUntilUs(release);  // clock_nanosleep(TIMER_ABSTIME): no drift
-      CanFrame frames[proto::kNavFrameCount];
-      node_.sensorFrames(frames);
+      const std::vector<CanFrame> frames = navFrames();
       const auto index = static_cast<std::uint16_t>(k & 0xFFFFU);
       answered_ = false;
       answer_stamp_ = 0;
@@ -263,17 +270,68 @@ class PlantRun {
       st.late_us.push_back(static_cast<double>(before_send - std::min(before_send, release)));
       st.latency_us.push_back(answered_ ? static_cast<double>(answer_stamp_) - static_cast<double>(sent) : -1.0);
       if (nav_stamp_ == 0) st.kernel_stamps = false;
+      endPeriod();
       node_.advance();
     }
     return kExitOk;
   }
 
   PlantNode& node() { return node_; }
+  /// The fault metrics for the JSON line (empty without fault.* keys).
+  std::string faultJson(const CaseResult& r) const { return has_faults_ ? fault_monitor_.jsonFields(r.rows) : ""; }
   long lockstepMissed() const { return lockstep_missed_; }
   long resends() const { return resends_; }
 
  private:
+  /// This period's navigation frames after the nav-side faults. Notes the sample the controller
+  /// is expected to answer in lockstep: the newest one whose four frames all went out with a
+  /// valid CRC, if it is newer than the last one expected (without faults: this period's).
+  std::vector<CanFrame> navFrames() {
+    CanFrame frames[proto::kNavFrameCount];
+    node_.sensorFrames(frames);
+    std::vector<CanFrame> out;
+    faults_.apply(FaultDirection::kNav, periodUs(), frames, proto::kNavFrameCount, out);
+    const auto now_index = static_cast<std::uint16_t>(node_.sampleIndex() & 0xFFFF);
+    expecting_ = false;
+    const std::uint16_t last_expected = expected_index_;
+    long best_lag = 0x8000;
+    for (const CanFrame& f : out) {
+      if (f.len != e2e::kProtectedLen) continue;
+      const std::uint16_t idx = le::loadU16(&f.data[6]);
+      const long lag = static_cast<std::uint16_t>(now_index - idx);
+      const long since = static_cast<std::int16_t>(static_cast<std::uint16_t>(idx - last_expected));
+      if (lag >= best_lag || (have_expected_ && since <= 0)) continue;
+      unsigned ids = 0;
+      for (const CanFrame& g : out) {
+        proto::Message m{};
+        if (g.len == e2e::kProtectedLen && le::loadU16(&g.data[6]) == idx && proto::messageForId(g.id, m) &&
+            inFaultDirection(FaultDirection::kNav, g) && e2e::frameCrc(proto::info(m).data_id, g) == g.data[0])
+          ids |= 1U << (g.id & 3U);
+      }
+      if (ids == 0xFU) {
+        best_lag = lag;
+        expected_index_ = idx;
+        expecting_ = true;
+      }
+    }
+    have_expected_ = have_expected_ || expecting_;
+    return out;
+  }
+
+  /// End of the period: the controller's thruster frames of this period, after the command-side
+  /// faults, reach the plant.
+  void endPeriod() {
+    std::vector<CanFrame> out;
+    faults_.apply(FaultDirection::kCmd, periodUs(), sent_cmd_.data(), sent_cmd_.size(), out);
+    sent_cmd_.clear();
+    for (const CanFrame& f : out) (void)node_.onFrame(f);
+    fault_monitor_.endPeriod(node_.sampleIndex(), node_.commandsForCurrentSample());
+  }
+
+  std::uint64_t periodUs() const { return static_cast<std::uint64_t>(node_.sampleIndex()) * period_us_; }
+
   /// Pops every frame waiting; with index, notes when the command set answering it completes.
+  /// Thruster frames are kept for endPeriod(); the others go to the plant node at once.
   void drain(const std::uint16_t* index) {
     CanFrame f;
     for (;;) {
@@ -284,7 +342,9 @@ class PlantRun {
         return;
       }
       if (isStandardDataFrame(f) && f.id == proto::info(proto::Message::CtrlStatus).can_id) saw_status_ = true;
-      (void)node_.onFrame(f);
+      fault_monitor_.onControllerFrame(node_.sampleIndex(), f);
+      if (inFaultDirection(FaultDirection::kCmd, f)) sent_cmd_.push_back(f);
+      else (void)node_.onFrame(f);
       if (index != nullptr && cmd_asm_.push(f) == proto::FrameStatus::Accepted) {
         proto::ThrusterCommandRaw c;
         if (cmd_asm_.popCommand(c) && c.sample_index == *index && !answered_) {
@@ -320,6 +380,13 @@ class PlantRun {
   hal::SocketCanBus* monitor_;
   std::uint64_t period_us_;
   proto::ThrusterCommandAssembler cmd_asm_;
+  FaultInjector faults_;
+  FaultMonitor fault_monitor_;
+  bool has_faults_;
+  bool expecting_ = true;
+  bool have_expected_ = false;
+  std::uint16_t expected_index_ = 0;
+  std::vector<CanFrame> sent_cmd_;
   bool saw_status_ = false;
   bool answered_ = false;
   std::uint64_t answer_stamp_ = 0;
@@ -421,7 +488,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "auv-plant: lockstep, %ld samples: %ld missed answers, sample 0 sent again %ld times\n",
                  run.node().sampleIndex(), missed, run.resends());
   }
-  if (o.json && complete) std::printf("%s\n", caseJson(r, extra).c_str());
+  if (o.json && complete) std::printf("%s\n", caseJson(r, run.faultJson(r) + extra).c_str());
   if (missed > o.max_missed) {
     std::fprintf(stderr, "auv-plant: error: %ld samples missed their answer (allowed %ld)\n", missed,
                  o.max_missed);

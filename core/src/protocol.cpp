@@ -217,7 +217,8 @@ FrameStatus SensorSampleAssembler::push(const CanFrame& f) noexcept {
   // The sequence state is committed only for a frame that passes every check below (or is
   // Skipped, which records its resync candidate): a dropped frame must not move it.
   e2e::CheckState seq = e2e_[slot];
-  FrameStatus st = fromE2e(e2e::check(config_[slot], seq, f));
+  const e2e::Status e2e_status = e2e::check(config_[slot], seq, f);
+  FrameStatus st = fromE2e(e2e_status);
   if (st != FrameStatus::Accepted) {
     if (st == FrameStatus::Skipped) e2e_[slot] = seq;
     countError(counters_, st);
@@ -254,17 +255,31 @@ FrameStatus SensorSampleAssembler::push(const CanFrame& f) noexcept {
   if (window_) {
     const auto ahead = static_cast<std::uint16_t>(index - window_base_);
     if (ahead == 0U || ahead > window_ahead_) {
+      if (ahead == 0U && e2e_status != e2e::Status::Initial) {
+        // The last sample's index again under a fresh counter (a duplicate on the bus repeats
+        // the counter and is Repeated above). Once every message of the sample has done so,
+        // the source is stuck on that sample; one odd frame is only stale.
+        e2e_[slot] = seq;
+        repeated_mask_ = static_cast<std::uint8_t>(repeated_mask_ | (1U << slot));
+        if (repeated_mask_ == kNavFullMask) {
+          saturatingIncrement(counters_.repeated_index);
+          repeated_mask_ = 0;
+        }
+      }
       countError(counters_, FrameStatus::Stale);
       return FrameStatus::Stale;
     }
   }
   const auto bit = static_cast<std::uint8_t>(1U << slot);
+  // From here on the frame is the sender's, in sequence: its counter enters the sequence even
+  // when its index repeats one already seen (a stuck sender), so that its next frames stay
+  // in sequence too.
+  e2e_[slot] = seq;
   const detail::SampleTracker::Result tracked = tracker_.add(index, bit, kNavFullMask, counters_);
   if (tracked == detail::SampleTracker::Result::Mismatch) {
     countError(counters_, FrameStatus::Mismatch);
     return FrameStatus::Mismatch;
   }
-  e2e_[slot] = seq;
   switch (tracked) {
     case detail::SampleTracker::Result::Mismatch:
       break;
@@ -300,6 +315,7 @@ void SensorSampleAssembler::resetSequences() noexcept {
 }
 
 void SensorSampleAssembler::setIndexWindow(std::uint16_t base, std::uint16_t max_ahead) noexcept {
+  if (!window_ || base != window_base_) repeated_mask_ = 0;
   window_base_ = base;
   window_ahead_ = max_ahead;
   window_ = true;
@@ -342,12 +358,12 @@ FrameStatus ThrusterCommandAssembler::push(const CanFrame& f) noexcept {
   fields.cmd[2U * slot + 1U] = b;
   fields.sample_index = index;
   fields.count = count_;
+  e2e_[slot] = seq;  // in sequence, as on the sensor side
   const detail::SampleTracker::Result tracked = tracker_.add(index, bit, full, counters_);
   if (tracked == detail::SampleTracker::Result::Mismatch) {
     countError(counters_, FrameStatus::Mismatch);
     return FrameStatus::Mismatch;
   }
-  e2e_[slot] = seq;
   switch (tracked) {
     case detail::SampleTracker::Result::Mismatch:
       break;

@@ -261,14 +261,14 @@ TEST(FreshnessConfig, ParametersThatDisagreeAreRejected) {
   CHECK_FALSE(task.start(0));
 }
 
-// The designed defaults: 150 ms timeout, one period of latency, three samples to restart, 1 s
+// The designed defaults: 150 ms timeout, one period of latency, three samples to restart, 2 s
 // bridged.
 TEST(FreshnessConfig, DesignedDefaults) {
   UNSIGNED_LONGS_EQUAL(50000, app::AppDefaults::kPeriodUs);
   UNSIGNED_LONGS_EQUAL(3, app::AppDefaults::kSensorTimeoutPeriods);
   UNSIGNED_LONGS_EQUAL(1, app::AppDefaults::kMaxLatencyPeriods);
   UNSIGNED_LONGS_EQUAL(3, app::AppDefaults::kRestartConfirmSamples);
-  UNSIGNED_LONGS_EQUAL(20, app::AppDefaults::kCoastMaxPeriods);
+  UNSIGNED_LONGS_EQUAL(40, app::AppDefaults::kCoastMaxPeriods);
 }
 
 // The assembler's index window: only base+1 .. base+max_ahead are taken; a frame outside it

@@ -217,8 +217,9 @@ struct ErrorCounters {
   std::uint8_t range = 0;       ///< OutOfRange
   std::uint8_t mismatch = 0;    ///< Mismatch
   std::uint8_t incomplete = 0;  ///< samples abandoned before all their frames arrived
-  std::uint8_t stale = 0;       ///< Stale: frames outside the receiver's index window (not in
-                                ///< CtrlErrors; the controller reports it in CtrlNavHealth)
+  std::uint8_t stale = 0;       ///< Stale: frames outside the receiver's index window
+  std::uint8_t repeated_index = 0;  ///< samples whose every frame came again under the window's
+                                    ///< base index with fresh alive counters: a stuck sender
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -346,6 +347,7 @@ class SensorSampleAssembler {
   std::uint16_t window_base_ = 0;
   std::uint16_t window_ahead_ = 0;
   bool window_ = false;
+  std::uint8_t repeated_mask_ = 0;  ///< messages that repeated the window's base index
   e2e::Config config_[kNavFrameCount]{};
   detail::SampleTracker tracker_{};
   NavSampleRaw partial_{};

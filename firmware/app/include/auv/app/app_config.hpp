@@ -20,10 +20,12 @@ struct AppDefaults {
   static constexpr std::uint16_t kMaxLatencyPeriods = 1;
   /// A restarted navigation node is taken after this many consecutive samples in sequence.
   static constexpr std::uint16_t kRestartConfirmSamples = 3;
-  /// Outages up to 1 s are bridged by the observers' prediction (the helix moves 0.3 m in it;
-  /// the prediction with the last disturbance estimate holds to millimetres); longer ones
-  /// restart the observers from the measurement and the reference rate.
-  static constexpr std::uint16_t kCoastMaxPeriods = 20;
+  /// Outages up to 2 s are bridged by the observers' prediction (last command held until the
+  /// timeout, zero thrust after it, disturbance estimate held); longer ones restart the
+  /// observers from the measurement and the reference rate. Measured on the fault catalogue
+  /// (docs/faults.md): after a 1 s loss the bridged observers give a recovery peak of 3.7x the
+  /// steady one where the restart gives 5.3x, for 84 against 60 mm of drift-caused error.
+  static constexpr std::uint16_t kCoastMaxPeriods = 40;
   /// Status frame and error-counter frame periods (DBC GenMsgCycleTime of CtrlStatus and
   /// CtrlErrors).
   static constexpr std::uint32_t kStatusPeriodUs = 100000;

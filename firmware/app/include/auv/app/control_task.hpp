@@ -58,6 +58,11 @@ struct TaskConfig {
   std::uint16_t max_latency_periods;      ///< freshness.hpp, rule 3
   std::uint16_t restart_confirm_samples;  ///< freshness.hpp, rule 4
   std::uint16_t coast_max_periods;        ///< outages bridged by prediction
+  /// A stuck navigation source is failsafe at once: a sample with the same five raw values as
+  /// the last one acted on (no real sensor repeats all of them to 0.1 mm / 0.1 mrad), or the
+  /// last sample's index again under fresh alive counters. Off only for noise-free simulation
+  /// of a vehicle at rest.
+  bool reject_frozen_data;
 
   std::uint32_t status_period_us;
   std::uint32_t errors_period_us;
@@ -83,6 +88,7 @@ TaskConfig<T> defaultTaskConfig(LawKind law, T max_force_n = sc<T>(AppDefaults::
   c.max_latency_periods = AppDefaults::kMaxLatencyPeriods;
   c.restart_confirm_samples = AppDefaults::kRestartConfirmSamples;
   c.coast_max_periods = AppDefaults::kCoastMaxPeriods;
+  c.reject_frozen_data = true;
   c.status_period_us = AppDefaults::kStatusPeriodUs;
   c.errors_period_us = AppDefaults::kErrorsPeriodUs;
   c.observe_applied_thrust = true;
@@ -107,6 +113,7 @@ struct NavHealth {
   std::uint32_t late_samples = 0;      ///< complete samples dropped as late
   std::uint32_t restart_candidates = 0;///< samples counted towards a navigation restart
   std::uint32_t restarts = 0;          ///< navigation restarts recognised
+  std::uint32_t frozen_samples = 0;    ///< samples dropped as a stuck source (same values/index)
   std::uint32_t lost_samples = 0;      ///< samples never received between two acted on
   std::uint32_t failsafe_entries = 0;
   std::uint32_t failsafe_periods = 0;  ///< zero command sets sent in failsafe
@@ -171,10 +178,20 @@ class ControlTask {
     } else {
       assembler_.clearIndexWindow();
     }
+    const std::uint8_t repeated = assembler_.counters().repeated_index;
     (void)assembler_.push(frame);
+    if (cfg_.reject_frozen_data && assembler_.counters().repeated_index != repeated) {
+      stuckSource(now_us);
+    }
     proto::NavSampleRaw s;
     if (!assembler_.popSample(s)) return false;
     const SampleDecision d = fresh_.classify(s.sample_index, now_us);
+    if (cfg_.reject_frozen_data && !d.first && sameValues(s, last_raw_) &&
+        (d.verdict == SampleVerdict::kFresh || d.verdict == SampleVerdict::kLate)) {
+      saturatingAdd(health_.frozen_samples, 1U);
+      stuckSource(now_us);
+      return false;
+    }
     switch (d.verdict) {
       case SampleVerdict::kStale:
         saturatingAdd(health_.stale_samples, 1U);
@@ -286,6 +303,7 @@ class ControlTask {
     if (a.scale < T(1)) f |= proto::fault::kOutputSaturated;
     faults_ = f;
 
+    last_raw_ = s;
     last_.sample_index = s.sample_index;
     last_.step = d.step;
     last_.gap_periods = d.gap_periods;
@@ -310,6 +328,15 @@ class ControlTask {
     assembler_.resetSequences();
     last_zero_us_ = now_us - cfg_.period_us;
     sendStatus(now_us);
+  }
+
+  /// A stuck navigation source: failsafe now rather than after the timeout.
+  void stuckSource(std::uint64_t now_us) {
+    if (mode_ == proto::Mode::Running) enterFailsafe(now_us);
+  }
+
+  static bool sameValues(const proto::NavSampleRaw& a, const proto::NavSampleRaw& b) {
+    return a.x == b.x && a.y == b.y && a.z == b.z && a.theta == b.theta && a.psi == b.psi;
   }
 
   void noteLatency(std::uint16_t latency_periods) {
@@ -362,7 +389,8 @@ class ControlTask {
     if (c.mismatch != reported_.mismatch || c.incomplete != reported_.incomplete)
       f |= proto::fault::kMismatchSeen;
     if (c.stale != reported_.stale || health_.stale_samples != reported_health_.stale_samples ||
-        health_.restart_candidates != reported_health_.restart_candidates)
+        health_.restart_candidates != reported_health_.restart_candidates ||
+        health_.frozen_samples != reported_health_.frozen_samples || c.repeated_index != reported_.repeated_index)
       f |= proto::fault::kStaleSampleSeen;
     if (health_.late_samples != reported_health_.late_samples) f |= proto::fault::kLateSampleSeen;
     return f;
@@ -381,6 +409,7 @@ class ControlTask {
   NavHealth reported_health_{};
   std::uint32_t held_periods_ = 0;
   std::uint16_t last_sent_index_ = 0;
+  proto::NavSampleRaw last_raw_{};
   proto::ThrusterCommandEncoder thr_enc_;
   proto::StatusEncoder status_enc_;
   proto::ErrorCounters reported_{};

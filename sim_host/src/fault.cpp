@@ -11,15 +11,16 @@
 namespace auv::sim {
 namespace {
 
-constexpr std::uint32_t kNavFirstId = 0x100U;  // NavPosX .. NavAtt
-constexpr std::uint32_t kCmdFirstId = 0x120U;  // ThrCmd01 .. ThrCmd67
+// Each direction's four consecutive ids: NavPosX..NavAtt, ThrCmd01..ThrCmd67.
 constexpr std::uint32_t kIdsPerDirection = 4U;
 
-std::uint32_t firstId(FaultDirection d) { return d == FaultDirection::kNav ? kNavFirstId : kCmdFirstId; }
+std::uint32_t firstId(FaultDirection d) {
+  return proto::info(d == FaultDirection::kNav ? proto::Message::NavPosX : proto::Message::ThrCmd01).can_id;
+}
 
 std::uint64_t toUs(double s) {
-  // Windows beyond any run (the default end) saturate instead of overflowing.
-  if (s >= 1.8e13) return ~0ULL;
+  // The default end (1e300 s, "never") saturates instead of overflowing.
+  if (s > kMaxFaultTimeS) return ~0ULL;
   return static_cast<std::uint64_t>(std::llround(s * 1e6));
 }
 

@@ -1,12 +1,11 @@
 // The fault.* and expect.* scenario keys (docs/faults.md "Keys"). parseScenario() hands every
 // such key here; errors come back as one line naming the key, to which it adds file and line.
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
 
 #include "auv/core/protocol.hpp"
 #include "auv/sim/fault.hpp"
+#include "auv/sim/scenario.hpp"
 
 namespace auv::sim {
 namespace {
@@ -53,15 +52,7 @@ constexpr const char* kExpectations[] = {
     "frozen_acted_on_max",
 };
 
-bool number(const std::string& v, double& out) {
-  if (v.empty()) return false;
-  errno = 0;
-  char* end = nullptr;
-  const double d = std::strtod(v.c_str(), &end);
-  if (errno != 0 || end == v.c_str() || *end != '\0' || !std::isfinite(d)) return false;
-  out = d;
-  return true;
-}
+bool number(const std::string& v, double& out) { return parseScenarioNumber(v, out); }
 
 bool wholeIn(const std::string& v, double lo, double hi, double& out) {
   return number(v, out) && out == std::floor(out) && out >= lo && out <= hi;
@@ -150,7 +141,7 @@ bool parseFaultKey(const std::string& key, const std::string& value, int line, F
     f.can_id = value == "all" ? 0U : proto::info(m).can_id;
   } else if (p == "start_s" || p == "end_s") {
     bit = p == "start_s" ? kPStart : kPEnd;
-    if (!number(value, d) || d < 0 || d > 1e9) return bad("must be a time in [0, 1e9] s");
+    if (!number(value, d) || d < 0 || d > kMaxFaultTimeS) return bad("must be a time in [0, 1e9] s");
     (p == "start_s" ? f.start_s : f.end_s) = d;
   } else if (p == "periods") {
     bit = kPPeriods;
@@ -159,7 +150,8 @@ bool parseFaultKey(const std::string& key, const std::string& value, int line, F
     f.periods = static_cast<int>(d);
   } else if (p == "every") {
     bit = kPEvery;
-    if (!wholeIn(value, 1, 1e6, d)) return bad("must be a whole number in [1, 1000000]");
+    if (!wholeIn(value, 1, kMaxFaultEvery, d))
+      return bad("must be a whole number in [1, " + std::to_string(kMaxFaultEvery) + "]");
     f.every = static_cast<int>(d);
   } else if (p == "probability") {
     bit = kPProbability;

@@ -4,16 +4,17 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 
 #include "auv/core/e2e.hpp"
 
 namespace auv::sim {
 namespace {
 
-std::string num(double v) {
-  if (!std::isfinite(v)) return "null";  // JSON has no nan / inf
+std::string num(std::optional<double> v) {
+  if (!v || !std::isfinite(*v)) return "null";  // JSON has no nan / inf
   char b[40];
-  std::snprintf(b, sizeof b, "%.9g", v);
+  std::snprintf(b, sizeof b, "%.9g", *v);
   return b;
 }
 
@@ -89,33 +90,32 @@ void FaultMonitor::endPeriod(long k, bool fresh) {
 }
 
 std::string FaultMonitor::jsonFields(const std::vector<SampleRow>& rows) const {
-  const double nan = std::nan("");
+  // Figures that may not exist are optionals (no nan arithmetic: the tests trap FE_INVALID).
+  using Opt = std::optional<double>;
+  auto maxInto = [](Opt& m, double v) { m = m ? std::max(*m, v) : v; };
   const std::uint64_t start_us = inj_.firstStartUs();
   const long start_k = static_cast<long>(start_us / period_us_) + (start_us % period_us_ != 0 ? 1 : 0);
   const long n = static_cast<long>(peak_.size());
 
-  double max_e = nan;
-  for (const SampleRow& r : rows) {
-    if (std::llround(r.t_s * 1e6) < static_cast<long long>(start_us)) continue;
-    max_e = std::isnan(max_e) ? r.e_m : std::max(max_e, r.e_m);
-  }
+  Opt max_e;
+  for (const SampleRow& r : rows)
+    if (std::llround(r.t_s * 1e6) >= static_cast<long long>(start_us)) maxInto(max_e, r.e_m);
   const long steady_periods = std::lround(FaultMetricParams::kSteadyWindowS * 1e6 / static_cast<double>(period_us_));
-  double steady = nan;
-  for (long k = std::max(0L, start_k - steady_periods); k < std::min(start_k, n); ++k)
-    steady = std::isnan(steady) ? peak_[k] : std::max(steady, double(peak_[k]));
+  Opt steady;
+  for (long k = std::max(0L, start_k - steady_periods); k < std::min(start_k, n); ++k) maxInto(steady, peak_[k]);
   // Recovery points: every Failsafe -> Running; without a failsafe, the end of the fault windows.
   std::vector<long> rec = recoveries_;
   if (failsafe_entries_ == 0 && inj_.lastEndUs() != ~0ULL) {
     const std::uint64_t e = inj_.lastEndUs();
     rec.push_back(static_cast<long>(e / period_us_) + (e % period_us_ != 0 ? 1 : 0));
   }
-  double rec_peak = nan;
+  rec.erase(std::remove_if(rec.begin(), rec.end(), [&](long r) { return r >= n; }), rec.end());  // after the run
+  Opt rec_peak;
   for (long r : rec) {
-    if (r >= n) continue;  // after the end of the run
-    for (long k = r; k < std::min(n, r + FaultMetricParams::kRecoveryPeriods); ++k)
-      rec_peak = std::isnan(rec_peak) ? peak_[k] : std::max(rec_peak, double(peak_[k]));
+    for (long k = r; k < std::min(n, r + FaultMetricParams::kRecoveryPeriods); ++k) maxInto(rec_peak, peak_[k]);
   }
-  const double ratio = steady > 0 ? rec_peak / steady : nan;
+  Opt ratio;
+  if (steady.has_value() && rec_peak.has_value() && steady.value() > 0) ratio = rec_peak.value() / steady.value();
   const bool any_freeze = inj_.hasFreeze(FaultDirection::kNav);
 
   std::string s;
@@ -129,7 +129,7 @@ std::string FaultMonitor::jsonFields(const std::vector<SampleRow>& rows) const {
   s += field("failsafe_periods", num(static_cast<double>(failsafe_periods_)));
   s += field("stale_command_periods", num(static_cast<double>(stale_periods_)));
   s += field("status_fault_bits", num(static_cast<double>(fault_bits_)));
-  s += field("running_during_freeze", any_freeze ? num(running_in_freeze_ > 0 ? 1 : 0) : "null");
+  s += field("running_during_freeze", any_freeze ? num(running_in_freeze_ > 0 ? 1.0 : 0.0) : "null");
   s += field("frozen_acted_on", any_freeze ? num(static_cast<double>(frozen_acted_on_)) : "null");
   s += field("max_answer_lag_periods", num(static_cast<double>(max_answer_lag_)));
   s += field("max_ref_shift_periods", have_step_ ? num(static_cast<double>(max_ref_shift_)) : "null");

@@ -235,6 +235,8 @@ bool parseScenario(const std::string& text, const std::string& source, Scenario&
   return true;
 }
 
+bool parseScenarioNumber(const std::string& text, double& out) { return parseNumber(text, out); }
+
 bool loadScenario(const std::string& path, Scenario& out, std::string& error) {
   std::ifstream f(path);
   if (!f) {

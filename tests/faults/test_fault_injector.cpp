@@ -1,12 +1,13 @@
-// Fault injector (sim_host/src/fault.cpp) on a synthetic stream: the navigation node's real
-// E2E-protected frames, one sample per period with index k and x = k mm. Each kind does exactly
-// what docs/faults.md says, and nothing outside its window, direction and message.
+// Fault injector (sim_host/src/fault.cpp) and its metrics on a synthetic stream: the navigation
+// node's real E2E-protected frames, one sample per period with index k and x = k mm. Each kind
+// does exactly what docs/faults.md says, and nothing outside its window, direction and message.
 #include <string>
 #include <vector>
 
 #include "auv/core/e2e.hpp"
 #include "auv/core/protocol.hpp"
 #include "auv/sim/fault.hpp"
+#include "auv/sim/fault_metrics.hpp"
 #include "auv/sim/scenario.hpp"
 
 #include <CppUTest/TestHarness.h>
@@ -385,4 +386,84 @@ TEST(FaultKeys, BadKeysNameTheKeyAndTheLine) {
   STRCMP_CONTAINS("'fault.seed' = -1", refused("fault.seed = -1\n").c_str());
   STRCMP_CONTAINS("message must be all for kind reorder",
                   refused("fault.1.kind = reorder\nfault.1.message = NavAtt\n").c_str());
+}
+
+// FaultMonitor (sim_host/src/fault_metrics.cpp) on a synthetic controller: commands of peak 10
+// before the fault, Failsafe reported in periods 22..29, Running again from 30 with a peak of 40
+// in period 31, E = 1 mm before and k mm in period k from the fault on.
+
+namespace {
+
+CanFrame statusFrame(proto::StatusEncoder& enc, proto::Mode mode, std::uint16_t faults) {
+  proto::ControllerStatus st;
+  st.mode = mode;
+  st.faults = faults;
+  CanFrame f;
+  enc.encodeStatus(st, f);
+  return f;
+}
+
+std::string fieldOf(const std::string& json, const std::string& key) {
+  const std::size_t at = json.find("\"" + key + "\": ");
+  if (at == std::string::npos) return "(missing)";
+  const std::size_t from = at + key.size() + 4;
+  return json.substr(from, json.find_first_of(",}", from) - from);
+}
+
+}  // namespace
+
+TEST_GROUP(FaultMonitor){};
+
+TEST(FaultMonitor, CountsFailsafeAndComparesTheRecoveryPeakWithTheSteadyPeak) {
+  const FaultPlan p = plan("fault.1.kind = outage\nfault.1.start_s = 1.0\nfault.1.end_s = 1.2\n");
+  FaultInjector inj(p, kPeriodUs);
+  FaultMonitor mon(inj, kPeriodUs);
+  proto::ThrusterCommandEncoder cmd_enc;
+  proto::StatusEncoder st_enc;
+  std::vector<SampleRow> rows;
+  for (long k = 0; k < kPeriods; ++k) {
+    proto::ThrusterCommandRaw c;
+    c.sample_index = static_cast<std::uint16_t>(k);
+    c.count = 6;
+    c.cmd[3] = static_cast<std::int16_t>(k == 31 ? -40 : (k < 20 ? 10 : 5));
+    CanFrame f[proto::kThrusterFrameMax];
+    const std::size_t n = cmd_enc.encode(c, f);
+    for (std::size_t i = 0; i < n; ++i) mon.onControllerFrame(k, f[i]);
+    const proto::Mode m = (k >= 22 && k < 30) ? proto::Mode::Failsafe : proto::Mode::Running;
+    mon.onControllerFrame(k, statusFrame(st_enc, m, k == 25 ? proto::fault::kSensorTimeout : 0));
+    mon.endPeriod(k, k < 20 || k >= 30);
+    SampleRow r{};
+    r.t_s = static_cast<double>(k) * 0.05;
+    r.e_m = k < 20 ? 0.001 : static_cast<double>(k) * 1e-3;
+    rows.push_back(r);
+  }
+  const std::string j = mon.jsonFields(rows);
+  STRCMP_EQUAL("1", fieldOf(j, "fault_start_s").c_str());
+  STRCMP_EQUAL("0.039", fieldOf(j, "max_e_after_fault_m").c_str());
+  STRCMP_EQUAL("10", fieldOf(j, "steady_peak_cmd_raw").c_str());
+  STRCMP_EQUAL("40", fieldOf(j, "recovery_peak_cmd_raw").c_str());
+  STRCMP_EQUAL("4", fieldOf(j, "recovery_peak_ratio").c_str());
+  STRCMP_EQUAL("1", fieldOf(j, "failsafe_entries").c_str());
+  STRCMP_EQUAL("8", fieldOf(j, "failsafe_periods").c_str());
+  STRCMP_EQUAL("10", fieldOf(j, "stale_command_periods").c_str());
+  STRCMP_EQUAL("1", fieldOf(j, "status_fault_bits").c_str());
+  STRCMP_EQUAL("null", fieldOf(j, "running_during_freeze").c_str());
+  STRCMP_EQUAL("null", fieldOf(j, "max_ref_shift_periods").c_str());
+  STRCMP_EQUAL("null", fieldOf(j, "ctrl_errors").c_str());
+}
+
+TEST(FaultMonitor, FiguresThatDoNotExistAreNullNeverNan) {
+  // A window to the end of the run, no command ever: no steady peak, no recovery, no E.
+  const FaultPlan p = plan("fault.1.kind = freeze\nfault.1.start_s = 0\n");
+  FaultInjector inj(p, kPeriodUs);
+  FaultMonitor mon(inj, kPeriodUs);
+  for (long k = 0; k < kPeriods; ++k) mon.endPeriod(k, false);
+  const std::string j = mon.jsonFields({});
+  CHECK_TRUE(j.find("nan") == std::string::npos && j.find("inf") == std::string::npos);
+  STRCMP_EQUAL("null", fieldOf(j, "max_e_after_fault_m").c_str());
+  STRCMP_EQUAL("null", fieldOf(j, "steady_peak_cmd_raw").c_str());
+  STRCMP_EQUAL("null", fieldOf(j, "recovery_peak_cmd_raw").c_str());
+  STRCMP_EQUAL("null", fieldOf(j, "recovery_peak_ratio").c_str());
+  STRCMP_EQUAL("0", fieldOf(j, "running_during_freeze").c_str());
+  STRCMP_EQUAL("0", fieldOf(j, "frozen_acted_on").c_str());
 }

@@ -79,6 +79,8 @@ struct FaultSpec {
 inline constexpr int kMaxFaults = 64;           ///< fault numbers 1..64
 inline constexpr int kMaxFaultPeriods = 1000;   ///< delay / replay age
 inline constexpr int kMaxGarbageFrames = 16;    ///< per period (the in-memory bus holds 64)
+inline constexpr int kMaxFaultEvery = 1000000;  ///< fault.<n>.every
+inline constexpr double kMaxFaultTimeS = 1e9;   ///< window bounds (the default end is "never")
 inline constexpr std::uint64_t kDefaultFaultSeed = 1;
 
 struct FaultPlan {

@@ -65,6 +65,9 @@ struct Scenario {
 bool parseScenario(const std::string& text, const std::string& source, Scenario& out,
                    std::string& error);
 
+/// A scenario value as a number: the whole text, finite (the rule of every numeric key).
+bool parseScenarioNumber(const std::string& text, double& out);
+
 /// Reads and parses a file; an unreadable file is an error like any other.
 bool loadScenario(const std::string& path, Scenario& out, std::string& error);
 

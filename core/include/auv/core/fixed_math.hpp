@@ -342,6 +342,7 @@ struct Math<Fixed<F>> {
   using Coef = Fixed<28>;
   static constexpr Coef coefFromDouble(double v) { return Coef::fromDouble(v); }
   static constexpr Coef coefMul(Coef a, Coef b) { return mulMixed(a, b); }
+  static constexpr Coef coefScale(Coef c, T x) { return mulMixed(c, x); }
   static constexpr T mulCoef(T x, Coef c) { return mulMixed(x, c); }
   /// k * c rounded once to Q.F, saturating; exact in k for any int32 k.
   static constexpr T mulIntCoef(int32_t k, Coef c) {

@@ -25,25 +25,51 @@ struct LesoGains {
   T l1, l2, l3;   ///< correction gains (dimensionless, 1/s, 1/s^2)
 };
 
-/// Gains for observer bandwidth w0 (rad/s, > 0) and period h (s, > 0).
+/// Below this w0 h the gains are formed from x = w0 h in the precise coefficient type
+/// Math<T>::Coef (Q3.28 for fixed point, whose range is |c| < 8); from it on, beta < 0.02 and
+/// every intermediate is O(1), so T's own precision is enough.
+inline constexpr int kLesoPreciseWhMax = 4;
+
+/// Gains for observer bandwidth w0 (rad/s, > 0) and period h (s, > 0, as a precise
+/// coefficient: Math<T>::Coef, T itself for IEEE types).
+/// Computed at start-up with every small intermediate in Math<T>::Coef: beta, 1 - beta and
+/// (1 - beta) / x with x = w0 h, so that l2 = 3 w0 (a/x) a (1 + beta) / 2 and
+/// l3 = w0^2 (a/x)^2 a (a = 1 - beta) keep their relative precision down to h = 1 ms. (In
+/// Q16.16 h^2 = 4e-6 at h = 2 ms is 0.26 LSB and (1 - beta)^3 two LSB: the direct formula
+/// divided 2 LSB by 0.) The caller keeps l3 = w0^2 (a/x)^2 a below T's range (for Q16.16, the
+/// ranges of sim_host/include/auv/sim/scalar_limits.hpp).
 /// Bad input (non-positive w0 or h) is a contract violation: assert, then a period of 1 s and
 /// bandwidth 1 rad/s are used so that the observer stays finite.
 template <class T>
-LesoGains<T> lesoGainsZoh(T w0_rad_s, T h_s) {
+LesoGains<T> lesoGainsZoh(T w0_rad_s, typename Math<T>::Coef h_s) {
   using M = Math<T>;
-  AUV_ASSERT(w0_rad_s > T(0) && h_s > T(0));
-  if (!(w0_rad_s > T(0)) || !(h_s > T(0))) {
+  using C = typename M::Coef;
+  using MC = Math<C>;
+  AUV_ASSERT(w0_rad_s > T(0) && h_s > C(0));
+  if (!(w0_rad_s > T(0)) || !(h_s > C(0))) {
     w0_rad_s = T(1);
-    h_s = T(1);
+    h_s = C(1);
   }
-  const T beta = M::exp(-(w0_rad_s * h_s));
-  const T one_m = T(1) - beta;
   LesoGains<T> g{};
-  g.h_s = h_s;
-  g.half_h2_s2 = h_s * h_s / T(2);
-  g.l1 = T(1) - beta * beta * beta;
-  g.l2 = T(3) * one_m * one_m * (T(1) + beta) / (T(2) * h_s);
-  g.l3 = one_m * one_m * one_m / (h_s * h_s);
+  g.h_s = M::mulCoef(T(1), h_s);
+  g.half_h2_s2 = M::mulCoef(T(1), M::coefMul(h_s, h_s) / C(2));
+  const T x_t = M::mulCoef(w0_rad_s, h_s);
+  if (x_t < T(kLesoPreciseWhMax)) {
+    const C x = M::coefScale(h_s, w0_rad_s);
+    const C beta = MC::exp(-x);
+    const C a = C(1) - beta;
+    const C r = a / x;  // (1 - beta) / (w0 h), in (0, 1]
+    g.l1 = M::mulCoef(T(1), C(1) - beta * beta * beta);
+    g.l2 = M::mulCoef(w0_rad_s, C(3) * r * a * (C(1) + beta) / C(2));
+    g.l3 = w0_rad_s * M::mulCoef(w0_rad_s, r * r * a);
+  } else {
+    const T beta = M::exp(-x_t);
+    const T a = T(1) - beta;
+    const T r = a / x_t;
+    g.l1 = T(1) - beta * beta * beta;
+    g.l2 = w0_rad_s * (T(3) * r * a * (T(1) + beta) / T(2));
+    g.l3 = (w0_rad_s * r) * (w0_rad_s * r) * a;
+  }
   return g;
 }
 

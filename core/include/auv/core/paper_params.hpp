@@ -30,7 +30,7 @@ constexpr ControllerConfig<T> paperControllerConfig(LawKind law = LawKind::kNtsm
                             OpenChoices::kLadrcFeedAccel};
   return ControllerConfig<T>{
       law,
-      sc<T>(0.05),
+      Math<T>::coefFromDouble(0.05),
       sc<T>(15.0),
       {
           {sc<T>(0.60), sc<T>(15.0 / 13.0), sc<T>(0.60), sc<T>(1.00)},  // x

@@ -21,6 +21,7 @@
 //                        IEEE types, a finer Q format for fixed point
 //   Coef coefFromDouble(double)  constexpr
 //   Coef coefMul(Coef, Coef)     product of two coefficients (start-up)
+//   Coef coefScale(Coef c, T x)  c * x as a coefficient, one rounding, saturating (start-up)
 //   T    mulCoef(T x, Coef c)    x * c with one rounding
 //   T    mulIntCoef(int32_t k, Coef c)  k * c, exact k (a step count times a per-step increment)
 #pragma once
@@ -68,6 +69,7 @@ struct IeeeMath {
   using Coef = T;
   static constexpr Coef coefFromDouble(double v) { return static_cast<T>(v); }
   static constexpr Coef coefMul(Coef a, Coef b) { return a * b; }
+  static constexpr Coef coefScale(Coef c, T x) { return c * x; }
   static constexpr T mulCoef(T x, Coef c) { return x * c; }
   static constexpr T mulIntCoef(std::int32_t k, Coef c) { return static_cast<T>(k) * c; }
 };

@@ -29,7 +29,9 @@ enum class LawKind : std::uint8_t { kNtsm = 0, kLadrc = 1 };
 template <class T>
 struct ControllerConfig {
   LawKind law;
-  T period_s;             ///< control period h, s (> 0)
+  /// Control period h, s (> 0), as a precise coefficient (Q3.28 for fixed point: the observer
+  /// gains at h = 1 ms need more than Q16.16's 66 LSB of h).
+  typename Math<T>::Coef period_s;
   T observer_bw_rad_s;    ///< LESO bandwidth w0, rad/s (> 0), same for all channels
   NtsmGains<T> ntsm[kNumChannels];
   LadrcGains<T> ladrc[kNumChannels];

@@ -15,7 +15,7 @@ template <class T>
 app::TaskConfig<T> taskConfigFromScenario(const Scenario& sc, LawKind law) {
   using M = Math<T>;
   app::TaskConfig<T> cfg = app::defaultTaskConfig<T>(law, M::fromDouble(sc.thruster_max_force_n));
-  cfg.controller.period_s = M::fromDouble(sc.control_period_s);
+  cfg.controller.period_s = M::coefFromDouble(sc.control_period_s);
   cfg.controller.observer_bw_rad_s = M::fromDouble(sc.observer_bandwidth_rad_s);
   for (std::size_t i = 0; i < kNumChannels; ++i) {
     const Tuning::Ntsm& n = sc.tuning.ntsm[i];

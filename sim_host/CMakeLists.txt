@@ -2,7 +2,7 @@
 # host programs around the firmware's control task (auv-ctl, auv-replay).
 add_subdirectory(hil)
 add_library(auv_sim STATIC src/plant.cpp src/scenario.cpp src/metrics.cpp src/run.cpp src/plant_node.cpp
-                           src/report.cpp)
+                           src/report.cpp src/input_file.cpp)
 target_include_directories(auv_sim PUBLIC include)
 target_link_libraries(auv_sim PUBLIC auv_core auv_app auv_hal_memory auv_host_candump)
 auv_host_flags(auv_sim)

@@ -9,6 +9,7 @@
 #include "auv/sim/report.hpp"
 #include "auv/sim/run.hpp"
 #include "auv/sim/scenario.hpp"
+#include "auv/sim/scenario_limits.hpp"
 
 #ifndef AUV_SCENARIO_DIR
 #error "AUV_SCENARIO_DIR must point at the shipped scenarios"
@@ -44,7 +45,9 @@ options:
                             for auv-replay)
   -h, --help                this text
 
-exit status: 0 success, 1 a run or an output failed, 2 bad input.
+exit status: 0 success, 1 a run failed (the control task did not start, the plant
+diverged: JSON "status" says which, its figures are null) or an output failed, 2 bad input
+(including a value the chosen --scalar cannot represent; docs/configuration.md).
 scenario keys: see README.md "Scenario files"; shipped: %s
 )", AUV_SCENARIO_DIR);
 }
@@ -117,6 +120,7 @@ int main(int argc, char** argv) {
     Scenario s;
     std::string err;
     if (!loadScenario(f, s, err)) badInput(err);
+    if (!limits::validateForScalar(s, scalar, err)) badInput(err);
     scenarios.push_back(s);
   }
   if (!makeDir(out_dir)) badInput("cannot create output folder '" + out_dir + "'");
@@ -133,6 +137,14 @@ int main(int argc, char** argv) {
       bool log_ok = true;
       CaseResult r = log_dir.empty() ? runCase(s, l, scalar)
                                      : runCaseLogged(s, l, scalar, log_dir + "/" + stem + ".log", log_ok);
+      if (r.status != RunStatus::kOk) {
+        std::fprintf(stderr, "auv-sim: error: %s / %s / %s: %s\n", s.name.c_str(), lawName(l),
+                     scalarName(scalar),
+                     r.status == RunStatus::kStartFailed
+                         ? "the control task did not start (ControlTask::start() refused the configuration)"
+                         : "the plant diverged (its state became NaN or infinite); no figures");
+        status = 1;
+      }
       if (!log_ok) {
         std::fprintf(stderr, "auv-sim: error: cannot write %s/%s.log\n", log_dir.c_str(), stem.c_str());
         status = 1;
@@ -170,6 +182,11 @@ int main(int argc, char** argv) {
       for (const auto& sc : scenarios)
         if (sc.name == r.scenario) s = &sc;
       const PaperFigures& p = r.law == LawKind::kNtsm ? s->paper_ntsm : s->paper_ladrc;
+      if (r.status != RunStatus::kOk) {
+        std::printf("%-20s %-6s %-6s | %s\n", r.scenario.c_str(), lawName(r.law),
+                    scalarName(r.scalar), runStatusName(r.status));
+        continue;
+      }
       std::printf("%-20s %-6s %-6s | %-9s %-9s %-9s %-8s | %-9s %-9s %-9s %-8s\n",
                   r.scenario.c_str(), lawName(r.law), scalarName(r.scalar),
                   fmt(r.metrics.max_m).c_str(), fmt(r.metrics.min_m).c_str(),

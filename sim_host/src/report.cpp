@@ -7,18 +7,32 @@
 
 namespace auv::sim {
 
+namespace {
+
+// A JSON number, or null where the value is not finite (JSON has no NaN or infinity).
+std::string jsonNumber(double v) {
+  if (!std::isfinite(v)) return "null";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.9g", v);
+  return b;
+}
+
+}  // namespace
+
 std::string caseJson(const CaseResult& r, const std::string& extra_fields) {
   const Metrics& m = r.metrics;
+  const bool ok = r.status == RunStatus::kOk;
+  // Not a result unless the run completed: a failed start or a diverged plant gives null figures.
+  auto fig = [&](double v) { return ok ? jsonNumber(v) : std::string("null"); };
   char conv[32] = "null";
-  if (m.converge_s >= 0) std::snprintf(conv, sizeof conv, "%.3f", m.converge_s);
-  char buf[640];
-  std::snprintf(buf, sizeof buf,
-                "{\"scenario\": \"%s\", \"controller\": \"%s\", \"scalar\": \"%s\", \"max_m\": %.9g, "
-                "\"min_m\": %.9g, \"avg_m\": %.9g, \"converge_s\": %s, \"window_start_s\": %.9g, "
-                "\"samples_in_window\": %d, \"max_between_samples_m\": %.9g",
-                r.scenario.c_str(), lawName(r.law), scalarName(r.scalar), m.max_m, m.min_m, m.avg_m, conv,
-                m.window_start_s, m.samples_in_window, m.max_fine_m);
-  return std::string(buf) + extra_fields + "}";
+  if (ok && m.converge_s >= 0) std::snprintf(conv, sizeof conv, "%.3f", m.converge_s);
+  return "{\"scenario\": \"" + r.scenario + "\", \"controller\": \"" + lawName(r.law) +
+         "\", \"scalar\": \"" + scalarName(r.scalar) + "\", \"status\": \"" + runStatusName(r.status) +
+         "\", \"max_m\": " + fig(m.max_m) + ", \"min_m\": " + fig(m.min_m) + ", \"avg_m\": " +
+         fig(m.avg_m) + ", \"converge_s\": " + conv + ", \"window_start_s\": " +
+         jsonNumber(m.window_start_s) + ", \"samples_in_window\": " +
+         std::to_string(m.samples_in_window) + ", \"max_between_samples_m\": " + fig(m.max_fine_m) +
+         extra_fields + "}";
 }
 
 void printJson(const CaseResult& r) { std::printf("%s\n", caseJson(r).c_str()); }

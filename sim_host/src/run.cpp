@@ -21,6 +21,15 @@ const char* scalarName(ScalarKind s) {
   }
   return "?";
 }
+const char* runStatusName(RunStatus s) {
+  switch (s) {
+    case RunStatus::kOk: return "ok";
+    case RunStatus::kStartFailed: return "start_failed";
+    case RunStatus::kDiverged: return "diverged";
+  }
+  return "?";
+}
+
 const char* lawName(LawKind l) { return l == LawKind::kNtsm ? "ntsm" : "ladrc"; }
 
 bool parseScalar(const std::string& s, ScalarKind& out) {
@@ -68,7 +77,11 @@ CaseResult runTyped(const Scenario& sc, LawKind law, ScalarKind scalar, IFrameTa
   TappedBus ctl_port(bus.endpoint(1), tap, now_us);
   app::ControlTask<T> task(ctl_port, taskConfigFromScenario<T>(sc, law));
   PlantNode node(sc);
-  if (!task.start(0)) return node.result(law, scalar);
+  if (!task.start(0)) {
+    CaseResult failed = node.result(law, scalar);
+    failed.status = RunStatus::kStartFailed;
+    return failed;
+  }
   const std::uint64_t period_us = static_cast<std::uint64_t>(std::lround(sc.control_period_s * 1e6));
   while (!node.finished()) {
     now_us = static_cast<std::uint64_t>(node.sampleIndex()) * period_us;
@@ -81,7 +94,16 @@ CaseResult runTyped(const Scenario& sc, LawKind law, ScalarKind scalar, IFrameTa
     while (plant_port.pop(f) == hal::PopResult::Received) node.onFrame(f);
     node.advance();
   }
-  return node.result(law, scalar);
+  CaseResult r = node.result(law, scalar);
+  for (const SampleRow& row : r.rows) {
+    bool finite = std::isfinite(row.e_m);
+    for (double v : row.eta) finite = finite && std::isfinite(v);
+    if (!finite) {
+      r.status = RunStatus::kDiverged;
+      break;
+    }
+  }
+  return r;
 }
 
 }  // namespace

@@ -9,7 +9,12 @@
 #include <set>
 #include <sstream>
 
+#include <cfloat>
+#include <cstdio>
+
 #include "auv/core/paper_params.hpp"
+#include "auv/sim/input_file.hpp"
+#include "auv/sim/scenario_limits.hpp"
 
 namespace auv::sim {
 
@@ -133,7 +138,7 @@ const char* rangeText(Range r) {
   switch (r) {
     case Range::kPositive: return "must be > 0";
     case Range::kNonNegative: return "must be >= 0";
-    case Range::kPitch: return "must be within (-1.4, 1.4) rad (pitch guard)";
+    case Range::kPitch: return "must be within (-1.3963, 1.3963) rad, open (the decoupling's pitch guard, 80 deg)";
     case Range::kLambda: return "must be in (1, 2)";
     case Range::kBool: return "must be 0 or 1";
     case Range::kCount: return "must be a whole number in [1, 1000]";
@@ -146,12 +151,63 @@ bool inRange(Range r, double v) {
   switch (r) {
     case Range::kPositive: return v > 0;
     case Range::kNonNegative: return v >= 0;
-    case Range::kPitch: return std::fabs(v) < 1.4;
+    case Range::kPitch: return std::fabs(v) < OpenChoices::kPitchLimitRad;
     case Range::kLambda: return v > 1 && v < 2;
     case Range::kBool: return v == 0 || v == 1;
     case Range::kCount: return v >= 1 && v <= 1000 && v == std::floor(v);
     case Range::kAny: break;
   }
+  return true;
+}
+
+struct Violation {
+  const char* key_a = "";
+  const char* key_b = "";
+  std::string what;
+};
+
+std::string num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.9g", v);
+  return b;
+}
+
+bool wholeMicroseconds(double t_s) {
+  const double us = t_s * 1e6;
+  return std::fabs(us - std::round(us)) <= 1e-6 * std::max(1.0, us);
+}
+
+// The simulator's own limits (scenario_limits.hpp), the same for every scalar.
+bool checkSimulatorLimits(const Scenario& s, Violation& v) {
+  using namespace limits;
+  auto bad = [&](const char* a, const char* b, const std::string& what) {
+    v = {a, b, what};
+    return false;
+  };
+  const double h = s.control_period_s;
+  if (!(h >= kControlPeriodMinS && h <= kControlPeriodMaxS) || !wholeMicroseconds(h))
+    return bad("control_period_s", "control_period_s",
+               "control_period_s = " + num(h) + ": must be a whole number of microseconds in [" +
+                   num(kControlPeriodMinS) + ", " + num(kControlPeriodMaxS) + "] s");
+  const double step = s.plant_step_s;
+  if (!(step >= kPlantStepMinS && step <= h) || !wholeMicroseconds(step))
+    return bad("plant_step_s", "control_period_s",
+               "plant_step_s = " + num(step) + ": must be a whole number of microseconds in [" +
+                   num(kPlantStepMinS) + " s, control_period_s]");
+  const long long h_us = std::llround(h * 1e6), step_us = std::llround(step * 1e6);
+  if (h_us % step_us != 0)
+    return bad("plant_step_s", "control_period_s",
+               "control_period_s must be a whole multiple of plant_step_s");
+  if (!(s.duration_s >= h && s.duration_s <= kDurationMaxS))
+    return bad("duration_s", "control_period_s",
+               "duration_s = " + num(s.duration_s) + ": must be in [control_period_s, " +
+                   num(kDurationMaxS) + "] s");
+  if (s.duration_s / h > kMaxControlSteps)
+    return bad("duration_s", "control_period_s",
+               "duration_s / control_period_s exceeds " + num(kMaxControlSteps) + " steps");
+  if (s.duration_s / step > kMaxPlantSteps)
+    return bad("duration_s", "plant_step_s",
+               "duration_s / plant_step_s exceeds " + num(kMaxPlantSteps) + " plant steps");
   return true;
 }
 
@@ -182,8 +238,8 @@ bool parseScenario(const std::string& text, const std::string& source, Scenario&
     if (key.empty()) return fail("missing key before '='");
     if (!seen.emplace(key, lineno).second) return fail("duplicate key '" + key + "'");
     if (key == "name") {
-      if (val.empty() || val.find_first_of(" /\\\t") != std::string::npos)
-        return fail("name must be non-empty without spaces or slashes");
+      if (val.empty() || val.find_first_of(" /\\\t\"'") != std::string::npos)
+        return fail("name must be non-empty without spaces, slashes or quotes");
       s.name = val;
       continue;
     }
@@ -213,31 +269,145 @@ bool parseScenario(const std::string& text, const std::string& source, Scenario&
     error = lineno > 0 ? source + ":" + std::to_string(lineno) + ": " + what : source + ": " + what;
     return false;
   };
-  if (s.plant_step_s > s.control_period_s)
-    return failKeys("plant_step_s", "control_period_s", "plant_step_s must not exceed control_period_s");
-  const double period_us = s.control_period_s * 1e6;
-  if (std::fabs(period_us - std::round(period_us)) > 1e-6 || period_us > 4e9)
-    return failKeys("control_period_s", "control_period_s",
-                    "control_period_s must be a whole number of microseconds, at most 4000 s");
-  const double ratio = s.control_period_s / s.plant_step_s;
-  if (std::fabs(ratio - std::round(ratio)) > 1e-9 * ratio)
-    return failKeys("plant_step_s", "control_period_s",
-                    "control_period_s must be a whole multiple of plant_step_s");
-  if (s.duration_s / s.control_period_s > 1e7)
-    return failKeys("duration_s", "control_period_s", "duration_s / control_period_s exceeds 1e7 steps");
+  Violation v;
+  if (!checkSimulatorLimits(s, v)) return failKeys(v.key_a, v.key_b, v.what);
   out = s;
   return true;
 }
 
 bool loadScenario(const std::string& path, Scenario& out, std::string& error) {
-  std::ifstream f(path);
-  if (!f) {
-    error = path + ": cannot read scenario file";
+  std::string text;
+  if (!readInputFile(path, limits::kMaxScenarioBytes, "scenario file", text, error)) return false;
+  return parseScenario(text, path, out, error);
+}
+
+namespace limits {
+
+bool validateScenario(const Scenario& s, std::string& error) {
+  Violation v;
+  if (checkSimulatorLimits(s, v)) return true;
+  error = s.source + ": " + v.what;
+  return false;
+}
+
+bool validateForDouble(const Scenario& s, std::string& error) {
+  // Every finite double the parser accepted reaches the double controller unchanged.
+  return validateScenario(s, error);
+}
+
+bool validateForFloat(const Scenario& s, std::string& error) {
+  if (!validateScenario(s, error)) return false;
+  Scenario copy = s;  // the key table's accessors take a mutable scenario
+  for (const Key& k : kKeys) {
+    if (std::string(k.name).rfind("metrics.", 0) == 0) continue;  // host-side only
+    const double v = std::fabs(k.get(copy));
+    if (v > FLT_MAX || (v != 0 && v < FLT_MIN)) {
+      error = s.source + ": " + k.name + " = " + num(k.get(copy)) +
+              " is out of range for --scalar float: |value| must be 0 or in [" + num(FLT_MIN) +
+              ", " + num(FLT_MAX) + "]";
+      return false;
+    }
+  }
+  return true;
+}
+
+namespace {
+
+struct FixedRange {
+  const char* key;
+  double (*get)(const Scenario&);
+  double lo, hi;
+  const char* unit;
+  const char* why;
+};
+
+double maxAbsOver(double v0, double rate, double t) {
+  return std::max(std::fabs(v0), std::fabs(v0 + rate * t));
+}
+
+}  // namespace
+
+bool validateForFixed(const Scenario& s, std::string& error) {
+  if (!validateScenario(s, error)) return false;
+  static const FixedRange kRanges[] = {
+      {"thrusters.max_force_n", [](const Scenario& c) { return c.thruster_max_force_n; },
+       kFixedMaxForceMinN, kFixedMaxForceMaxN, "N", "a thruster pair's 2 f must stay below 32768 N"},
+      {"observer_bandwidth_rad_s", [](const Scenario& c) { return c.observer_bandwidth_rad_s; },
+       0, kFixedObserverBwMaxRadS, "rad/s", "observer gain l3 ~ w0^2 and its states"},
+      {"ladrc.bandwidth_rad_s", [](const Scenario& c) { return c.tuning.ladrc_bandwidth_rad_s; },
+       kFixedGainMin, kFixedLadrcBwMaxRadS, "rad/s", "kp = wc^2"},
+      {"reference.center_x_m", [](const Scenario& c) { return std::fabs(c.ref_center_x_m) + c.ref_radius_m; },
+       0, kFixedPositionMaxM, "m", "|centre| + radius: positions"},
+      {"reference.center_y_m", [](const Scenario& c) { return std::fabs(c.ref_center_y_m) + c.ref_radius_m; },
+       0, kFixedPositionMaxM, "m", "|centre| + radius: positions"},
+      {"reference.z0_m", [](const Scenario& c) { return maxAbsOver(c.ref_z0_m, c.ref_descent_m_s, c.duration_s); },
+       0, kFixedPositionMaxM, "m", "|z0 + descent t| over the run: positions"},
+      {"reference.yaw0_rad", [](const Scenario& c) { return maxAbsOver(c.ref_yaw0_rad, c.ref_yaw_rate_rad_s, c.duration_s); },
+       0, kFixedHeadingMaxRad, "rad", "|yaw0 + yaw_rate t| over the run: unwrapped heading"},
+      {"reference.rate_rad_s", [](const Scenario& c) { return std::fabs(c.ref_radius_m * c.ref_rate_rad_s); },
+       0, kFixedSpeedMaxMS, "m/s", "radius * rate: reference speed"},
+      {"reference.rate_rad_s", [](const Scenario& c) { return c.ref_radius_m * c.ref_rate_rad_s * c.ref_rate_rad_s; },
+       0, kFixedAccelMaxMS2, "m/s^2", "radius * rate^2: reference acceleration"},
+      {"reference.rate_rad_s", [](const Scenario& c) { return std::fabs(c.ref_rate_rad_s) * c.duration_s; },
+       0, 32767, "rad", "|rate| * duration_s: the helix phase"},
+      {"reference.descent_m_s", [](const Scenario& c) { return std::fabs(c.ref_descent_m_s); },
+       0, kFixedSpeedMaxMS, "m/s", "reference speed"},
+      {"initial.x_m", [](const Scenario& c) { return std::fabs(c.initial.eta[0]); }, 0, kFixedPositionMaxM, "m", "positions"},
+      {"initial.y_m", [](const Scenario& c) { return std::fabs(c.initial.eta[1]); }, 0, kFixedPositionMaxM, "m", "positions"},
+      {"initial.z_m", [](const Scenario& c) { return std::fabs(c.initial.eta[2]); }, 0, kFixedPositionMaxM, "m", "positions"},
+      {"initial.psi_rad", [](const Scenario& c) { return std::fabs(c.initial.eta[4]); }, 0, kFixedHeadingMaxRad, "rad", "unwrapped heading"},
+  };
+  for (const FixedRange& r : kRanges) {
+    const double v = r.get(s);
+    if (!(v >= r.lo && v <= r.hi)) {
+      error = s.source + ": " + r.key + ": " + num(v) + " " + r.unit +
+              " is out of range for --scalar fixed (Q16.16): supported [" + num(r.lo) + ", " +
+              num(r.hi) + "] " + r.unit + " (" + r.why + ")";
+      return false;
+    }
+  }
+  static const char* const kCh[5] = {"x", "y", "z", "theta", "psi"};
+  for (int i = 0; i < 5; ++i) {
+    const Tuning::Ntsm& n = s.tuning.ntsm[i];
+    const double g[3] = {n.beta, n.j, n.sigma};
+    const char* gn[3] = {"beta", "j", "sigma"};
+    for (int k = 0; k < 3; ++k) {
+      if (!(g[k] >= kFixedGainMin && g[k] <= kFixedGainMax)) {
+        error = s.source + ": ntsm." + kCh[i] + "." + gn[k] + " = " + num(g[k]) +
+                " is out of range for --scalar fixed (Q16.16): supported [" + num(kFixedGainMin) +
+                ", " + num(kFixedGainMax) + "] (resolution 1.5e-5)";
+        return false;
+      }
+    }
+    // lambda must stay strictly inside (1, 2) once rounded to Q16.16.
+    const long long raw = std::llround(n.lambda * 65536.0);
+    if (raw <= 65536 || raw >= 131072) {
+      error = s.source + ": ntsm." + kCh[i] + ".lambda = " + num(n.lambda) +
+              " is out of range for --scalar fixed (Q16.16): supported [" + num(65537 / 65536.0) +
+              ", " + num(131071 / 65536.0) + "] (rounded to Q16.16 it must stay inside (1, 2))";
+      return false;
+    }
+  }
+  const double wh = s.observer_bandwidth_rad_s * s.control_period_s;
+  if (wh < kFixedObserverWhMin) {
+    error = s.source + ": control_period_s * observer_bandwidth_rad_s = " + num(wh) +
+            " is below " + num(kFixedObserverWhMin) +
+            " for --scalar fixed (Q16.16 observer resolution): at " + num(s.observer_bandwidth_rad_s) +
+            " rad/s control_period_s must be >= " + num(kFixedObserverWhMin / s.observer_bandwidth_rad_s) + " s";
     return false;
   }
-  std::ostringstream ss;
-  ss << f.rdbuf();
-  return parseScenario(ss.str(), path, out, error);
+  return true;
 }
+
+bool validateForScalar(const Scenario& s, ScalarKind scalar, std::string& error) {
+  switch (scalar) {
+    case ScalarKind::kDouble: return validateForDouble(s, error);
+    case ScalarKind::kFloat: return validateForFloat(s, error);
+    case ScalarKind::kFixed: break;
+  }
+  return validateForFixed(s, error);
+}
+
+}  // namespace limits
 
 }  // namespace auv::sim

@@ -30,12 +30,22 @@ struct SampleRow {
   unsigned status;
 };
 
+/// How a case ended. Only kOk is a result; the others are errors the programs report (exit 1).
+enum class RunStatus {
+  kOk,
+  kStartFailed,  ///< ControlTask::start() refused the configuration: nothing ran
+  kDiverged,     ///< the plant's state became non-finite (NaN or infinity)
+};
+/// "ok", "start_failed", "diverged" (the JSON "status" field).
+const char* runStatusName(RunStatus s);
+
 struct CaseResult {
   std::string scenario;
   LawKind law;
   ScalarKind scalar;
   std::vector<SampleRow> rows;
   Metrics metrics;
+  RunStatus status = RunStatus::kOk;
 };
 
 /// Sees every frame pushed onto the in-memory bus of a case (by the plant node and by the

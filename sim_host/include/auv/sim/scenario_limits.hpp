@@ -1,0 +1,72 @@
+// Every limit a scenario is checked against, in one place (docs/configuration.md explains them).
+//
+// Two layers:
+//   * validateScenario(): the limits of the simulator itself, the same for every scalar
+//     (periods, steps, duration). parseScenario() applies it; so does every program that
+//     changes a scenario after parsing it (auv-ctl, auv-plant, auv-replay --rate-hz).
+//   * validateForDouble/Float/Fixed() (validateForScalar() picks one): whether the controller
+//     built in that scalar can represent every value the scenario gives it. A program that
+//     builds a task configuration (sim::taskConfigFromScenario) calls it first, so that a value
+//     the scalar cannot hold is an error at start, not a silently saturated limit.
+// Each returns false with one line naming the key and the supported range.
+#pragma once
+
+#include <string>
+
+#include "auv/sim/run.hpp"
+#include "auv/sim/scenario.hpp"
+
+namespace auv::sim::limits {
+
+// --- Simulator (all scalars) ----------------------------------------------------------------
+/// Control period h: whole microseconds (the task's clock and the bus timestamps are in us),
+/// from 1 ms (the fastest rate the host programs are meant for) to 1 s (beyond it the RK4 plant
+/// under a zero-order hold and the paper's 15 rad/s observer are no longer a sampled-data
+/// design: at 4000 s the plant diverged).
+inline constexpr double kControlPeriodMinS = 0.001;
+inline constexpr double kControlPeriodMaxS = 1.0;
+/// Plant RK4 step: whole microseconds, from 10 us, dividing the control period exactly.
+inline constexpr double kPlantStepMinS = 1e-5;
+/// Simulated duration: at least one control period, at most one day.
+inline constexpr double kDurationMaxS = 86400.0;
+/// Work bounds of one case: control steps and plant steps (memory: one CSV row per step).
+inline constexpr double kMaxControlSteps = 1e7;
+inline constexpr double kMaxPlantSteps = 1e9;
+/// Largest scenario file read (a scenario is a few kB; this bounds a wrong or endless input).
+inline constexpr long kMaxScenarioBytes = 1L << 20;
+
+// --- Q16.16 (fixed) -----------------------------------------------------------------------------
+// The ranges follow core/include/auv/core/fixed.hpp (the signal ranges Q16.16 is sized for:
+// positions +-1000 m, velocities +-10 m/s, unwrapped heading +-100 rad, thrust +-32767 N) and
+// the measured resolution limit of the Q16.16 observer (docs/configuration.md, the period table).
+/// Per-thruster limit: each axis has a pair of thrusters, so tau = 2 f must stay below 32768 N;
+/// at 1 N the command LSB (f / 8192) is still 8 Q16.16 LSB.
+inline constexpr double kFixedMaxForceMinN = 1.0;
+inline constexpr double kFixedMaxForceMaxN = 16000.0;
+/// w0 h below this: the observer's correction l1 * innovation (l1 = 1 - exp(-3 w0 h)) falls
+/// under Q16.16's resolution and the error grows 3x to 10x (measured: 3 ms at 15 rad/s).
+inline constexpr double kFixedObserverWhMin = 0.06;
+/// Observer bandwidth: l3 <= 0.21 w0^2 and the observer's states stay in range.
+inline constexpr double kFixedObserverBwMaxRadS = 100.0;
+/// LADRC bandwidth: kp = wc^2 must stay well inside Q16.16.
+inline constexpr double kFixedLadrcBwMaxRadS = 100.0;
+/// NTSM gains beta, J, sigma: at least 65 LSB (1.5 % resolution), at most 1000.
+inline constexpr double kFixedGainMin = 1e-3;
+inline constexpr double kFixedGainMax = 1000.0;
+/// Positions (reference and initial, over the whole run) and the unwrapped heading.
+inline constexpr double kFixedPositionMaxM = 1000.0;
+inline constexpr double kFixedHeadingMaxRad = 100.0;
+/// Reference speeds (R w, descent) and centripetal acceleration R w^2.
+inline constexpr double kFixedSpeedMaxMS = 10.0;
+inline constexpr double kFixedAccelMaxMS2 = 100.0;
+
+// --- float ---------------------------------------------------------------------------------------
+/// Every value the controller gets must be a finite, normal float (FLT_MAX = 3.4e38).
+
+bool validateScenario(const Scenario& s, std::string& error);
+bool validateForDouble(const Scenario& s, std::string& error);
+bool validateForFloat(const Scenario& s, std::string& error);
+bool validateForFixed(const Scenario& s, std::string& error);
+bool validateForScalar(const Scenario& s, ScalarKind scalar, std::string& error);
+
+}  // namespace auv::sim::limits

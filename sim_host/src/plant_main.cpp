@@ -335,7 +335,7 @@ int main(int argc, char** argv) {
   const Options o = parseArgs(argc, argv);
   Scenario sc;
   std::string err;
-  if (!host::loadHostScenario(o.scenario, o.rate_hz, o.duration_s, sc, err)) badInput(err);
+  if (!host::loadHostScenario(o.scenario, o.rate_hz, o.duration_s, o.scalar, sc, err)) badInput(err);
   if (!makeDir(o.out_dir)) badInput("cannot create output folder '" + o.out_dir + "'");
 
   struct sigaction sa {};

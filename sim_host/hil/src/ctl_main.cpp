@@ -274,7 +274,7 @@ int main(int argc, char** argv) {
   const Options o = parseArgs(argc, argv);
   sim::Scenario sc;
   std::string err;
-  if (!host::loadHostScenario(o.scenario, o.rate_hz, 0, sc, err)) badInput(err);
+  if (!host::loadHostScenario(o.scenario, o.rate_hz, 0, o.scalar, sc, err)) badInput(err);
 
   struct sigaction sa {};
   sa.sa_handler = onSignal;

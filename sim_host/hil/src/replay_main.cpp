@@ -6,7 +6,6 @@
 // Host-only wiring (reads a log file; links the host scenario parser).
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <string>
 #include <vector>
 
@@ -18,6 +17,7 @@
 #include "auv/host/candump.hpp"
 #include "auv/host/lockstep.hpp"
 #include "auv/host/scenario_cli.hpp"
+#include "auv/sim/input_file.hpp"
 #include "auv/sim/run.hpp"
 #include "auv/sim/task_config.hpp"
 
@@ -28,6 +28,10 @@ using namespace auv;
 constexpr int kExitOk = 0;
 constexpr int kExitMismatch = 1;
 constexpr int kExitBadInput = 2;
+/// Input bounds: a candump -L line is at most about 60 bytes (CAN 2.0 frames); a log of a
+/// 100 s run at 20 Hz is about 1 MB.
+constexpr std::size_t kMaxLogLineBytes = 256;
+constexpr long kMaxLogBytes = 1L << 30;
 constexpr std::size_t kMaxReported = 10;
 
 void usage(std::FILE* f) {
@@ -92,7 +96,10 @@ int run(const Options& o, const sim::Scenario& sc, const std::vector<host::Candu
   hal::ICanBus& ctl_port = bus.endpoint(1);
   const app::TaskConfig<T> cfg = sim::taskConfigFromScenario<T>(sc, o.law);
   app::ControlTask<T> task(ctl_port, cfg);
-  if (!task.start(0)) badInput("the control task did not start with this scenario");
+  if (!task.start(0)) {
+    std::fprintf(stderr, "auv-replay: error: the control task did not start with this scenario\n");
+    return kExitMismatch;
+  }
   host::LockstepFeeder<T> feeder(task, cfg.period_us);
 
   std::vector<CanFrame> expected;
@@ -187,13 +194,20 @@ int main(int argc, char** argv) {
   if (o.log.empty()) badInput("--log CANDUMP_LOG is required (see --help)");
   sim::Scenario sc;
   std::string err;
-  if (!host::loadHostScenario(o.scenario, o.rate_hz, 0, sc, err)) badInput(err);
+  if (!host::loadHostScenario(o.scenario, o.rate_hz, 0, o.scalar, sc, err)) badInput(err);
 
-  std::ifstream in(o.log);
-  if (!in) badInput("cannot read " + o.log);
+  std::FILE* log = sim::openInputFile(o.log, kMaxLogBytes, "candump log", err);
+  if (log == nullptr) badInput(err);
+  sim::LineReader in(log, kMaxLogLineBytes);
   std::vector<host::CandumpLine> lines;
   std::string text;
-  for (long no = 1; std::getline(in, text); ++no) {
+  for (long no = 1;; ++no) {
+    const sim::LineReader::Result got = in.next(text);
+    if (got == sim::LineReader::Result::kEnd) break;
+    if (got == sim::LineReader::Result::kTooLong)
+      badInput(o.log + ":" + std::to_string(no) + ": line longer than " +
+               std::to_string(kMaxLogLineBytes) + " bytes (not a candump -L log)");
+    if (got == sim::LineReader::Result::kReadError) badInput(o.log + ": cannot read candump log");
     if (text.rfind("DROPCOUNT", 0) == 0) {  // candump -d: the recorder lost frames
       badInput(o.log + ":" + std::to_string(no) + ": the log is incomplete: " + text);
     }

@@ -9,15 +9,19 @@
 #include <cstdlib>
 #include <string>
 
+#include "auv/sim/run.hpp"
 #include "auv/sim/scenario.hpp"
+#include "auv/sim/scenario_limits.hpp"
 
 namespace auv::host {
 
-/// Loads path (empty: the defaults) and applies rate_hz (> 0: control period 1 / rate_hz, which
-/// must be a whole multiple of the scenario's plant step; 0: keep the scenario's period) and
-/// duration_s (> 0: replaces the scenario's duration). False with a one-line error otherwise.
+/// Loads path (empty: the defaults; otherwise a regular file, sim::loadScenario) and applies
+/// rate_hz (> 0: control period 1 / rate_hz, which must be a whole multiple of the scenario's
+/// plant step; 0: keep the scenario's period) and duration_s (> 0: replaces the scenario's
+/// duration), then checks the result against the simulator's limits and those of the
+/// controller's scalar (sim/scenario_limits.hpp). False with a one-line error otherwise.
 inline bool loadHostScenario(const std::string& path, double rate_hz, double duration_s,
-                             sim::Scenario& out, std::string& error) {
+                             sim::ScalarKind scalar, sim::Scenario& out, std::string& error) {
   sim::Scenario s;
   if (path.empty()) {
     if (!sim::parseScenario("", "<defaults>", s, error)) return false;
@@ -35,6 +39,7 @@ inline bool loadHostScenario(const std::string& path, double rate_hz, double dur
     s.control_period_s = period_s;
   }
   if (duration_s > 0) s.duration_s = duration_s;
+  if (!sim::limits::validateForScalar(s, scalar, error)) return false;
   out = s;
   return true;
 }

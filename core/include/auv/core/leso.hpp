@@ -65,10 +65,10 @@ LesoGains<T> lesoGainsZoh(T w0_rad_s, typename Math<T>::Coef h_s) {
   } else {
     const T beta = M::exp(-x_t);
     const T a = T(1) - beta;
-    const T r = a / x_t;
+    const T q = (w0_rad_s * a) / x_t;  // (1 - beta) / h, formed from O(w0) and O(1) terms
     g.l1 = T(1) - beta * beta * beta;
-    g.l2 = w0_rad_s * (T(3) * r * a * (T(1) + beta) / T(2));
-    g.l3 = (w0_rad_s * r) * (w0_rad_s * r) * a;
+    g.l2 = q * (T(3) * a * (T(1) + beta) / T(2));
+    g.l3 = q * q * a;
   }
   return g;
 }

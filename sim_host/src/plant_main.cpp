@@ -422,6 +422,10 @@ int main(int argc, char** argv) {
                  run.node().sampleIndex(), missed, run.resends());
   }
   if (o.json && complete) std::printf("%s\n", caseJson(r, extra).c_str());
+  if (r.status == RunStatus::kDiverged) {
+    std::fprintf(stderr, "auv-plant: error: the plant diverged (its state became NaN or infinite); no figures\n");
+    rc = kExitFailed;
+  }
   if (missed > o.max_missed) {
     std::fprintf(stderr, "auv-plant: error: %ld samples missed their answer (allowed %ld)\n", missed,
                  o.max_missed);

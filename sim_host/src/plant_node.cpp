@@ -102,6 +102,15 @@ CaseResult PlantNode::result(LawKind law, ScalarKind scalar) const {
   }
   r.metrics = computeMetrics(ts, es, sc_.window_start_s, sc_.converge_threshold_m);
   r.metrics.max_fine_m = std::max(max_fine_, r.metrics.max_m);
+  // A plant state that became NaN or infinite is not a result (its metrics would be NaN).
+  for (const SampleRow& row : rows_) {
+    bool finite = std::isfinite(row.e_m);
+    for (double v : row.eta) finite = finite && std::isfinite(v);
+    if (!finite) {
+      r.status = RunStatus::kDiverged;
+      break;
+    }
+  }
   return r;
 }
 

@@ -94,16 +94,7 @@ CaseResult runTyped(const Scenario& sc, LawKind law, ScalarKind scalar, IFrameTa
     while (plant_port.pop(f) == hal::PopResult::Received) node.onFrame(f);
     node.advance();
   }
-  CaseResult r = node.result(law, scalar);
-  for (const SampleRow& row : r.rows) {
-    bool finite = std::isfinite(row.e_m);
-    for (double v : row.eta) finite = finite && std::isfinite(v);
-    if (!finite) {
-      r.status = RunStatus::kDiverged;
-      break;
-    }
-  }
-  return r;
+  return node.result(law, scalar);
 }
 
 }  // namespace

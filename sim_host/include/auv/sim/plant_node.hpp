@@ -44,7 +44,8 @@ class PlantNode {
   /// sample. Commands that did not answer this sample are held from before and counted.
   void advance();
 
-  /// Metrics over the recorded rows (call after the last advance()).
+  /// Metrics over the recorded rows (call after the last advance()); status kDiverged if a
+  /// recorded state is not finite.
   CaseResult result(LawKind law, ScalarKind scalar) const;
 
   std::uint32_t missedSamples() const { return missed_; }

@@ -56,12 +56,15 @@ struct Scenario {
 };
 
 /// Parses scenario text. On error returns false and sets `error` to one line naming the
-/// problem (with the line number). Unknown keys, duplicate keys, malformed numbers and values
-/// out of range are all errors.
+/// problem (with the line number). Unknown keys, duplicate keys, malformed numbers, values
+/// out of range and periods, steps or durations outside the simulator's limits
+/// (scenario_limits.hpp, limits::validateScenario) are all errors. The limits of the
+/// controller's scalar are checked separately (limits::validateForScalar).
 bool parseScenario(const std::string& text, const std::string& source, Scenario& out,
                    std::string& error);
 
-/// Reads and parses a file; an unreadable file is an error like any other.
+/// Reads and parses a file; an unreadable file, a directory, a device, a FIFO and a file over
+/// limits::kMaxScenarioBytes are errors like any other (never read as empty, never a hang).
 bool loadScenario(const std::string& path, Scenario& out, std::string& error);
 
 }  // namespace auv::sim

@@ -4,3 +4,13 @@ add_test(NAME auv_sim_cli
           $<TARGET_FILE:auv-sim> ${PROJECT_SOURCE_DIR}/sim_host/scenarios
           ${CMAKE_CURRENT_BINARY_DIR}/work)
 set_tests_properties(auv_sim_cli PROPERTIES LABELS "cli;closed_loop" TIMEOUT 300)
+
+# Input handling of auv-replay, auv-ctl and auv-plant (no vcan needed: inputs are checked first).
+set(_host_input_progs $<TARGET_FILE:auv-replay>)
+if(TARGET auv-ctl AND TARGET auv-plant)
+  list(APPEND _host_input_progs $<TARGET_FILE:auv-ctl> $<TARGET_FILE:auv-plant>)
+endif()
+add_test(NAME host_inputs_cli
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_host_inputs.py
+          ${CMAKE_CURRENT_BINARY_DIR}/host_inputs ${_host_input_progs})
+set_tests_properties(host_inputs_cli PROPERTIES LABELS "cli" TIMEOUT 300)

@@ -137,12 +137,16 @@ int main(int argc, char** argv) {
       std::printf("usage: auv-bench [--repeats N]\n\nTimes the four paper cases (CPU s) and one "
                   "controller step (ns: min, median, p99, max) for double, float and fixed (Q16.16).\n");
       return 0;
-    } else if (a == "--repeats" && i + 1 < argc) {
-      repeats = std::atoi(argv[++i]);
-      if (repeats < 1 || repeats > 100000) {
-        std::fprintf(stderr, "auv-bench: error: --repeats must be 1..100000\n");
+    } else if (a == "--repeats") {
+      // The whole value must be a number: atoi read "5x" as 5 and "x" as 0.
+      const char* v = i + 1 < argc ? argv[++i] : "";
+      char* end = nullptr;
+      const long n = std::strtol(v, &end, 10);
+      if (*v == '\0' || *end != '\0' || n < 1 || n > 100000) {
+        std::fprintf(stderr, "auv-bench: error: --repeats needs a whole number in 1..100000, not '%s'\n", v);
         return 2;
       }
+      repeats = static_cast<int>(n);
     } else {
       std::fprintf(stderr, "auv-bench: error: unknown argument '%s' (see --help)\n", a.c_str());
       return 2;

@@ -5,8 +5,9 @@ add_test(NAME auv_sim_cli
           ${CMAKE_CURRENT_BINARY_DIR}/work)
 set_tests_properties(auv_sim_cli PROPERTIES LABELS "cli;closed_loop" TIMEOUT 300)
 
-# Input handling of auv-replay, auv-ctl and auv-plant (no vcan needed: inputs are checked first).
-set(_host_input_progs $<TARGET_FILE:auv-replay>)
+# Input handling of auv-replay, auv-bench, auv-ctl and auv-plant (no vcan needed: inputs are
+# checked before the interface is opened).
+set(_host_input_progs $<TARGET_FILE:auv-replay> $<TARGET_FILE:auv-bench>)
 if(TARGET auv-ctl AND TARGET auv-plant)
   list(APPEND _host_input_progs $<TARGET_FILE:auv-ctl> $<TARGET_FILE:auv-plant>)
 endif()

@@ -1,11 +1,12 @@
 #!/usr/bin/python3
-"""Input handling of the host programs around the control task (auv-replay, auv-ctl, auv-plant):
+"""Input handling of the host programs around the control task (auv-replay, auv-ctl, auv-plant)
+and of auv-bench's one option:
 a directory, a device or a FIFO as the scenario or the log, a log line over the length cap, a
 scenario value the chosen --scalar cannot hold, and a --rate-hz period outside the simulator's
 limits are each one error line and exit 2, never a hang (every run has a timeout) and never a run.
 auv-ctl and auv-plant check their inputs before they open the CAN interface, so no vcan is needed.
 
-usage: check_host_inputs.py WORKDIR AUV_REPLAY [AUV_CTL AUV_PLANT]
+usage: check_host_inputs.py WORKDIR AUV_REPLAY AUV_BENCH [AUV_CTL AUV_PLANT]
 """
 import os
 import subprocess
@@ -32,11 +33,11 @@ def bad_input(prog, args, must_contain):
 
 
 def main():
-    if len(sys.argv) not in (3, 5):
+    if len(sys.argv) not in (4, 6):
         print(__doc__)
         return 2
-    work, replay = sys.argv[1], sys.argv[2]
-    others = sys.argv[3:5]
+    work, replay, bench = sys.argv[1:4]
+    others = sys.argv[4:6]
     os.makedirs(work, exist_ok=True)
     fifo = os.path.join(work, "fifo")
     if not os.path.exists(fifo):
@@ -56,6 +57,9 @@ def main():
         bad_input(replay, ["--log", log, "--scenario", path], "regular file")
     bad_input(replay, ["--log", long_line], "longer than")
     bad_input(replay, ["--log", log, "--scalar", "fixed", "--scenario", fixed_bad], "thrusters.max_force_n")
+    for v in ("5x", "0", "x"):
+        bad_input(bench, ["--repeats", v], "--repeats")
+    bad_input(bench, ["--repeats"], "--repeats")
     for prog in others:
         for path in (work, "/dev/zero", fifo):
             bad_input(prog, ["--can", "vcan-none", "--scenario", path], "regular file")

@@ -388,12 +388,18 @@ bool validateForFixed(const Scenario& s, std::string& error) {
       return false;
     }
   }
-  const double wh = s.observer_bandwidth_rad_s * s.control_period_s;
-  if (wh < kFixedObserverWhMin) {
-    error = s.source + ": control_period_s * observer_bandwidth_rad_s = " + num(wh) +
-            " is below " + num(kFixedObserverWhMin) +
-            " for --scalar fixed (Q16.16 observer resolution): at " + num(s.observer_bandwidth_rad_s) +
-            " rad/s control_period_s must be >= " + num(kFixedObserverWhMin / s.observer_bandwidth_rad_s) + " s";
+  if (s.control_period_s < kFixedControlPeriodMinS) {
+    error = s.source + ": control_period_s = " + num(s.control_period_s) + " s is below " +
+            num(kFixedControlPeriodMinS) + " s for --scalar fixed (Q16.16 observer resolution): supported [" +
+            num(kFixedControlPeriodMinS) + ", " + num(kControlPeriodMaxS) + "] s";
+    return false;
+  }
+  const double w0 = s.observer_bandwidth_rad_s;
+  if (w0 * w0 / s.control_period_s > kFixedObserverBw2PerPeriodMax) {
+    error = s.source + ": observer_bandwidth_rad_s^2 / control_period_s = " + num(w0 * w0 / s.control_period_s) +
+            " exceeds " + num(kFixedObserverBw2PerPeriodMax) +
+            " for --scalar fixed (Q16.16 observer resolution): at " + num(w0) +
+            " rad/s control_period_s must be >= " + num(w0 * w0 / kFixedObserverBw2PerPeriodMax) + " s";
     return false;
   }
   return true;

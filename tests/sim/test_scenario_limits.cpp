@@ -161,8 +161,14 @@ TEST(ScalarLimits, FixedRefusesThrusterLimitsQ16CannotHold) {
 
 TEST(ScalarLimits, FixedRefusesPeriodsBelowTheObserverResolution) {
   const std::string e = refusedFor("control_period_s = 0.002\n", ScalarKind::kFixed, "control_period_s");
-  STRCMP_CONTAINS("observer_bandwidth_rad_s", e.c_str());
+  STRCMP_CONTAINS("[0.004, 1] s", e.c_str());
+  refusedFor("control_period_s = 0.0039\nplant_step_s = 0.0003\n", ScalarKind::kFixed, "control_period_s");
   CHECK_TRUE(acceptedFor("control_period_s = 0.004\n", ScalarKind::kFixed));
+  // A higher bandwidth needs a longer period: w0^2 / h <= 15^2 / 0.004.
+  refusedFor("control_period_s = 0.01\nobserver_bandwidth_rad_s = 30\n", ScalarKind::kFixed,
+             "observer_bandwidth_rad_s^2 / control_period_s");
+  CHECK_TRUE(acceptedFor("control_period_s = 0.016\nobserver_bandwidth_rad_s = 30\n", ScalarKind::kFixed));
+  CHECK_TRUE(acceptedFor("control_period_s = 0.01\nobserver_bandwidth_rad_s = 30\n", ScalarKind::kDouble));
   CHECK_TRUE(acceptedFor("control_period_s = 0.002\n", ScalarKind::kDouble));
   CHECK_TRUE(acceptedFor("control_period_s = 0.002\n", ScalarKind::kFloat));
 }

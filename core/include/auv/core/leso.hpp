@@ -37,7 +37,7 @@ inline constexpr int kLesoPreciseWhMax = 4;
 /// l3 = w0^2 (a/x)^2 a (a = 1 - beta) keep their relative precision down to h = 1 ms. (In
 /// Q16.16 h^2 = 4e-6 at h = 2 ms is 0.26 LSB and (1 - beta)^3 two LSB: the direct formula
 /// divided 2 LSB by 0.) The caller keeps l3 = w0^2 (a/x)^2 a below T's range (for Q16.16, the
-/// ranges of sim_host/include/auv/sim/scalar_limits.hpp).
+/// host checks them in sim_host/include/auv/sim/scenario_limits.hpp).
 /// Bad input (non-positive w0 or h) is a contract violation: assert, then a period of 1 s and
 /// bandwidth 1 rad/s are used so that the observer stays finite.
 template <class T>

@@ -43,9 +43,13 @@ inline constexpr long kMaxScenarioBytes = 1L << 20;
 /// at 1 N the command LSB (f / 8192) is still 8 Q16.16 LSB.
 inline constexpr double kFixedMaxForceMinN = 1.0;
 inline constexpr double kFixedMaxForceMaxN = 16000.0;
-/// w0 h below this: the observer's correction l1 * innovation (l1 = 1 - exp(-3 w0 h)) falls
-/// under Q16.16's resolution and the error grows 3x to 10x (measured: 3 ms at 15 rad/s).
-inline constexpr double kFixedObserverWhMin = 0.06;
+/// The Q16.16 observer's resolution limit, measured (docs/configuration.md, the period table
+/// and the bandwidth grid): below 4 ms the average error grows 3x to 10x over double at every
+/// bandwidth tried (7.5 to 60 rad/s; 3 ms at 15 rad/s: 3.5x), and at higher bandwidths the same
+/// happens unless w0^2 / h stays at or below its value at 15 rad/s and 4 ms (30 rad/s at 4, 5
+/// and 10 ms: 3x, 1.9x, 1.5x; 60 rad/s at 4 and 10 ms: 7x, 2.2x).
+inline constexpr double kFixedControlPeriodMinS = 0.004;
+inline constexpr double kFixedObserverBw2PerPeriodMax = 15.0 * 15.0 / 0.004;  // rad^2/s^3
 /// Observer bandwidth: l3 <= 0.21 w0^2 and the observer's states stay in range.
 inline constexpr double kFixedObserverBwMaxRadS = 100.0;
 /// LADRC bandwidth: kp = wc^2 must stay well inside Q16.16.

@@ -69,7 +69,9 @@ options:
   -h, --help               this text
 
 exit status: 0 done; 1 more misses than --max-missed, an output could not be written, no
-controller answered, or interrupted; 2 bad input; 77 the interface cannot be opened.
+controller answered, the plant diverged (JSON "status": "diverged", null figures), or
+interrupted; 2 bad input (including a non-regular scenario file or a value the --scalar cannot
+hold, docs/configuration.md); 77 the interface cannot be opened.
 )");
 }
 

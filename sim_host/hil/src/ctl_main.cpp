@@ -64,7 +64,8 @@ options:
 
 It stops cleanly on SIGINT or SIGTERM, after --duration, or when the plant has gone quiet.
 exit status: 0 stopped as above; 1 a run-time failure (nothing received, bus error);
-2 bad input; 77 the interface cannot be opened (the message says why).
+2 bad input (including a non-regular scenario file or a value the --scalar cannot hold,
+docs/configuration.md); 77 the interface cannot be opened (the message says why).
 )");
 }
 

@@ -43,7 +43,7 @@ command frames it produces as candump lines; with --expect-commands it compares 
 with the ThrCmd frames in the log, in order and byte for byte.
 
 options:
-  --log FILE               candump -L log; required
+  --log FILE               candump -L log (a regular file, lines up to 256 bytes); required
   --scalar double|float|fixed  controller scalar (default double; fixed = Q16.16)
   --controller ntsm|ladrc  control law (default ntsm)
   --scenario FILE          the scenario the controller ran with (default: built-in defaults)
@@ -53,7 +53,9 @@ options:
   -h, --help               this text
 
 exit status: 0 replayed (with --expect-commands: identical, and at least one command set);
-1 the commands differ; 2 bad input (unreadable or malformed log, bad option).
+1 the commands differ or the control task did not start; 2 bad input (unreadable,
+non-regular or malformed log or scenario, a scenario value the --scalar cannot hold
+(docs/configuration.md), bad option).
 )");
 }
 

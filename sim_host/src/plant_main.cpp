@@ -73,7 +73,9 @@ options:
   -h, --help               this text
 
 exit status: 0 done; 1 more misses than --max-missed, an output could not be written, no
-controller answered, or interrupted; 2 bad input; 77 the interface cannot be opened.
+controller answered, the plant diverged (JSON "status": "diverged", null figures), or
+interrupted; 2 bad input (including a non-regular scenario file or a value the --scalar cannot
+hold, docs/configuration.md); 77 the interface cannot be opened.
 )");
 }
 
@@ -402,7 +404,7 @@ int main(int argc, char** argv) {
   const Options o = parseArgs(argc, argv);
   Scenario sc;
   std::string err;
-  if (!host::loadHostScenario(o.scenario, o.rate_hz, o.duration_s, sc, err)) badInput(err);
+  if (!host::loadHostScenario(o.scenario, o.rate_hz, o.duration_s, o.scalar, sc, err)) badInput(err);
   if (!makeDir(o.out_dir)) badInput("cannot create output folder '" + o.out_dir + "'");
 
   struct sigaction sa {};
@@ -489,6 +491,10 @@ int main(int argc, char** argv) {
                  run.node().sampleIndex(), missed, run.resends());
   }
   if (o.json && complete) std::printf("%s\n", caseJson(r, run.faultJson(r) + extra).c_str());
+  if (r.status == RunStatus::kDiverged) {
+    std::fprintf(stderr, "auv-plant: error: the plant diverged (its state became NaN or infinite); no figures\n");
+    rc = kExitFailed;
+  }
   if (missed > o.max_missed) {
     std::fprintf(stderr, "auv-plant: error: %ld samples missed their answer (allowed %ld)\n", missed,
                  o.max_missed);

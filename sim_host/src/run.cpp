@@ -23,6 +23,15 @@ const char* scalarName(ScalarKind s) {
   }
   return "?";
 }
+const char* runStatusName(RunStatus s) {
+  switch (s) {
+    case RunStatus::kOk: return "ok";
+    case RunStatus::kStartFailed: return "start_failed";
+    case RunStatus::kDiverged: return "diverged";
+  }
+  return "?";
+}
+
 const char* lawName(LawKind l) { return l == LawKind::kNtsm ? "ntsm" : "ladrc"; }
 
 bool parseScalar(const std::string& s, ScalarKind& out) {
@@ -73,7 +82,11 @@ CaseResult runTyped(const Scenario& sc, LawKind law, ScalarKind scalar, IFrameTa
   TappedBus ctl_port(bus.endpoint(1), tap, now_us);
   app::ControlTask<T> task(ctl_port, taskConfigFromScenario<T>(sc, law));
   PlantNode node(sc);
-  if (!task.start(0)) return node.result(law, scalar);
+  if (!task.start(0)) {
+    CaseResult failed = node.result(law, scalar);
+    failed.status = RunStatus::kStartFailed;
+    return failed;
+  }
   const std::uint64_t period_us = static_cast<std::uint64_t>(std::lround(sc.control_period_s * 1e6));
   // Faults sit between the nodes: on the navigation frames before the controller's port, on the
   // thruster commands after the plant's (docs/faults.md). Without a plan, frames pass untouched.

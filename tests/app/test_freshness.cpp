@@ -244,9 +244,9 @@ TEST(FreshnessConfig, ParametersThatDisagreeAreRejected) {
   c.timeout_periods = 1;
   CHECK(app::FreshnessError::kTimeout == app::validate(c));
   c = app::FreshnessConfig{};
-  c.timeout_periods = 14;
-  c.max_latency_periods = 1;
-  CHECK(app::FreshnessError::kCounterStep == app::validate(c));
+  c.timeout_periods = 40;  // a long timeout is valid; the counter step stops at the counter's 14
+  CHECK(app::FreshnessError::kOk == app::validate(c));
+  UNSIGNED_LONGS_EQUAL(14, app::maxCounterStep(c));
   c = app::FreshnessConfig{};
   c.restart_confirm_samples = 1;
   CHECK(app::FreshnessError::kRestartConfirm == app::validate(c));

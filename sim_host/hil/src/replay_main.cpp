@@ -6,7 +6,6 @@
 // Host-only wiring (reads a log file; links the host scenario parser).
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <string>
 #include <vector>
 
@@ -19,6 +18,7 @@
 #include "auv/host/lockstep.hpp"
 #include "auv/host/scenario_cli.hpp"
 #include "auv/sim/fault.hpp"
+#include "auv/sim/input_file.hpp"
 #include "auv/sim/run.hpp"
 #include "auv/sim/task_config.hpp"
 
@@ -29,6 +29,10 @@ using namespace auv;
 constexpr int kExitOk = 0;
 constexpr int kExitMismatch = 1;
 constexpr int kExitBadInput = 2;
+/// Input bounds: a candump -L line is at most about 60 bytes (CAN 2.0 frames); a log of a
+/// 100 s run at 20 Hz is about 1 MB.
+constexpr std::size_t kMaxLogLineBytes = 256;
+constexpr long kMaxLogBytes = 1L << 30;
 constexpr std::size_t kMaxReported = 10;
 
 void usage(std::FILE* f) {
@@ -45,7 +49,7 @@ a log of `auv-sim --log` with the same scenario then replays bit for bit. Withou
 --expect-commands it also prints the commands after command-side faults ("replay-faulted").
 
 options:
-  --log FILE               candump -L log; required
+  --log FILE               candump -L log (a regular file, lines up to 256 bytes); required
   --scalar double|float|fixed  controller scalar (default double; fixed = Q16.16)
   --controller ntsm|ladrc  control law (default ntsm)
   --scenario FILE          the scenario the controller ran with (default: built-in defaults)
@@ -55,7 +59,9 @@ options:
   -h, --help               this text
 
 exit status: 0 replayed (with --expect-commands: identical, and at least one command set);
-1 the commands differ; 2 bad input (unreadable or malformed log, bad option).
+1 the commands differ or the control task did not start; 2 bad input (unreadable,
+non-regular or malformed log or scenario, a scenario value the --scalar cannot hold
+(docs/configuration.md), bad option).
 )");
 }
 
@@ -98,7 +104,10 @@ int run(const Options& o, const sim::Scenario& sc, const std::vector<host::Candu
   hal::ICanBus& ctl_port = bus.endpoint(1);
   const app::TaskConfig<T> cfg = sim::taskConfigFromScenario<T>(sc, o.law);
   app::ControlTask<T> task(ctl_port, cfg);
-  if (!task.start(0)) badInput("the control task did not start with this scenario");
+  if (!task.start(0)) {
+    std::fprintf(stderr, "auv-replay: error: the control task did not start with this scenario\n");
+    return kExitMismatch;
+  }
   host::LockstepFeeder<T> feeder(task, cfg.period_us);
 
   std::vector<CanFrame> expected;
@@ -236,13 +245,20 @@ int main(int argc, char** argv) {
   if (o.log.empty()) badInput("--log CANDUMP_LOG is required (see --help)");
   sim::Scenario sc;
   std::string err;
-  if (!host::loadHostScenario(o.scenario, o.rate_hz, 0, sc, err)) badInput(err);
+  if (!host::loadHostScenario(o.scenario, o.rate_hz, 0, o.scalar, sc, err)) badInput(err);
 
-  std::ifstream in(o.log);
-  if (!in) badInput("cannot read " + o.log);
+  std::FILE* log = sim::openInputFile(o.log, kMaxLogBytes, "candump log", err);
+  if (log == nullptr) badInput(err);
+  sim::LineReader in(log, kMaxLogLineBytes);
   std::vector<host::CandumpLine> lines;
   std::string text;
-  for (long no = 1; std::getline(in, text); ++no) {
+  for (long no = 1;; ++no) {
+    const sim::LineReader::Result got = in.next(text);
+    if (got == sim::LineReader::Result::kEnd) break;
+    if (got == sim::LineReader::Result::kTooLong)
+      badInput(o.log + ":" + std::to_string(no) + ": line longer than " +
+               std::to_string(kMaxLogLineBytes) + " bytes (not a candump -L log)");
+    if (got == sim::LineReader::Result::kReadError) badInput(o.log + ": cannot read candump log");
     if (text.rfind("DROPCOUNT", 0) == 0) {  // candump -d: the recorder lost frames
       badInput(o.log + ":" + std::to_string(no) + ": the log is incomplete: " + text);
     }

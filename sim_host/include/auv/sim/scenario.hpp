@@ -50,6 +50,12 @@ struct Scenario {
   double thruster_max_force_n = 4000.0;
   /// Controller failsafe after this many periods without a complete sample.
   double sensor_timeout_periods = 3;
+  /// Freshness (firmware/app/include/auv/app/freshness.hpp): latency bound, restart rule and
+  /// the longest outage bridged by prediction, in control periods; and the stuck-source check.
+  double max_latency_periods = 1;
+  double restart_confirm_samples = 3;
+  double coast_max_periods = 40;
+  bool reject_frozen_data = true;
   /// 1: the observers see the thrust really applied (the design); 0: the unsaturated demand.
   bool observe_applied_thrust = true;
 
@@ -60,15 +66,18 @@ struct Scenario {
 };
 
 /// Parses scenario text. On error returns false and sets `error` to one line naming the
-/// problem (with the line number). Unknown keys, duplicate keys, malformed numbers and values
-/// out of range are all errors.
+/// problem (with the line number). Unknown keys, duplicate keys, malformed numbers, values
+/// out of range and periods, steps or durations outside the simulator's limits
+/// (scenario_limits.hpp, limits::validateScenario) are all errors. The limits of the
+/// controller's scalar are checked separately (limits::validateForScalar).
 bool parseScenario(const std::string& text, const std::string& source, Scenario& out,
                    std::string& error);
 
 /// A scenario value as a number: the whole text, finite (the rule of every numeric key).
 bool parseScenarioNumber(const std::string& text, double& out);
 
-/// Reads and parses a file; an unreadable file is an error like any other.
+/// Reads and parses a file; an unreadable file, a directory, a device, a FIFO and a file over
+/// limits::kMaxScenarioBytes are errors like any other (never read as empty, never a hang).
 bool loadScenario(const std::string& path, Scenario& out, std::string& error);
 
 }  // namespace auv::sim

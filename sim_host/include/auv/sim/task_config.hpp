@@ -15,7 +15,7 @@ template <class T>
 app::TaskConfig<T> taskConfigFromScenario(const Scenario& sc, LawKind law) {
   using M = Math<T>;
   app::TaskConfig<T> cfg = app::defaultTaskConfig<T>(law, M::fromDouble(sc.thruster_max_force_n));
-  cfg.controller.period_s = M::fromDouble(sc.control_period_s);
+  cfg.controller.period_s = M::coefFromDouble(sc.control_period_s);
   cfg.controller.observer_bw_rad_s = M::fromDouble(sc.observer_bandwidth_rad_s);
   for (std::size_t i = 0; i < kNumChannels; ++i) {
     const Tuning::Ntsm& n = sc.tuning.ntsm[i];
@@ -34,6 +34,10 @@ app::TaskConfig<T> taskConfigFromScenario(const Scenario& sc, LawKind law) {
   cfg.period_us = static_cast<std::uint32_t>(std::lround(sc.control_period_s * 1e6));
   cfg.sensor_timeout_periods = static_cast<std::uint16_t>(sc.sensor_timeout_periods);
   cfg.observe_applied_thrust = sc.observe_applied_thrust;
+  cfg.max_latency_periods = static_cast<std::uint16_t>(sc.max_latency_periods);
+  cfg.restart_confirm_samples = static_cast<std::uint16_t>(sc.restart_confirm_samples);
+  cfg.coast_max_periods = static_cast<std::uint16_t>(sc.coast_max_periods);
+  cfg.reject_frozen_data = sc.reject_frozen_data;
   return cfg;
 }
 

@@ -28,10 +28,12 @@
 //   5. Failsafe zero command sets are numbered after the last set sent (+1 each), and since
 //      L <= N - 2 every sample fresh after an outage has an index above the last zero set's, so
 //      a receiver following the protocol never drops the real commands after a recovery.
-//   6. The E2E alive-counter step accepted is N + L (<= 14): the first sample after N - 1 lost
-//      ones, by a sender that was L periods late before, is in sequence. Beyond the timeout the
-//      sequences restart (SensorSampleAssembler::resetSequences), so the E2E tolerance and the
-//      timeout always agree; the index, not the 4-bit counter, guards against replays.
+//   6. The E2E alive-counter step accepted is N + L, at most 14: the first sample after N - 1
+//      lost ones, by a sender that was L periods late before, is in sequence. Beyond the timeout
+//      the sequences restart (SensorSampleAssembler::resetSequences), so the E2E tolerance and
+//      the timeout agree; the index, not the 4-bit counter, guards against replays. (With
+//      N + L > 14 the first sample after 14 or more lost ones may be Skipped; the one after it
+//      resynchronises.)
 //
 // validate() checks that a configuration obeys these relations. No heap, no clock of its own,
 // O(1) per call.
@@ -56,7 +58,6 @@ enum class FreshnessError : std::uint8_t {
   kPeriod,         ///< period_us == 0
   kTimeout,        ///< timeout_periods < 2 (no lost sample could be ridden out)
   kLatency,        ///< max_latency_periods > timeout_periods - 2
-  kCounterStep,    ///< timeout_periods + max_latency_periods > 14 (the 4-bit alive counter)
   kRestartConfirm  ///< restart_confirm_samples outside 2..16
 };
 
@@ -64,7 +65,6 @@ enum class FreshnessError : std::uint8_t {
   if (c.period_us == 0U) return FreshnessError::kPeriod;
   if (c.timeout_periods < 2U) return FreshnessError::kTimeout;
   if (c.max_latency_periods + 2U > c.timeout_periods) return FreshnessError::kLatency;
-  if (c.timeout_periods + c.max_latency_periods > 14U) return FreshnessError::kCounterStep;
   if (c.restart_confirm_samples < 2U || c.restart_confirm_samples > 16U) {
     return FreshnessError::kRestartConfirm;
   }

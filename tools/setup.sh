@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # Installs the Debian packages the project needs. Idempotent: installs only what is missing.
 #   tools/setup.sh            host build, tests and plots
-#   tools/setup.sh --all      also the ARM cross toolchain, QEMU and CAN tooling
+#   tools/setup.sh --all      also the ARM cross toolchain, QEMU, CAN tooling and clang-19 (fuzzing)
 set -euo pipefail
 pkgs=(cmake g++ make pkg-config libeigen3-dev cpputest python3 python3-matplotlib)
 if [[ "${1:-}" == "--all" ]]; then
   pkgs+=(gcc-arm-none-eabi libstdc++-arm-none-eabi-newlib libnewlib-arm-none-eabi
          qemu-system-arm qemu-system-x86 busybox-static cpio can-utils python3-can
-         python3-canmatrix libfixmath-dev)
+         python3-canmatrix libfixmath-dev clang-19 libclang-rt-19-dev libfuzzer-19-dev)
 elif [[ "${1:-}" == "-h" || "${1:-}" == "--help" ]]; then
   sed -n '2,4p' "$0" | sed 's/^# \{0,1\}//'; exit 0
 elif [[ $# -gt 0 ]]; then

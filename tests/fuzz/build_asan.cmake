@@ -1,7 +1,8 @@
 # cmake -DSRC=<source dir> -P build_asan.cmake
 # Fixture setup of the `sanitize` label: configures the asan preset (build/asan) and builds the
-# programs that the unit suites run, and nothing else: every executable named in the command of
-# a test labelled `unit` (ctest --show-only=json-v1) that is a target of that tree.
+# programs that the unit suites run, and nothing else: every test labelled `unit` (ctest
+# --show-only=json-v1) named like a target of that tree, and every program of the tree named in
+# the command of one.
 set(_bin ${SRC}/build/asan)
 execute_process(COMMAND ${CMAKE_COMMAND} --preset asan -S ${SRC} WORKING_DIRECTORY ${SRC} RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
@@ -21,6 +22,14 @@ string(JSON _n LENGTH "${_json}" tests)
 if(_n GREATER 0)
   math(EXPR _last "${_n} - 1")
   foreach(_i RANGE ${_last})
+    # A CppUTest suite is named after its target (auv_add_cpputest). Before that target is built,
+    # ctest lists no command for it, so the name is the only way to find it.
+    string(JSON _tname GET "${_json}" tests ${_i} name)
+    string(REGEX MATCH "\\.\\.\\. ${_tname}\n" _is_target "${_help}")
+    if(_is_target)
+      list(APPEND _targets ${_tname})
+    endif()
+    # Scripted checks run programs of the tree, named in their command (dbc_check --vectors).
     string(JSON _argc ERROR_VARIABLE _err LENGTH "${_json}" tests ${_i} command)
     if(_err OR _argc EQUAL 0)
       continue()

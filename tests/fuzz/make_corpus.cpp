@@ -164,6 +164,23 @@ void taskRegressions(std::uint8_t scalar, std::vector<Seed>& out) {
     out.push_back({sc + "-restart", b});
   }
   {
+    // The sample index wraps (65530 -> 4), the NAV link drops for four periods (failsafe),
+    // then samples resume on time: the recovery restarts the reference from the raw index.
+    Bytes b = taskHeader(scalar, false);
+    op(b, TaskOp::Restart);
+    fuzz::put16(b, 65530U);
+    for (int k = 0; k < 10; ++k) op(b, TaskOp::Period);
+    for (int k = 0; k < 4; ++k) {
+      op(b, TaskOp::Sample);  // index +1, nothing sent
+      b.push_back(1U);
+      for (int i = 0; i < 8; ++i) b.push_back(0U);
+      b.push_back(0x0FU);
+      tick(b, kPeriodUs);
+    }
+    for (int k = 0; k < 3; ++k) op(b, TaskOp::Period);
+    out.push_back({sc + "-failsafe-after-wrap", b});
+  }
+  {
     // A sample three indices ahead one period after the last: the index outruns the clock.
     Bytes b = taskHeader(scalar, false);
     for (int k = 0; k < 5; ++k) op(b, TaskOp::Period);

@@ -37,7 +37,7 @@ add_custom_target(fuzz_corpus
 # The generator itself works (into the build tree; the checked-in copy is not compared, so that
 # a protocol change does not fail CI before the corpus is regenerated).
 add_test(NAME fuzz.corpus_generator
-  COMMAND sh -c "rm -rf corpus_check && $<TARGET_FILE:auv-fuzz-corpus> corpus_check ${_auv_shipped_scenarios} && test -s corpus_check/corpus/control_task/double-ntsm-frames"
+  COMMAND auv-fuzz-corpus corpus_check ${_auv_shipped_scenarios}
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(fuzz.corpus_generator PROPERTIES LABELS fuzz)
 

@@ -7,7 +7,7 @@
 // Oracles (each a FINDING line and abort on failure; docs/fuzzing.md):
 //   emitted-frame     every frame the task sends is a controller message that the project's own
 //                     receivers accept: ThrusterCommandAssembler (E2E, range; a Mismatch of the
-//                     sample-index bookkeeping is counted, not a finding) and StatusReceiver
+//                     sample-index bookkeeping is allowed, not a finding) and StatusReceiver
 //                     (E2E, range); the bus never refuses one (txFailures() stays 0)
 //   step-count        stepsRun() moves by at most one per call, and onFrame() returns true
 //                     exactly when it moved

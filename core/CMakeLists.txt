@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The pure firmware core: math, observers, control laws, codecs. No I/O, no OS, no clock,
 # no heap, no exceptions, no RTTI. Templates on the scalar type; core/src instantiates them for
 # every scalar the project ships, so that each instantiation is compiled under the firmware

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Each component keeps its own CMakeLists.txt in a subfolder; they are added in name order.
 file(GLOB _auv_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 list(SORT _auv_dirs)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Host-only: the plant simulator, scenarios, metrics, the auv-sim main program, and (hil/) the
 # host programs around the firmware's control task (auv-ctl, auv-replay).
 add_subdirectory(hil)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Every suite is a CppUTest executable registered with CTest through auv_add_cpputest().
 # Each area keeps its suites in its own subfolder with its own CMakeLists.txt.
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # firmware_target_image(): one bare-metal image for the board of this build (AUV_BOARD).
 #
 #   include(FirmwareImage)

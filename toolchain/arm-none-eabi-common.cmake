@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Shared part of the bare-metal arm-none-eabi toolchain files. Included by
 # arm-none-eabi-cortex-m4f.cmake and arm-none-eabi-cortex-m3.cmake after they set
 # AUV_ARM_CPU_FLAGS (the -mcpu/-mfpu/-mfloat-abi triple) and CMAKE_SYSTEM_PROCESSOR.

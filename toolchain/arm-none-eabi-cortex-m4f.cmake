@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Cortex-M4F, single-precision FPU, hard-float ABI: the float build of the firmware
 # (QEMU board mps2-an386). Usage: cmake --preset m4f
 set(CMAKE_SYSTEM_PROCESSOR cortex-m4)

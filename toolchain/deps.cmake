@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Dependencies come from Debian's packages (tools/setup.sh installs them), never vendored.
 #   libeigen3-dev  -> Eigen3 headers (fixed-size only in the firmware)
 #   cpputest       -> CppUTest; Debian's CMake package config is broken, its pkg-config file works

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The one warning set of the project (STYLE.md "Build"). Apply with auv_firmware_flags(target)
 # to everything in core/, hal/ and firmware/; host-only code gets auv_host_flags(target).
 

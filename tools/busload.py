@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: Apache-2.0
 """Worst-case CAN bus load of the AUV protocol, computed from the DBC.
 
   busload.py [--dbc firmware/protocol/auv.dbc] [--rates 20 100] [--bitrate 500000] [--markdown]

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Runs a command where a SocketCAN vcan interface exists: natively when this host has (or can
 # create) one, else inside tools/vcan-vm.sh's throwaway VM, else exits 77 with the reason.
+# SPDX-License-Identifier: Apache-2.0
 set -euo pipefail
 
 readonly kSkip=77 kUsage=2 kTimeout=124

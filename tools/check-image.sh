@@ -7,10 +7,11 @@
 #   - double-precision libm entry points (sin, pow, sqrt, ...);
 #   - heap symbols (malloc, free, _sbrk, operator new/delete), defined or referenced.
 # Exit 2 on usage errors. Uses arm-none-eabi-nm (override with NM=...).
+# SPDX-License-Identifier: Apache-2.0
 set -euo pipefail
 NM=${NM:-arm-none-eabi-nm}
 if [[ "${1:-}" == "-h" || "${1:-}" == "--help" ]]; then
-  sed -n '2,9p' "$0" | sed 's/^# \{0,1\}//'; exit 0
+  awk 'NR > 1 && /^#/ { if (!/SPDX-License-Identifier/) { sub(/^# ?/, ""); print } next } NR > 1 { exit }' "$0"; exit 0
 fi
 if [[ $# -ne 1 || ! -f "$1" ]]; then
   echo "usage: tools/check-image.sh IMAGE.elf" >&2; exit 2

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: Apache-2.0
 """Proves that firmware/protocol/auv.dbc and our C++ codec (core/protocol) describe the same bus.
 
   dbc_check.py --dbc firmware/protocol/auv.dbc --vectors build/.../auv-dbc-vectors
@@ -16,11 +17,16 @@
 Exit 0 pass, 1 fail, 77 skip (canmatrix not importable: the reason is printed), 2 usage.
 """
 import argparse
+import logging
 import random
 import subprocess
 import sys
 from decimal import Decimal
 
+# canmatrix logs a warning for every optional format whose module is missing (ldf, xls,
+# ...) while it is imported; this tool reads only DBC, so those lines are noise.
+_CANMATRIX_LOG = logging.getLogger("canmatrix.formats")
+_CANMATRIX_LOG.setLevel(logging.ERROR)
 try:
     import canmatrix
     import canmatrix.formats
@@ -28,6 +34,7 @@ except ImportError as exc:  # pragma: no cover - depends on the machine
     print(f"SKIP: python module canmatrix not importable by {sys.executable} ({exc}); "
           "install Debian's python3-canmatrix and run with /usr/bin/python3", file=sys.stderr)
     sys.exit(77)
+_CANMATRIX_LOG.setLevel(logging.NOTSET)  # its load errors are real
 
 FAILURES = []
 

@@ -3,6 +3,7 @@
 # bus, auv-ctl (the controller) runs in the background, auv-plant (the plant) runs in the
 # foreground, then the exit codes are collected and candump is stopped. Meant to run where the
 # interface exists: natively, or inside tools/can-run.sh (which gives $AUV_VM_IFACE, $AUV_VM_OUT).
+# SPDX-License-Identifier: Apache-2.0
 set -euo pipefail
 
 readonly kUsage=2

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: Apache-2.0
 """Checks the results of tools/hil-run.sh on the host.
 
   hil_compare.py lockstep --ref DIR --hil DIR

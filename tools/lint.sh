@@ -3,9 +3,10 @@
 # the project's .clang-tidy, every finding an error. Needs a configured host build for the
 # compile database.
 #   tools/lint.sh [BUILD_DIR]     (default build/host)
+# SPDX-License-Identifier: Apache-2.0
 set -euo pipefail
 if [[ "${1:-}" == "-h" || "${1:-}" == "--help" ]]; then
-  sed -n '2,6p' "$0" | sed 's/^# \{0,1\}//'; exit 0
+  awk 'NR > 1 && /^#/ { if (!/SPDX-License-Identifier/) { sub(/^# ?/, ""); print } next } NR > 1 { exit }' "$0"; exit 0
 fi
 cd "$(dirname "$0")/.."
 build=${1:-build/host}

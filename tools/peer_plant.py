@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: Apache-2.0
 """A peer that no part of our code writes: plays the navigation side of the bus from the DBC
 (python3-can on SocketCAN, python3-canmatrix for the DBC, the E2E header implemented here from
 the DBC's description) against auv-ctl, and checks the controller's answers.
@@ -18,12 +19,17 @@ for the thruster commands answering k). Checks:
 Exit 0 pass, 1 fail, 77 skip (no python-can/canmatrix, or no CAN interface), 2 usage.
 """
 import argparse
+import logging
 import os
 import signal
 import subprocess
 import sys
 import time
 
+# canmatrix logs a warning for every optional format whose module is missing (ldf, xls,
+# ...) while it is imported; this tool reads only DBC, so those lines are noise.
+_CANMATRIX_LOG = logging.getLogger("canmatrix.formats")
+_CANMATRIX_LOG.setLevel(logging.ERROR)
 try:
     import can
     import canmatrix.formats
@@ -31,6 +37,7 @@ except ImportError as exc:  # pragma: no cover - depends on the machine
     print(f"SKIP: python-can or canmatrix not importable by {sys.executable} ({exc}); install "
           "Debian's python3-can and python3-canmatrix and run with /usr/bin/python3")
     sys.exit(77)
+_CANMATRIX_LOG.setLevel(logging.NOTSET)  # its load errors are real
 
 NAV = ("NavPosX", "NavPosY", "NavDepth", "NavAtt")
 THR = ("ThrCmd01", "ThrCmd23", "ThrCmd45")  # six thrusters: three frames

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: Apache-2.0
 """Draws the paper's kinds of figures from auv-sim CSV files of one scenario.
 
 usage: plot_case.py --out DIR --name PREFIX CSV [CSV...]

@@ -17,6 +17,7 @@
 # (so images should not use 124 themselves); 2 on usage errors.
 # Timing is deterministic: -icount shift=0 makes QEMU's virtual clock advance 1 ns per
 # instruction. Set QEMU=... to use another qemu-system-arm.
+# SPDX-License-Identifier: Apache-2.0
 set -uo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 usage() {
@@ -25,7 +26,7 @@ usage() {
 }
 help() {
   echo "usage: tools/run-qemu.sh --board an386|an385 IMAGE.elf [--timeout S] [--expect-exit N] [--insn-count [--insn-out FILE]]"
-  sed -n '2,20p' "$0" | sed -n 's/^# \{0,1\}//p'
+  awk 'NR > 1 && /^#/ { if (!/SPDX-License-Identifier/) { sub(/^# ?/, ""); print } next } NR > 1 { exit }' "$0"
   exit 0
 }
 board="" image="" timeout_s=60 insn=0 insn_out="" expect=""

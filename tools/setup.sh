@@ -2,6 +2,7 @@
 # Installs the Debian packages the project needs. Idempotent: installs only what is missing.
 #   tools/setup.sh            host build, tests and plots
 #   tools/setup.sh --all      also the ARM cross toolchain, QEMU and CAN tooling
+# SPDX-License-Identifier: Apache-2.0
 set -euo pipefail
 pkgs=(cmake g++ make pkg-config libeigen3-dev cpputest python3 python3-matplotlib)
 if [[ "${1:-}" == "--all" ]]; then
@@ -9,7 +10,7 @@ if [[ "${1:-}" == "--all" ]]; then
          qemu-system-arm qemu-system-x86 busybox-static cpio can-utils python3-can
          python3-canmatrix libfixmath-dev)
 elif [[ "${1:-}" == "-h" || "${1:-}" == "--help" ]]; then
-  sed -n '2,4p' "$0" | sed 's/^# \{0,1\}//'; exit 0
+  awk 'NR > 1 && /^#/ { if (!/SPDX-License-Identifier/) { sub(/^# ?/, ""); print } next } NR > 1 { exit }' "$0"; exit 0
 elif [[ $# -gt 0 ]]; then
   echo "usage: tools/setup.sh [--all]" >&2; exit 2
 fi

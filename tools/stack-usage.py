@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
 """Worst-case stack depth of a call tree in a Cortex-M firmware image (static analysis).
 
     tools/stack-usage.py IMAGE.elf --root REGEX [--root REGEX ...] [--ci-dir DIR] [--json]

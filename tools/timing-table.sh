@@ -16,6 +16,7 @@
 #   - build/host/sim_host/auv-bench: host wall-clock ns per step (its own tables, appended).
 # Instruction counts are deterministic (QEMU TCG plugin, no wall clock); host ns are wall clock.
 # --no-build uses the images as they are; --no-host skips auv-bench.
+# SPDX-License-Identifier: Apache-2.0
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=1 host=1
@@ -23,8 +24,8 @@ for a in "$@"; do
   case "$a" in
     --no-build) build=0 ;;
     --no-host) host=0 ;;
-    -h|--help) sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
-    *) sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2 ;;
+    -h|--help) awk 'NR > 1 && /^#/ { if (!/SPDX-License-Identifier/) { sub(/^# ?/, ""); print } next } NR > 1 { exit }' "$0"; exit 0 ;;
+    *) awk 'NR > 1 && /^#/ { if (!/SPDX-License-Identifier/) { sub(/^# ?/, ""); print } next } NR > 1 { exit }' "$0" >&2; exit 2 ;;
   esac
 done
 cd "$root"

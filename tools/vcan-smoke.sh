@@ -2,6 +2,7 @@
 # Smoke test of the CAN test harness: through tools/can-run.sh (native vcan or the VM), candump
 # records a frame sent with cansend, python-can sends and receives, and raw CAN_RAW sockets check
 # SO_TIMESTAMP and error frames; then this host checks the files the run left in --out.
+# SPDX-License-Identifier: Apache-2.0
 set -euo pipefail
 
 readonly kSkip=77 kUsage=2

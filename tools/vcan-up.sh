@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # Brings up SocketCAN vcan interfaces on a host whose kernel has vcan. Idempotent.
+# SPDX-License-Identifier: Apache-2.0
 set -euo pipefail
 
 readonly kCannot=2

@@ -3,6 +3,7 @@
 # The guest boots Debian's stock kernel with a busybox initramfs, mounts this host's root read-only
 # over 9p, chroots into it and runs COMMAND there, so every host binary runs unchanged.
 # See usage() for the contract; exit status 77 means "cannot run here" (CTest SKIP_RETURN_CODE).
+# SPDX-License-Identifier: Apache-2.0
 set -euo pipefail
 
 readonly kSkip=77 kUsage=2 kTimeout=124 kInfra=125

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "auv/core/e2e.hpp"
 
 namespace auv::e2e {

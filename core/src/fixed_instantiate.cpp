@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Compiles the fixed-point headers under the firmware warning set on every build: explicit
 // instantiations of the scalar, its Math<> and fixed-size Eigen expressions of it.
 #include "auv/core/fixed.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Explicit instantiation of the core for every scalar the project ships, so that each one is
 // compiled under the firmware warning set on every build.
 #include "auv/core/fixed_eigen.hpp"

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The control application (firmware wiring): the same ControlTask on the MCU, in auv-ctl and in
 # auv-sim.
 add_library(auv_app STATIC src/instantiate.cpp)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Benchmark images (instruction counts per control step under the QEMU TCG plugin; see
 # bench_main.cpp). m4f: float with portable_math (auv-bench) and with newlib's float functions
 # (auv-bench-libm). m3: Q16.16 (auv-bench) and float soft-float with either math

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // auv-bench: instruction counts of the control step on the target, for the QEMU TCG plugin
 // (tools/run-qemu.sh --insn-count): every measured interval is bracketed by
 // auv_bench_mark_begin()/auv_bench_mark_end(), and the image prints which intervals belong to

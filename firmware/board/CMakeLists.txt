@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # One folder per board port; each decides itself whether it applies to this build (AUV_BOARD).
 file(GLOB _auv_boards LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 list(SORT _auv_boards)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The self-test image of each target (m4f: float, m3: Q16.16 fixed point): the recorded disturbed
 # case through the whole control path, printing per-step commands and digests. The host
 # reference program built from the same sources is in tests/target.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // auv-selftest: replays the recorded navigation samples (recorded.hpp) through the firmware's
 // control path (replay.hpp: NavEncoder -> in-memory bus -> ControlTask -> ThrCmd frames) and
 // prints, per step, the raw thruster commands and the bit patterns of tau, then FNV-1a digests

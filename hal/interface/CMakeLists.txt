@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # auv_hal: the HAL interface headers (hal/include, shared by every port and by firmware/).
 # Ports are separate static libraries (auv_hal_memory, auv_hal_socketcan, auv_hal_posix) chosen
 # at link time.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # auv_hal_memory: the in-memory CAN bus and the manual (virtual) clock. No OS dependency: builds
 # for every target; used by the unit tests and by in-process simulation.
 add_library(auv_hal_memory STATIC src/memory_can.cpp)

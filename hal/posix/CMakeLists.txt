@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # auv_hal_posix: IMonotonicClock on CLOCK_MONOTONIC. Host (Linux/POSIX) only.
 if(CMAKE_CROSSCOMPILING)
   return()

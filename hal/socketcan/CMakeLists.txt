@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # auv_hal_socketcan: ICanBus on Linux SocketCAN, and the auv-can-selftest program. Host only.
 if(CMAKE_CROSSCOMPILING OR NOT CMAKE_SYSTEM_NAME STREQUAL "Linux")
   return()

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Host programs around the firmware's control task (Linux only, never in an MCU image; here in
 # sim_host/ because they use the standard library's heap, which firmware/ does not):
 #   auv-ctl     the controller on a SocketCAN interface (auv_app + auv_hal_socketcan + auv_hal_posix)

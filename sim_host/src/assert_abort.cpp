@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The contract-violation hook for host programs: report and stop. (Tests have their own, which
 // fails the running test; firmware images have theirs, which goes fail-safe.)
 #include <cstdio>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // auv-bench: CPU cost of the main job's four cases and of one controller step on this host.
 // A benchmark, not a test: it prints figures and never asserts on time.
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // auv-sim: runs the paper's cases (or the user's scenarios) and prints the paper's tables.
 #include <cstdio>
 #include <cstdlib>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // auv-plant: the plant simulator as its own process on a SocketCAN interface, the other side of
 // auv-ctl. The same PlantNode as auv-sim's in-process run, so a lockstep run over vcan gives
 // auv-sim's CSV and JSON bit for bit.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Thrust allocation: oracles are the defining identities (T T^+ = I, tau = T f), the layout's
 // geometry written out by hand, and the saturation contract (limits held, direction kept).
 #include <cmath>

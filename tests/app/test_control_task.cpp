@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // ControlTask through its public interfaces: navigation frames in over the in-memory bus, thruster
 // commands and status frames out, decoded as an ESC and a monitor would (ThrusterCommandAssembler,
 // StatusReceiver). The navigation frames are built here byte by byte from the catalogue in

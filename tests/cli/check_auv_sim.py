@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: Apache-2.0
 """CLI contract of auv-sim: --json keys and the paper thresholds, --help, and exit status 2
 with a one-line error for every kind of bad input.
 

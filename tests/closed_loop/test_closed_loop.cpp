@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The closed loop on the shipped paper scenarios against the thresholds of the issue (the
 // paper's Tables 2 and 3): oracle = the paper's reported figures, bound = the issue's limits.
 #include <string>

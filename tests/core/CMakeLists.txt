@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Unit suites of the firmware core (core/). One executable, one suite file per module.
 auv_add_cpputest(
   NAME test_core

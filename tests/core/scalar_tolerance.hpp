@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Per-scalar helpers shared by the core suites: machine epsilon and a readable name, so that a
 // templated check can state its bound as "so many units of rounding of T" and say which
 // instantiation failed.

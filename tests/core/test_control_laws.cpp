@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // NTSM and LADRC laws (core/include/auv/core/control_laws.hpp) against the formulas of SPEC.md
 // sections 4 and 5 written out in the test with std::pow / std::tanh in double.
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Decoupling (core/include/auv/core/decoupling.hpp) against the B matrix of SPEC.md section 2,
 // written out entry by entry in the test as a 5x5 matrix in double.
 #include <cmath>

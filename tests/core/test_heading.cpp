@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Heading unwrapping (core/include/auv/core/heading.hpp). Oracle: the true
 // continuous heading in double, wrapped by std::remainder to produce the compass samples.
 #include <cmath>

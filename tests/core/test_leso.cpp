@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // LESO (ZOH current observer, core/include/auv/core/leso.hpp) against oracles that do not share
 // its closed form: the characteristic polynomial of the error dynamics built from Phi, H, L in
 // the test; the continuous observer of SPEC.md section 3 integrated with fine RK4; exact plant

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // TrackingController (core/include/auv/core/tracking_controller.hpp) through its public API:
 // closed loop on an ideal decoupled plant, non-finite input, applied-thrust feedback, reset.
 //

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Suites of the fixed-point scalar (core/include/auv/core/fixed*.hpp): arithmetic and saturation,
 # Math<Fixed<F>> against <cmath>, fixed-size Eigen, and Debian's libfixmath as a second oracle.
 set(_auv_fixed_sources

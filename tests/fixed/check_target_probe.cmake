@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # cmake -DCXX=... -DNM=... -DSRC=... -DINC=... -DEIGEN_INC=... -DOUT=... -P check_target_probe.cmake
 # Compiles the probe for Cortex-M3 (no FPU) under the firmware warning set, fails if the object
 # references a soft-float helper, and prints the size of every probe function.

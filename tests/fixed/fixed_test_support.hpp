@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Shared helpers of the fixed-point suites: deterministic raw-value generators and an error
 // accumulator that reports the measured maximum (in LSB) next to the stated bound.
 #pragma once

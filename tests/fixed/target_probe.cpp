@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Target probe: every run-time operation of Fixed<16> and Math<Fixed<16>> behind an extern "C"
 // function, compiled for Cortex-M3 by check_target_probe.cmake, which fails if the object
 // references any soft-float helper (__aeabi_d*, __aeabi_f*) and lists each function's size.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Fixed<F> arithmetic: exactness, round-to-nearest (ties away from zero), saturation at every
 // edge, division by zero, conversions. Oracles: exact integer / long double arithmetic.
 #include <cmath>

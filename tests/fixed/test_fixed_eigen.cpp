@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Fixed-size Eigen over Fixed<16>: products, sums, transpose products and norms against the same
 // expressions in double on the exact input values. A 3-term dot product rounds 3 products:
 // within 1.5 LSB of exact; sums are exact (or saturate).

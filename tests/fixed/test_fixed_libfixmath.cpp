@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Debian's libfixmath (Q16.16 fix16_t, liblibfixmath.a) as a second, independent oracle.
 // It rounds to nearest with ties away from zero like Fixed<16>, so the saturating arithmetic
 // must agree bit for bit; its transcendental functions are less precise than ours, so those

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Math<Fixed<F>> against the double-precision functions of <cmath> on dense grids, with the
 // bounds stated in fixed_math.hpp. Every reference is evaluated at the exact input value
 // (x.toDouble()), so the bound is the function's own error, rounding included.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # HAL port tests: the in-memory bus (every target), the POSIX clock and the SocketCAN port
 # (host only; against the real kernel's error paths, against a fake kernel made by wrapping
 # the port's system calls at link time, and against vcan0 when the kernel has it).

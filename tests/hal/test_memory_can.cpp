@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The in-memory bus through ICanBus: delivery, filters, overflow, deadlines, invalid frames,
 // back-pressure, and the protocol end to end between two endpoints on virtual time.
 #include <cstdint>

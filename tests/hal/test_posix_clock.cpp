@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // POSIX clock port against the kernel's CLOCK_MONOTONIC (the oracle: clock_gettime directly).
 #include <cstdint>
 #include <ctime>

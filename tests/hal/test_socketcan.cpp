@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // SocketCAN port against this machine's real kernel: only the paths that do not need a CAN
 // interface (open failures with a clear status and errno, calls on a closed port). The paths
 // through a working socket are in test_socketcan_fake.cpp and, on a kernel with vcan, in

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // SocketCAN port against a fake kernel: the test executable is linked with
 // -Wl,--wrap=socket,--wrap=ioctl,--wrap=setsockopt,--wrap=bind,--wrap=send (tests/hal/
 // CMakeLists.txt), so the port's system calls land here. socket(PF_CAN) returns one end of an

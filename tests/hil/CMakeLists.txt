@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Tests that need a real SocketCAN interface. Each runs through tools/can-run.sh: natively where
 # this host has (or can create) vcan0, else in tools/vcan-vm.sh's throwaway VM (TCG, so boot
 # takes seconds), else it is reported as skipped (exit 77). Run them with `ctest -L hil`.

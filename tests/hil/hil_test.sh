@@ -16,6 +16,7 @@
 #       give the plain run's CSVs; each log must replay bit for bit, and a wrong scalar or one
 #       flipped byte in the log must be reported as a mismatch.
 # Exit 0 pass, 1 fail, 77 skipped (no vcan and no VM here, or no log to replay).
+# SPDX-License-Identifier: Apache-2.0
 set -uo pipefail
 
 me=hil_test

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Protocol codec, E2E and assembler unit tests, and the DBC agreement test (dbc_check).
 auv_add_cpputest(NAME test_protocol
   SOURCES test_e2e.cpp test_protocol.cpp

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Test vectors for tools/dbc_check.py, which compares our codec with firmware/protocol/auv.dbc.
 //
 //   auv-dbc-vectors encode   prints frames our encoders produce, one per line:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // E2E header: CRC-8 SAE J1850 against published check values, protect/check sequences, and
 // every rejection path through the public API.
 #include <cstdint>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Protocol codec and receivers through the public API: layout, scalings, round trips, and one
 // test per bad-frame case (CRC, counter, length, range, mismatched sample) showing that the frame
 // is dropped and counted, never used.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Unit suites of the host simulator (sim_host/: plant, scenario parser, metrics).
 auv_add_cpputest(
   NAME test_sim

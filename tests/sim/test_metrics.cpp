@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Metrics (sim_host/src/metrics.cpp) on hand-built series whose answers are read off by eye.
 #include <vector>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The 5-DOF plant (sim_host/src/plant.cpp) against closed forms: terminal speeds from the
 // damping law of SPEC.md section 1, the energy balance of the rigid-body coupling, and the
 // order of its RK4 integrator.

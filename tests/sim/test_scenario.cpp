@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Scenario parser (sim_host/src/scenario.cpp): the shipped files parse, and every kind of bad
 // input is refused with a message naming the line and the key.
 #include <cfenv>

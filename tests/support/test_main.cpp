@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Shared CppUTest entry point: memory-leak detection stays on (CppUTest's default) and the
 // IEEE754 exceptions plugin turns any NaN, overflow or division by zero into a failing test.
 #include <cstdio>

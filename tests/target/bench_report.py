@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
 """Summarises a benchmark image's run: instruction counts per case.
 
     bench_report.py CONSOLE INSN [--json] [--check]

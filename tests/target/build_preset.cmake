@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # cmake -DPRESET=m4f -DSRC=<source dir> -P build_preset.cmake
 # Fixture setup of the target tests: configures and builds one cross preset (build/<preset>),
 # exactly as a developer would: cmake --preset P, then cmake --build --preset P.

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
 """Compares a self-test image's console output with the host reference's.
 
     compare_selftest.py TARGET_OUT HOST_OUT [--float]

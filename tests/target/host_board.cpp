@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The hal board interface for host builds of the target images' sources (the self-test's host
 // reference): console on stdout, no cycle counter, exit through std::exit, contract violations
 // abort. Only what auv/hal/board.hpp, console.hpp and cycle_counter.hpp declare.

@@ -6,6 +6,7 @@
 #       runs the benchmark image twice with instruction counting; passes if the image reports OK
 #       and both runs give identical per-interval counts (the counts are deterministic); prints
 #       the per-case table
+# SPDX-License-Identifier: Apache-2.0
 set -uo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 run="$here/../../tools/run-qemu.sh"

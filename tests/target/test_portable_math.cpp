@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // auv/core/portable_math.hpp against the double-precision <cmath> functions of the same float
 // argument (the oracle), on dense grids, with the bounds stated in the header. Also the
 // properties the controller relies on: signedPow(0, a) == 0 exactly, odd symmetry, constant

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Builds the instruction-counting TCG plugin for the host's qemu-system-arm (Debian qemu 7.2).
 #   make -C tools/qemu-insn-plugin            -> build/qemu-insn-plugin/insn_count.so
 #   make -C tools/qemu-insn-plugin O=DIR      -> DIR/insn_count.so

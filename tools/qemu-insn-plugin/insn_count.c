@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /* insn_count: a QEMU TCG plugin that counts the guest instructions executed between two marker
  * addresses, for deterministic benchmarks of firmware images under qemu-system-arm.
  *

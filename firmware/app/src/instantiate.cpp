@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Compiles the control task for every scalar under the firmware warning set.
 #include "auv/app/control_task.hpp"
 #include "auv/core/fixed_eigen.hpp"

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The MPS2 board port (QEMU mps2-an386 = Cortex-M4F, mps2-an385 = Cortex-M3): startup, linker
 # scripts, the auv/hal implementation, the auv-hello demo image and the board checks.
 # Only in a cross build for one of these boards (presets m4f, m3); a host build skips it.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The MPS2 port of auv/hal: console on CMSDK UART0, cycle counter on SysTick, exit through
 // Arm semihosting, fault reporting. Runs on QEMU's mps2-an385 (Cortex-M3) and mps2-an386
 // (Cortex-M4F); the two FPGA images share this peripheral map.

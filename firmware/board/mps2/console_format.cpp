@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Integer formatting for the console, on top of the port's consoleWrite(). Port-independent.
 #include <cstddef>
 #include <cstdint>

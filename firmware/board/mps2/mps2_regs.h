@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /* Register addresses of the MPS2 peripherals this port uses (AN385 / AN386 as modelled by QEMU)
  * and of the Cortex-M System Control Space. Shared by startup.c and the C++ drivers. */
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The few C and C++ runtime hooks a heap-less, exception-less image still needs. Each one
 // replaces a newlib / libsupc++ default that would pull in stdio, the heap or syscalls.
 #include <cstdint>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 /* Reset and exception entry for the MPS2 boards (Cortex-M3 / Cortex-M4F under QEMU).
  * In C, not C++: the reset handler calls main(), which C++ forbids.
  *

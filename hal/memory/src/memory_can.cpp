@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Compiles the in-memory bus under the firmware warning set for the configurations the project
 // uses (controller + plant simulator, and a three-node bus with a monitor).
 #include "auv/hal/manual_clock.hpp"

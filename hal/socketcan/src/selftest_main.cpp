@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // auv-can-selftest --can IFACE
 //
 // Checks the SocketCAN port on a live interface (vcan0 in the VM runner) against a second,

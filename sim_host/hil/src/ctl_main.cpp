@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // auv-ctl: the vehicle's controller as a Linux process on a SocketCAN interface. The firmware's
 // ControlTask, unchanged, between the SocketCAN port and the POSIX clock: wait for a frame or
 // the next deadline, feed the frames, tick.

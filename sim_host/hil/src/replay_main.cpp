@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // auv-replay: feeds a recorded candump log to the controller offline and reproduces its
 // thruster commands. The firmware's ControlTask runs over the in-memory bus on lockstep time
 // taken from the frames (auv/host/lockstep.hpp, the rules auv-ctl --mode lockstep follows), so

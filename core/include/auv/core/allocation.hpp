@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Thrust allocation: from the generalised force tau (5 DOF) to individual thruster forces and
 // back, for a vehicle described as data (vehicle.hpp).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The one CAN frame type of the project, shared by the codec (core/) and every CAN port (hal/).
 // Plain data, no invariants enforced by the type: producers keep len <= 8 and id within 11 bits
 // (29 bits with kCanFlagExtended); consumers check (the E2E check rejects len != 8).

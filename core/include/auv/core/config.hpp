@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Project-wide compile-time configuration of the firmware core and its contract-violation hook.
 //
 // Contract violations (a caller breaking a documented precondition) go to one overridable hook,

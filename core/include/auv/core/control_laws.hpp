@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The two state-error feedback laws of one channel. Both are pure: U = law(z, reference).
 //
 //   e = z1 - r,  edot = z2 - rdot

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Decoupling of SPEC.md section 2: the virtual control U = B(theta, psi) tau and its inverse.
 //
 // The upper-left block of B is R(theta, psi) diag(1/m11, 1/m22, 1/m33) with R orthonormal, so

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // End-to-end protection of one CAN message, in the manner of AUTOSAR E2E profile 1/11
 // (data id mode "both bytes"). Layout of every protected frame (8 bytes, see auv.dbc):
 //

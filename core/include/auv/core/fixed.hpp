@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Fixed<FracBits>: a signed binary fixed-point scalar on int32 with int64 intermediates.
 //
 // Format: a value v is stored as the int32 raw = v * 2^FracBits ("Q(31-F).F" plus sign bit).

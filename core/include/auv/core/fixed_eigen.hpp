@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Eigen::NumTraits for auv::Fixed<F>, so that fixed-size Eigen matrices and vectors of Fixed work
 // (products, sums, transposes; EIGEN_NO_MALLOC holds because only fixed sizes are used).
 //

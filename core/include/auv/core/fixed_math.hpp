@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Math<Fixed<F>>: the scalar contract of scalar.hpp for the fixed-point type, integer only.
 //
 // No floating-point operation happens at run time in any function here: the Cortex-M3 target

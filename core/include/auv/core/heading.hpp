@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Heading unwrapping: a compass heading wrapped to (-pi, pi] becomes a continuous angle, so the
 // yaw channel's observer and error see no 2 pi jump when the heading crosses +-pi while the
 // reference psi_d = psi0 + r t is continuous (SPEC.md section 7).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Third-order linear extended state observer (LESO) of one channel, discretised with a
 // zero-order hold in the "current observer" form (Miklosovic, Radke, Gao 2006).
 //

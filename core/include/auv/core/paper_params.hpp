@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Every numeric choice of the controller in one place: the paper's values (Zhang et al. 2023,
 // Section 4 and Table 1) and the choices the paper leaves open, each with its reason.
 #pragma once

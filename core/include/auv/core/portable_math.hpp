@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Elementary functions in plain float operations (no libm): sin, cos, tanh, exp, exp2, log2 and
 // signedPow. Math<float> (scalar.hpp) uses them unless AUV_FLOAT_MATH_LIBM is defined.
 //

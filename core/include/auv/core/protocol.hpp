@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The AUV bus protocol: message catalogue, scalings and codecs. firmware/protocol/auv.dbc is the
 // same protocol written for tools; tests/protocol/dbc_check proves that the two agree.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The scalar abstraction of the core. Every algorithm is a template on a scalar type T and
 // reaches the math it needs only through Math<T>, so that a new scalar (fixed point) is added by
 // specialising Math<T> and scalar conversions, never by editing the algorithms.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The five-channel trajectory-tracking controller: per channel a LESO plus a feedback law
 // (NTSM-ADRDC or the LADRC baseline), composed into thrust through the decoupling map.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Reference trajectories: one small interface, analytic derivatives.
 #pragma once
 

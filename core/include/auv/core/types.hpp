@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Fixed-size vector types of the core and the channel order used everywhere.
 #pragma once
 

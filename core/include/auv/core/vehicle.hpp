@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The vehicle description: thruster layout and limits, as data in one place.
 //
 // Default: a fully actuated six-thruster layout for the paper's five degrees of freedom

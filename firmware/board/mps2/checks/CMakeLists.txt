@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Board checks, registered with the CTest of the cross build:
 #   ctest --test-dir build/m4f          (or build/m3)
 # They prove the claims of the port: exit codes reach the host, faults are reported, and the

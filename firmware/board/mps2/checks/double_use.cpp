@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // auv-check-double: links, but tools/check-image.sh must reject it (soft-double helpers);
 // built only by its CTest check.
 #include "auv/hal/board.hpp"

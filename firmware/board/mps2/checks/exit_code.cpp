@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // auv-check-exit42: returns 42 from main, to prove the exit code reaches QEMU's exit status.
 #include "auv/hal/board.hpp"
 #include "auv/hal/console.hpp"

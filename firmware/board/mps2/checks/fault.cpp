@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // auv-check-fault: executes a permanently undefined instruction; the HardFault handler must
 // report it and exit with kExitFault.
 #include "auv/hal/board.hpp"

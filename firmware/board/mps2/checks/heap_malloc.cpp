@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // auv-check-heap-malloc: must NOT link (no heap on the target); built only by its CTest check.
 #include <cstdlib>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // auv-check-heap-new: must NOT link (no operator new on the target); built only by its CTest check.
 #include "auv/hal/board.hpp"
 

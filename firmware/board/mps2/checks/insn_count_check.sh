@@ -3,6 +3,7 @@
 # measures an empty interval and loops of 1000, 2000 and 4000 iterations. Passes if two runs
 # give identical counts and the loop counts are exactly linear in the iteration count.
 #   insn_count_check.sh RUN_QEMU BOARD IMAGE WORKDIR
+# SPDX-License-Identifier: Apache-2.0
 set -euo pipefail
 run=$1 board=$2 image=$3 work=$4
 mkdir -p "$work"

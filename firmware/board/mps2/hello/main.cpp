@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // auv-hello: the smallest complete target image. Prints a banner, checks a fixed-size Eigen
 // expression, times a counted loop with the cycle counter and the benchmark markers, and exits 0.
 // Exit 1 means the Eigen result was wrong.

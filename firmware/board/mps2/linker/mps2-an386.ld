@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: Apache-2.0 */
 /* ARM MPS2 with the AN386 FPGA image (Cortex-M4F), as QEMU's mps2-an386 models it:
  *   0x00000000  4 MiB ZBT SSRAM1    code, read-only data, vectors (-kernel loads the ELF here)
  *   0x20000000  4 MiB ZBT SSRAM2&3  .data, .bss, main stack

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: Apache-2.0 */
 /* Section layout shared by the MPS2 boards; the including script defines MEMORY (CODE, RAM).
  * Symbols used by startup.c: __data_load__, __data_start__, __data_end__, __bss_start__,
  * __bss_end__, __stack_bottom__, __stack_top__, __preinit_array_*, __init_array_*.

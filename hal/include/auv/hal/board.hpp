@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Board bring-up and shutdown. One implementation per port, chosen at link time
 // (firmware/board/mps2 for QEMU's mps2-an385 / mps2-an386).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // One CAN controller (or socket), in the shape of libcyphal's transport::can::IMedia: non-blocking
 // push and pop of the project's one frame type, acceptance filters, and waits bounded by
 // absolute deadlines on the port's monotonic clock (IMonotonicClock::nowUs()).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Monotonic time for the ports and the firmware loop. One implementation per target (the POSIX
 // port uses CLOCK_MONOTONIC; tests use a virtual clock that only moves when told).
 #pragma once

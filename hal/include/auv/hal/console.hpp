@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The board console: a byte sink for banners, results and fault reports. One implementation per
 // port, chosen at link time (firmware/board/mps2: the CMSDK APB UART0 at 0x40004000, which QEMU
 // prints on its stdout with -nographic).

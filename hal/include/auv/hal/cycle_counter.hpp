@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A free-running tick counter for measuring short intervals on the target. One implementation
 // per port, chosen at link time.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Option parsing shared by the host programs (auv-sim, auv-plant, auv-ctl, auv-replay): the
 // value of a flag, positive numbers, the scalar and the law, each error one line through the
 // program's own bad-input handler (which prints "<prog>: error: ..." and exits 2).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // An ICanBus that forwards every call to another port; a host-side wrapper derives from it and
 // overrides only what it changes (a tap on push, deadlines moved onto another clock, ...).
 #pragma once

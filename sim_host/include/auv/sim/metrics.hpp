@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Error metrics of SPEC.md section 6, over the samples at the control instants.
 #pragma once
 

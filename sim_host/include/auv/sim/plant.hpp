@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The 5-DOF AUV plant of SPEC.md section 1 in double precision, for the host simulator.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The plant simulator as a bus node: it publishes navigation samples as the vehicle's
 // navigation system would, receives the controller's thruster commands, maps them to thrust
 // through the vehicle's thruster layout, and integrates the plant over one control period.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What auv-sim and auv-plant print and record about a case: the one-line JSON object (so both
 // programs give byte-identical figures for the same run), and the in-process lockstep run with a
 // candump -L log of every frame that crossed the in-memory bus (for auv-replay).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // One closed-loop case: the plant in double, the controller in the chosen scalar.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Scenarios: small key = value text files a user copies and edits (README "Scenario files").
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The controller side of a scenario: the firmware's TaskConfig built from a scenario's
 // reference, tuning, period and vehicle limits. Shared by auv-sim and auv-ctl so that both run
 // the same controller.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The control application's numeric choices, in one place.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The control task of the vehicle's controller: wait for a complete navigation sample on the
 // bus, run one control step, send the thruster commands and, when due, the status frames.
 //

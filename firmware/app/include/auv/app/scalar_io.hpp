@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Conversions between the bus's integer fields and the controller's scalar, without double
 // arithmetic on the target: each scalar gets its own exact-as-possible path.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The recorded input of the self-test and benchmark images: the navigation samples of a host
 // closed-loop run of the paper's disturbed case (auv-sim, double, NTSM-ADRDC), 2001 samples at
 // 20 Hz, in the bus's raw LSBs exactly as proto::toRaw quantises them (1e-4 m, 1e-4 rad, psi

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The firmware's whole control path, driven from a test bench: a navigation node encodes a raw
 // sample into its four E2E-protected frames (proto::NavEncoder) on endpoint 0 of an in-memory
 // bus; the ControlTask on endpoint 1 assembles them, runs the control step and sends the

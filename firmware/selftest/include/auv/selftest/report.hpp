@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Output helpers of the self-test and benchmark images: FNV-1a digests, the bit pattern of a
 // scalar, and a line buffer written to the board console (integer formatting only: no printf on
 // the target). The host reference program links the same code with a stdout console.

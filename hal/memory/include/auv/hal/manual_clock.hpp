@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A virtual monotonic clock for tests and in-process simulation: time moves only through
 // advanceUs(), setUs() or sleepUntilUs() (which jumps to the deadline instead of waiting).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // An in-memory CAN bus: kEndpoints ICanBus endpoints wired like one bus. A frame pushed on one
 // endpoint is delivered to every other endpoint whose filters accept it (never back to the
 // sender), into that endpoint's fixed-capacity receive ring; a full ring drops the frame and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // IMonotonicClock on POSIX: CLOCK_MONOTONIC, absolute sleeps with clock_nanosleep(TIMER_ABSTIME)
 // (retried on EINTR, so a signal never shortens a period). The SocketCAN port's deadlines and
 // timestamps use the same time base.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // ICanBus on Linux SocketCAN (CAN_RAW), for the host builds: the controller process and the
 // plant simulator exchange the bus frames over vcan, or over a real adapter.
 //

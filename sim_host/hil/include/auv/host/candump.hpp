@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The `candump -L` log format (can-utils' "log file" format), one frame per line:
 //
 //   (1699999999.123456) vcan0 100#00112233445566AA

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Lockstep time for the controller: the time of a navigation sample is its own index times the
 // control period, taken from the frames themselves, so that a run gives the same thruster
 // commands whatever the wall clock, the scheduler or the bus latency do. Shared by auv-ctl

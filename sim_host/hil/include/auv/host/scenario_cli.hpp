@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The scenario options the host programs share (auv-ctl, auv-plant, auv-replay): the scenario
 // file (default: the built-in defaults, i.e. the paper's undisturbed case) and a control-rate
 // override. Host-only wiring: the controller side of a scenario (reference, tuning, limits)

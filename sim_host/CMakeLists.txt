@@ -1,15 +1,13 @@
 # SPDX-License-Identifier: Apache-2.0
 # Host-only: the plant simulator, scenarios, metrics, the auv-sim main program, and (hil/) the
 # host programs around the firmware's control task (auv-ctl, auv-replay).
+add_compile_definitions(${AUV_FIRMWARE_EIGEN_DEFINITIONS})  # the firmware's own Eigen settings
 add_subdirectory(hil)
 add_library(auv_sim STATIC src/plant.cpp src/scenario.cpp src/metrics.cpp src/run.cpp src/plant_node.cpp
                            src/report.cpp)
 target_include_directories(auv_sim PUBLIC include)
 target_link_libraries(auv_sim PUBLIC auv_core auv_app auv_hal_memory auv_host_candump)
 auv_host_flags(auv_sim)
-
-add_library(auv_assert_abort OBJECT src/assert_abort.cpp)
-target_link_libraries(auv_assert_abort PRIVATE auv_core)
 
 add_executable(auv-sim src/main.cpp)
 target_link_libraries(auv-sim PRIVATE auv_assert_abort)

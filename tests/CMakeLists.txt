@@ -2,8 +2,12 @@
 # Every suite is a CppUTest executable registered with CTest through auv_add_cpputest().
 # Each area keeps its suites in its own subfolder with its own CMakeLists.txt.
 
+# The firmware's own Eigen settings (fixed-size only, no I/O) for every test; test_main.cpp
+# refuses to build without them.
+add_compile_definitions(${AUV_FIRMWARE_EIGEN_DEFINITIONS})
 add_library(auv_test_main STATIC support/test_main.cpp)
 target_link_libraries(auv_test_main PUBLIC PkgConfig::CPPUTEST auv_core)
+target_include_directories(auv_test_main PUBLIC support)
 auv_host_flags(auv_test_main)
 
 # auv_add_cpputest(NAME <name> SOURCES <files...> [LIBS <targets...>] [LABELS <labels...>])

@@ -2,16 +2,35 @@
 # SPDX-License-Identifier: Apache-2.0
 """Draws the paper's kinds of figures from auv-sim CSV files of one scenario.
 
-usage: plot_case.py --out DIR --name PREFIX CSV [CSV...]
-
-Each CSV is one controller's run (file name <scenario>_<controller>_<scalar>.csv). Writes
-PREFIX_3d.png, PREFIX_xyz.png, PREFIX_errors.png, PREFIX_E.png and PREFIX_tau.png into DIR,
-all controllers on the same axes, the reference dashed black (as the paper's Figures 5-14).
+Each CSV is one controller's run (file name <scenario>_<controller>_<scalar>.csv, as auv-sim
+writes it). Writes into DIR, all controllers on the same axes, the reference dashed black (as
+the paper's Figures 5-14), NTSM-ADRDC drawn over LADRC:
+  PREFIX_3d.png      3D trajectory against reference
+  PREFIX_xyz.png     x, y, z against reference
+  PREFIX_att.png     pitch theta and heading psi against reference
+  PREFIX_errors.png  position errors, the whole run and zoomed from the metrics window start
+  PREFIX_E.png       E(t): linear, log with the convergence threshold, zoomed from the window start
+  PREFIX_tau.png     the five control inputs
+  PREFIX_thr.png     each thruster's command in % of its limit, with the limits (needs the
+                     thr<i>_pct columns)
+The window start and the threshold label the figures; auv-sim passes the scenario's own.
+Exit status: 0 written, 1 a figure could not be written, 2 bad input (missing or malformed CSV,
+matplotlib missing).
 """
 import argparse
 import csv
+import math
 import os
 import sys
+
+# The default thruster layout (core/include/auv/core/vehicle.hpp, defaultThrusterLayout):
+# index -> what it is. Thr6 and Thr7 of the bus are unused by this vehicle.
+THRUSTER_NAMES = ["0: surge, stern port", "1: surge, stern starboard", "2: sway, bow",
+                  "3: sway, stern", "4: heave, bow", "5: heave, stern"]
+COLOURS = {"NTSM-ADRDC": "tab:red", "LADRC": "tab:blue"}
+# Drawing order: the baseline first, NTSM-ADRDC last (on top); its millimetre errors would
+# otherwise disappear under LADRC's decimetre ones.
+ZORDER = {"LADRC": 2, "NTSM-ADRDC": 3}
 
 
 def load(path):
@@ -29,14 +48,42 @@ def label_of(path):
     return {"ntsm": "NTSM-ADRDC", "ladrc": "LADRC"}.get(ctrl, ctrl)
 
 
-COLOURS = {"NTSM-ADRDC": "tab:red", "LADRC": "tab:blue"}
+def style(lab, lw=1.0):
+    return {"color": COLOURS.get(lab), "lw": lw, "label": lab, "zorder": ZORDER.get(lab, 2)}
+
+
+def positive_float(text):
+    v = float(text)
+    if not math.isfinite(v) or v < 0:
+        raise argparse.ArgumentTypeError(f"'{text}' is not a finite number >= 0")
+    return v
+
+
+def window(d, t0):
+    """Indices of the rows at or after t0 (the metrics window)."""
+    return [i for i, t in enumerate(d["t_s"]) if t >= t0]
+
+
+def zoom_limits(ax, series):
+    lo = min(min(s) for s in series if s)
+    hi = max(max(s) for s in series if s)
+    pad = 0.08 * (hi - lo) if hi > lo else max(abs(hi), 1e-6) * 0.1
+    ax.set_ylim(lo - pad, hi + pad)
 
 
 def main(argv):
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--out", required=True)
-    ap.add_argument("--name", required=True)
-    ap.add_argument("csv", nargs="+")
+    ap = argparse.ArgumentParser(
+        prog="plot_case.py", description=__doc__.split("\n\n")[0],
+        epilog="\n\n".join(__doc__.split("\n\n")[1:]),
+        formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--out", required=True, metavar="DIR", help="output folder (must exist)")
+    ap.add_argument("--name", required=True, metavar="PREFIX",
+                    help="file name prefix and figure title, e.g. paper-disturbed_double")
+    ap.add_argument("--window-start", type=positive_float, default=20.0, metavar="S",
+                    help="start of the metrics window in s (default 20, the scenario default)")
+    ap.add_argument("--threshold", type=positive_float, default=0.05, metavar="M",
+                    help="convergence threshold of E in m (default 0.05, the scenario default)")
+    ap.add_argument("csv", nargs="+", help="one auv-sim CSV per controller")
     a = ap.parse_args(argv)
     try:
         import matplotlib
@@ -53,57 +100,95 @@ def main(argv):
         except (OSError, ValueError, KeyError) as e:
             print(f"plot_case.py: error: {e}", file=sys.stderr)
             return 2
+    runs.sort(key=lambda r: ZORDER.get(r[0], 2))
     ref = runs[0][1]
     pre = os.path.join(a.out, a.name)
+    t0, thr = a.window_start, a.threshold
+    t0_label = f"window start {t0:g} s"
+
+    def save(fig, suffix):
+        fig.tight_layout()
+        fig.savefig(pre + suffix, dpi=110)
+        plt.close(fig)
 
     fig = plt.figure(figsize=(7, 6))
     ax = fig.add_subplot(projection="3d")
     ax.plot(ref["xd_m"], ref["yd_m"], ref["zd_m"], "k--", lw=1.2, label="reference")
     for lab, d in runs:
-        ax.plot(d["x_m"], d["y_m"], d["z_m"], color=COLOURS.get(lab), lw=1.0, label=lab)
+        ax.plot(d["x_m"], d["y_m"], d["z_m"], **style(lab))
     ax.set_xlabel("x (m)"); ax.set_ylabel("y (m)"); ax.set_zlabel("z (m)")
     ax.invert_zaxis()
     ax.set_title(f"{a.name}: 3D trajectory")
     ax.legend()
-    fig.tight_layout(); fig.savefig(pre + "_3d.png", dpi=110); plt.close(fig)
+    save(fig, "_3d.png")
 
-    fig, axs = plt.subplots(3, 1, figsize=(8, 7), sharex=True)
-    for ax, k, kd in zip(axs, ("x_m", "y_m", "z_m"), ("xd_m", "yd_m", "zd_m")):
-        ax.plot(ref["t_s"], ref[kd], "k--", lw=1.2, label="reference")
+    def against_reference(keys, ylabels, scale, title, suffix):
+        fig, axs = plt.subplots(len(keys), 1, figsize=(8, 2.4 * len(keys) + 0.5), sharex=True)
+        for ax, (k, kd), yl in zip(axs, keys, ylabels):
+            ax.plot(ref["t_s"], [scale * v for v in ref[kd]], "k--", lw=1.2, label="reference",
+                    zorder=4)
+            for lab, d in runs:
+                ax.plot(d["t_s"], [scale * v for v in d[k]], **style(lab))
+            ax.set_ylabel(yl); ax.grid(alpha=0.3)
+        axs[0].legend(loc="best"); axs[-1].set_xlabel("t (s)")
+        axs[0].set_title(f"{a.name}: {title}")
+        save(fig, suffix)
+
+    against_reference([("x_m", "xd_m"), ("y_m", "yd_m"), ("z_m", "zd_m")],
+                      ["x (m)", "y (m)", "z (m)"], 1.0, "position against reference", "_xyz.png")
+    against_reference([("theta_rad", "thetad_rad"), ("psi_rad", "psid_rad")],
+                      ["theta (deg)", "psi (deg)"], 180.0 / math.pi,
+                      "pitch and heading against reference", "_att.png")
+
+    fig, axs = plt.subplots(3, 2, figsize=(12, 7), sharex="col")
+    for row, (k, kd) in enumerate((("x_m", "xd_m"), ("y_m", "yd_m"), ("z_m", "zd_m"))):
+        zoomed = []
         for lab, d in runs:
-            ax.plot(d["t_s"], d[k], color=COLOURS.get(lab), lw=1.0, label=lab)
-        ax.set_ylabel(k.replace("_m", " (m)")); ax.grid(alpha=0.3)
-    axs[0].legend(loc="best"); axs[-1].set_xlabel("t (s)")
-    axs[0].set_title(f"{a.name}: position against reference")
-    fig.tight_layout(); fig.savefig(pre + "_xyz.png", dpi=110); plt.close(fig)
+            e = [p - r for p, r in zip(d[k], d[kd])]
+            w = window(d, t0)
+            axs[row][0].plot(d["t_s"], e, **style(lab))
+            axs[row][1].plot([d["t_s"][i] for i in w], [1e3 * e[i] for i in w], **style(lab))
+            zoomed.append([1e3 * e[i] for i in w])
+        axs[row][0].set_ylabel(f"e{k[0]} (m)")
+        axs[row][1].set_ylabel(f"e{k[0]} (mm)")
+        if any(zoomed):
+            zoom_limits(axs[row][1], zoomed)
+        for ax in axs[row]:
+            ax.grid(alpha=0.3)
+        axs[row][0].axvline(t0, color="grey", ls=":", lw=1)
+    axs[0][0].legend(loc="best")
+    axs[0][0].set_title(f"{a.name}: position errors")
+    axs[0][1].set_title(f"from the {t0_label}")
+    axs[-1][0].set_xlabel("t (s)"); axs[-1][1].set_xlabel("t (s)")
+    save(fig, "_errors.png")
 
-    fig, axs = plt.subplots(3, 1, figsize=(8, 7), sharex=True)
-    for ax, k, kd in zip(axs, ("x_m", "y_m", "z_m"), ("xd_m", "yd_m", "zd_m")):
-        for lab, d in runs:
-            ax.plot(d["t_s"], [p - r for p, r in zip(d[k], d[kd])], color=COLOURS.get(lab),
-                    lw=1.0, label=lab)
-        ax.set_ylabel("e" + k[0] + " (m)"); ax.grid(alpha=0.3)
-    axs[0].legend(loc="best"); axs[-1].set_xlabel("t (s)")
-    axs[0].set_title(f"{a.name}: position errors")
-    fig.tight_layout(); fig.savefig(pre + "_errors.png", dpi=110); plt.close(fig)
-
-    fig, axs = plt.subplots(1, 2, figsize=(11, 4))
+    fig, axs = plt.subplots(1, 3, figsize=(15, 4))
+    zoomed = []
     for lab, d in runs:
-        axs[0].plot(d["t_s"], d["E_m"], color=COLOURS.get(lab), lw=1.0, label=lab)
-        axs[1].semilogy(d["t_s"], [max(e, 1e-6) for e in d["E_m"]], color=COLOURS.get(lab),
-                        lw=1.0, label=lab)
+        axs[0].plot(d["t_s"], d["E_m"], **style(lab))
+        axs[1].semilogy(d["t_s"], [max(e, 1e-6) for e in d["E_m"]], **style(lab))
+        w = window(d, t0)
+        axs[2].plot([d["t_s"][i] for i in w], [1e3 * d["E_m"][i] for i in w], **style(lab))
+        zoomed.append([1e3 * d["E_m"][i] for i in w])
+    for ax in axs[:2]:
+        ax.axhline(thr, color="grey", ls=":", lw=1, label=f"threshold {thr:g} m")
+        ax.axvline(t0, color="grey", ls="--", lw=0.8, label=t0_label)
+        ax.set_ylabel("E (m)")
+    axs[2].set_ylabel("E (mm)")
+    if any(zoomed):
+        zoom_limits(axs[2], zoomed)
     for ax in axs:
-        ax.axhline(0.05, color="grey", ls=":", lw=1, label="0.05 m")
-        ax.set_xlabel("t (s)"); ax.set_ylabel("E (m)"); ax.grid(alpha=0.3)
-    axs[0].legend(); axs[0].set_title(f"{a.name}: E(t)"); axs[1].set_title("E(t), log scale")
-    fig.tight_layout(); fig.savefig(pre + "_E.png", dpi=110); plt.close(fig)
+        ax.set_xlabel("t (s)"); ax.grid(alpha=0.3)
+    axs[0].legend(); axs[0].set_title(f"{a.name}: E(t)")
+    axs[1].set_title("E(t), log scale"); axs[2].set_title(f"E(t) from the {t0_label}")
+    save(fig, "_E.png")
 
     names = [("tau_u_N", "tau_u (N)"), ("tau_v_N", "tau_v (N)"), ("tau_w_N", "tau_w (N)"),
              ("tau_q_Nm", "tau_q (N m)"), ("tau_r_Nm", "tau_r (N m)")]
     fig, axs = plt.subplots(5, 1, figsize=(8, 10), sharex=True)
     for ax, (k, yl) in zip(axs, names):
         for lab, d in runs:
-            ax.plot(d["t_s"], d[k], color=COLOURS.get(lab), lw=0.9, label=lab)
+            ax.plot(d["t_s"], d[k], **style(lab, 0.9))
         ax.set_ylabel(yl); ax.grid(alpha=0.3)
         # The first seconds ask for kilonewtons, the rest for tens of newtons: a log scale
         # shows both, where a channel spans that much.
@@ -112,9 +197,37 @@ def main(argv):
             ax.set_yscale("symlog", linthresh=max(vals[len(vals) // 2], 1e-3))
     axs[0].legend(loc="best"); axs[-1].set_xlabel("t (s)")
     axs[0].set_title(f"{a.name}: control inputs")
-    fig.tight_layout(); fig.savefig(pre + "_tau.png", dpi=110); plt.close(fig)
+    save(fig, "_tau.png")
+
+    cols = [c for c in ref if c.startswith("thr") and c.endswith("_pct")]
+    if cols:
+        fig, axs = plt.subplots(len(cols), 1, figsize=(8, 1.7 * len(cols) + 0.6), sharex=True)
+        for i, (ax, c) in enumerate(zip(axs, cols)):
+            for lab, d in runs:
+                ax.plot(d["t_s"], d[c], **style(lab, 0.9))
+            for lim in (-100, 100):
+                ax.axhline(lim, color="k", ls="--", lw=0.8, label="limit +-100 %" if lim > 0 else None)
+            # Commands of a few % next to limits of 100 %: symmetric log, linear within +-1 %.
+            ax.set_yscale("symlog", linthresh=1.0)
+            ax.set_ylim(-130, 130)
+            ticks = [-100, -10, -1, 0, 1, 10, 100]
+            ax.set_yticks(ticks)
+            ax.set_yticklabels([f"{t:g}" for t in ticks])
+            ax.minorticks_off()
+            ax.set_ylabel("%")
+            ax.set_title(f"thruster {THRUSTER_NAMES[i] if i < len(THRUSTER_NAMES) else c}",
+                         fontsize=9, loc="left")
+            ax.grid(alpha=0.3)
+        axs[0].legend(loc="upper right", fontsize=8)
+        axs[-1].set_xlabel("t (s)")
+        fig.suptitle(f"{a.name}: thruster commands (% of limit)")
+        save(fig, "_thr.png")
     return 0
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    try:
+        sys.exit(main(sys.argv[1:]))
+    except OSError as e:
+        print(f"plot_case.py: error: {e}", file=sys.stderr)
+        sys.exit(1)

@@ -120,8 +120,21 @@ int main(int argc, char** argv) {
     if (!loadScenario(f, s, err)) badInput(err);
     scenarios.push_back(s);
   }
-  if (!makeDir(out_dir)) badInput("cannot create output folder '" + out_dir + "'");
-  if (!log_dir.empty() && !makeDir(log_dir)) badInput("cannot create log folder '" + log_dir + "'");
+  for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (scenarios[j].name == scenarios[i].name) {
+        badInput(files[j] + " and " + files[i] + " are both named '" + scenarios[i].name +
+                 "': their outputs would overwrite each other (give one another name = ...)");
+      }
+    }
+  }
+  // An output that cannot be written is exit status 1 (as for a file that fails later), not 2.
+  for (const std::string& d : {out_dir, log_dir}) {
+    if (!d.empty() && !makeDir(d)) {
+      std::fprintf(stderr, "auv-sim: error: cannot create output folder '%s'\n", d.c_str());
+      return 1;
+    }
+  }
 
   int status = 0;
   std::vector<CaseResult> results;
@@ -151,7 +164,7 @@ int main(int argc, char** argv) {
     if (plots && !csvs.empty()) {
       std::string cmd = "/usr/bin/python3 '" + std::string(AUV_TOOLS_DIR) +
                         "/plot_case.py' --out '" + out_dir + "' --name '" + s.name + "_" +
-                        scalarName(scalar) + "'";
+                        scalarName(scalar) + "'" + plotMetricsOptions(s);
       for (const auto& c : csvs) cmd += " '" + c + "'";
       if (std::system(cmd.c_str()) != 0) {
         std::fprintf(stderr, "auv-sim: warning: plotting failed (is python3-matplotlib "
@@ -178,9 +191,7 @@ int main(int argc, char** argv) {
                   fmtOpt(p.max_m).c_str(), fmtOpt(p.min_m).c_str(), fmtOpt(p.avg_m).c_str(),
                   fmtOpt(p.converge_s, "%.0f").c_str());
     }
-    std::printf("\nmetrics: E at the control instants with t >= window start (20 s undisturbed, "
-                "26 s disturbed); conv_s: E < threshold (0.05 m) from then on.\n"
-                "outputs: %s/\n", out_dir.c_str());
+    std::printf("\n%soutputs: %s/\n", metricsFooter(scenarios).c_str(), out_dir.c_str());
   }
   return status;
 }

@@ -24,6 +24,27 @@ std::string caseJson(const CaseResult& r, const std::string& extra_fields) {
 
 void printJson(const CaseResult& r) { std::printf("%s\n", caseJson(r).c_str()); }
 
+std::string metricsFooter(const std::vector<Scenario>& scenarios) {
+  std::string windows, thresholds;
+  char b[160];
+  for (const Scenario& s : scenarios) {
+    std::snprintf(b, sizeof b, "%s%s %g s", windows.empty() ? "" : ", ", s.name.c_str(), s.window_start_s);
+    windows += b;
+    std::snprintf(b, sizeof b, "%s%s %g m", thresholds.empty() ? "" : ", ", s.name.c_str(),
+                  s.converge_threshold_m);
+    thresholds += b;
+  }
+  return "metrics: E at the control instants with t >= window start (" + windows +
+         "); conv_s: E < threshold from then on (" + thresholds + ").\n";
+}
+
+std::string plotMetricsOptions(const Scenario& sc) {
+  char b[96];
+  std::snprintf(b, sizeof b, " --window-start %.17g --threshold %.17g", sc.window_start_s,
+                sc.converge_threshold_m);
+  return b;
+}
+
 namespace {
 
 class CandumpTap final : public IFrameTap {

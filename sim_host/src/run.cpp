@@ -101,13 +101,17 @@ bool writeCsv(const CaseResult& r, const std::string& path) {
   if (!f) return false;
   std::fprintf(f,
                "t_s,x_m,y_m,z_m,theta_rad,psi_rad,xd_m,yd_m,zd_m,thetad_rad,psid_rad,"
-               "tau_u_N,tau_v_N,tau_w_N,tau_q_Nm,tau_r_Nm,E_m,status\n");
+               "tau_u_N,tau_v_N,tau_w_N,tau_q_Nm,tau_r_Nm,E_m,status");
+  for (std::size_t i = 0; i < kNumThrusters; ++i) std::fprintf(f, ",thr%zu_pct", i);
+  std::fputc('\n', f);
   for (const SampleRow& w : r.rows) {
     std::fprintf(f, "%.3f", w.t_s);
     for (double v : w.eta) std::fprintf(f, ",%.17g", v);
     for (double v : w.ref) std::fprintf(f, ",%.17g", v);
     for (double v : w.tau) std::fprintf(f, ",%.17g", v);
-    std::fprintf(f, ",%.17g,%u\n", w.e_m, w.status);
+    std::fprintf(f, ",%.17g,%u", w.e_m, w.status);
+    for (double v : w.cmd_pct) std::fprintf(f, ",%.17g", v);
+    std::fputc('\n', f);
   }
   return std::fclose(f) == 0;
 }

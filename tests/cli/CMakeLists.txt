@@ -5,3 +5,8 @@ add_test(NAME auv_sim_cli
           $<TARGET_FILE:auv-sim> ${PROJECT_SOURCE_DIR}/sim_host/scenarios
           ${CMAKE_CURRENT_BINARY_DIR}/work)
 set_tests_properties(auv_sim_cli PROPERTIES LABELS "cli;closed_loop" TIMEOUT 300)
+add_test(NAME auv_sim_outputs
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_outputs.py
+          $<TARGET_FILE:auv-sim> ${PROJECT_SOURCE_DIR}/sim_host/scenarios
+          ${CMAKE_CURRENT_BINARY_DIR}/outputs)
+set_tests_properties(auv_sim_outputs PROPERTIES LABELS "cli" TIMEOUT 300)

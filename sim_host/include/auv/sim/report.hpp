@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "auv/sim/run.hpp"
 #include "auv/sim/scenario.hpp"
@@ -18,6 +19,14 @@ std::string caseJson(const CaseResult& r, const std::string& extra_fields = "");
 
 /// caseJson() and a newline on stdout.
 void printJson(const CaseResult& r);
+
+/// The terminal table's footer line: how the metrics were taken, with each scenario's own
+/// window start (s) and convergence threshold (m). Ends with a newline.
+std::string metricsFooter(const std::vector<Scenario>& scenarios);
+
+/// The options that tell tools/plot_case.py the scenario's metrics window and threshold
+/// (" --window-start S --threshold M"), so that the figures label what the JSON reports.
+std::string plotMetricsOptions(const Scenario& sc);
 
 /// runCase() that also writes every frame pushed on the in-memory bus, by the plant node and by
 /// the control task, to log_path in candump -L format (interface "mem0", timestamp = the

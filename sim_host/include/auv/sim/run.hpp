@@ -9,6 +9,7 @@
 
 #include "auv/core/can_frame.hpp"
 #include "auv/core/tracking_controller.hpp"
+#include "auv/core/vehicle.hpp"
 #include "auv/sim/metrics.hpp"
 #include "auv/sim/scenario.hpp"
 
@@ -22,13 +23,15 @@ bool parseScalar(const std::string& s, ScalarKind& out);
 bool parseLaw(const std::string& s, LawKind& out);
 
 /// One row per control instant t_k: the state measured there, the reference, the thrust the
-/// controller produced from that measurement (held until t_{k+1}), and E(t_k).
+/// controller produced from that measurement (held until t_{k+1}), and E(t_k); cmd_pct are the
+/// thruster commands that thrust came from, in % of each thruster's limit (-100..+99.99).
 struct SampleRow {
   double t_s;
   std::array<double, 5> eta, ref, tau;
   std::array<double, 3> ref_rate;
   double e_m;
   unsigned status;
+  std::array<double, kNumThrusters> cmd_pct;
 };
 
 struct CaseResult {

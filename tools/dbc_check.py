@@ -4,9 +4,10 @@
 
   dbc_check.py --dbc firmware/protocol/auv.dbc --vectors build/.../auv-dbc-vectors
 
-1. Static rules on the DBC: 8-byte standard frames, Intel byte order, E2E header (Crc 0|8,
-   AliveCounter 8|4), no overlapping signals, cycle time and rate group set, E2EDataID unique and
-   equal to 0xA000 | id, ranges representable in the raw bits.
+1. Static rules on the DBC: DBName set, 8-byte standard frames (VFrameFormat StandardCAN),
+   Intel byte order, E2E header (Crc 0|8, AliveCounter 8|4), no overlapping signals, cycle time
+   and rate group set, E2EDataID unique and equal to 0xA000 | id, ranges representable in the raw
+   bits, GenSigStartValue defined, a comment on every signal, thruster commands in %.
 2. Our encoder -> DBC: every frame `auv-dbc-vectors encode` prints is decoded with canmatrix; each
    signal must equal the physical input within half an LSB, the CRC must equal an independent
    CRC-8 SAE J1850 over [data id low, data id high, bytes 1..7], the counter must run 0..14.
@@ -70,6 +71,10 @@ def data_id(db, frame):
 
 
 def static_checks(db):
+    if not db.attribute("DBName"):
+        fail("no DBName attribute")
+    if "GenSigStartValue" not in db.signal_defines:
+        fail("GenSigStartValue is not defined for signals")
     seen_ids = {}
     seen_data_ids = {}
     for fr in db.frames:
@@ -92,6 +97,8 @@ def static_checks(db):
         seen_data_ids[did] = name
         if not fr.cycle_time:
             fail(f"{name}: no GenMsgCycleTime")
+        if fr.attribute("VFrameFormat", db) != "StandardCAN":
+            fail(f"{name}: VFrameFormat {fr.attribute('VFrameFormat', db)}, expected StandardCAN")
         if fr.attribute("AuvRateGroup", db) not in ("ControlRate", "Fixed"):
             fail(f"{name}: AuvRateGroup missing")
         sigs = {s.name: s for s in fr.signals}
@@ -102,6 +109,10 @@ def static_checks(db):
             fail(f"{name}: E2E AliveCounter signal must be 8|4 unsigned, max 14")
         used = [None] * 64
         for s in fr.signals:
+            if not (s.comment or "").strip():
+                fail(f"{name}.{s.name}: no comment")
+            if s.name.startswith("Thr") and s.unit != "%":
+                fail(f"{name}.{s.name}: unit '{s.unit}', thruster commands are in %")
             if not s.is_little_endian:
                 fail(f"{name}.{s.name}: not Intel byte order")
             for bit in range(s.start_bit, s.start_bit + s.size):

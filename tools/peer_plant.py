@@ -166,7 +166,8 @@ def main():
     p.add_argument("--samples", type=int, default=40)
     args = p.parse_args()
     dbc = Dbc(args.dbc)
-    lsb = dbc.by_name["ThrCmd01"].signal_by_name("Thr0").factor
+    # The DBC states commands in % of the limit; here they are fractions of it.
+    lsb = dbc.by_name["ThrCmd01"].signal_by_name("Thr0").factor / 100
 
     try:
         bus = can.Bus(interface="socketcan", channel=args.iface,
@@ -192,7 +193,7 @@ def main():
             answered += 1
             thr = [got["ThrCmd01"]["Thr0"], got["ThrCmd01"]["Thr1"], got["ThrCmd23"]["Thr2"],
                    got["ThrCmd23"]["Thr3"], got["ThrCmd45"]["Thr4"], got["ThrCmd45"]["Thr5"]]
-            thr = [float(v) for v in thr]
+            thr = [float(v) / 100 for v in thr]
             if first is None:
                 first = thr
             in_range = all(-1.0 <= v < 1.0 for v in thr)

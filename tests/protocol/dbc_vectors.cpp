@@ -141,7 +141,9 @@ int encodeAll() {
       char a[24], b[24];
       std::snprintf(a, sizeof a, "Thr%zu", 2 * k);
       std::snprintf(b, sizeof b, "Thr%zu", 2 * k + 1);
-      printFrame(f[k], kv(a, set[2 * k]) + kv(b, set[2 * k + 1]) + kv("SampleIndex", cmd.sample_index));
+      // The DBC states thruster commands in % of the limit.
+      printFrame(f[k], kv(a, 100.0 * set[2 * k]) + kv(b, 100.0 * set[2 * k + 1]) +
+                           kv("SampleIndex", cmd.sample_index));
     }
   }
 
@@ -210,7 +212,7 @@ int decodeAll() {
       for (int i = 0; i < 8; ++i) {
         char n[24];
         std::snprintf(n, sizeof n, "Thr%d", i);
-        v += kv(n, proto::thrusterToPhysical<double>(cmd.cmd[i]));
+        v += kv(n, 100.0 * proto::thrusterToPhysical<double>(cmd.cmd[i]));  // in %, as the DBC
       }
       std::printf("ThrCmd%s\n", v.c_str());
     }

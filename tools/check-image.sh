@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Checks a built firmware image (ELF) for what the design card forbids and prints its footprint.
+# Checks a built firmware image (ELF) for what docs/architecture.md ("Rules") forbids in an
+# image, and prints its footprint.
 #   tools/check-image.sh IMAGE.elf
 # Fails (exit 1, one line per finding on stderr) if the image contains
 #   - soft-double helpers (__aeabi_dadd, __aeabi_f2d, __adddf3, ...): double arithmetic, which

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// NTSM and LADRC laws (core/include/auv/core/control_laws.hpp) against the formulas of SPEC.md
-// sections 4 and 5 written out in the test with std::pow / std::tanh in double.
+// NTSM and LADRC laws (core/include/auv/core/control_laws.hpp) against the formulas of
+// docs/design.md sections 4 and 5 written out in the test with std::pow / std::tanh in double.
 #include <cmath>
 
 #include "auv/core/control_laws.hpp"
@@ -32,7 +32,7 @@ double sgnPow(double x, double a) {
   return std::copysign(std::pow(std::fabs(x), a), x);
 }
 
-// SPEC.md section 4.
+// docs/design.md section 4.
 double ntsmByHand(const Case& c, const NtsmD& g) {
   const double e = c.z1 - c.r, edot = c.z2 - c.rd;
   const double s = e + (1 / g.beta) * sgnPow(edot, g.lambda);
@@ -76,7 +76,7 @@ double lawU(const NtsmLaw<T>& law, const Case& c) {
   return static_cast<double>(law.update(z, r));
 }
 
-// The paper's five channels (SPEC.md section 4).
+// The paper's five channels (docs/design.md section 4).
 const NtsmD kPaperGains[] = {{0.60, 15.0 / 13, 0.60, 1.00},
                              {0.75, 13.0 / 11, 0.65, 0.85},
                              {0.55, 15.0 / 13, 0.75, 0.80},

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// Decoupling (core/include/auv/core/decoupling.hpp) against the B matrix of SPEC.md section 2,
+// Decoupling (core/include/auv/core/decoupling.hpp) against the B matrix of docs/design.md section 2,
 // written out entry by entry in the test as a 5x5 matrix in double.
 #include <cmath>
 
@@ -27,7 +27,7 @@ constexpr double kDeg = kPi / 180.0;
 using Mat5d = Eigen::Matrix<double, 5, 5>;
 using Vec5d = Eigen::Matrix<double, 5, 1>;
 
-// SPEC.md section 2, row by row.
+// docs/design.md section 2, row by row.
 Mat5d specB(double th, double ps, const VehicleInertia<double>& m) {
   const double ct = std::cos(th), st = std::sin(th), cp = std::cos(ps), sp = std::sin(ps);
   Mat5d b;

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // LESO (ZOH current observer, core/include/auv/core/leso.hpp) against oracles that do not share
 // its closed form: the characteristic polynomial of the error dynamics built from Phi, H, L in
-// the test; the continuous observer of SPEC.md section 3 integrated with fine RK4; exact plant
+// the test; the continuous observer of docs/design.md section 3 integrated with fine RK4; exact plant
 // signals; the analytic steady-state frequency response of the discrete error system.
 #include <cmath>
 #include <complex>
@@ -59,7 +59,7 @@ void checkErrorDynamicsHaveTriplePoleAtZohImage(double w0, double h, double tol)
 }
 
 // ---------------------------------------------------------------------------------------------
-// (b) Continuous observer of SPEC.md section 3, RK4 in double.
+// (b) Continuous observer of docs/design.md section 3, RK4 in double.
 
 struct ContinuousLeso {
   double w0;
@@ -127,7 +127,7 @@ double signalU(double t) { return 0.4 * std::sin(0.3 * t); }
 // ---------------------------------------------------------------------------------------------
 // (c), (d) helpers.
 
-// A forward-Euler observer with the continuous gains (SPEC.md section 3), for contrast only:
+// A forward-Euler observer with the continuous gains (docs/design.md section 3), for contrast only:
 // after processing y_k its state is the estimate for t_{k+1}.
 struct ForwardEulerLeso {
   double w0, h;

@@ -3,7 +3,7 @@
 // closed loop on an ideal decoupled plant, non-finite input, applied-thrust feedback, reset.
 //
 // The ideal plant: eta'' = B(theta_k, psi_k) tau_k + d per period, with B written out from
-// SPEC.md section 2 in the test and d constant, integrated exactly (constant acceleration over
+// docs/design.md section 2 in the test and d constant, integrated exactly (constant acceleration over
 // each period). It is what the decoupling promises the controller: five double integrators.
 #include <cfenv>
 #include <cmath>
@@ -226,7 +226,7 @@ void checkNonFiniteSampleDoesNotLatch() {
 // applied. After the next update their observers differ by the ZOH prediction with the
 // different input, corrected once:
 //   dz1 = (1 - l1) h^2/2 du,  dz2 = h (1 - l2 h / 2) du,  dz3 = -l3 h^2/2 du,
-// with du = B(theta, psi) tau_applied - U (B from SPEC.md, attitude of the last update).
+// with du = B(theta, psi) tau_applied - U (B from docs/design.md section 2, attitude of the last update).
 template <class T>
 void checkAppliedThrustFeedsObserverPrediction(double rel_tol) {
   const ControllerConfig<T> cfg = auv::paperControllerConfig<T>(LawKind::kNtsm);

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// HelixTrajectory (core/include/auv/core/trajectory.hpp): values against SPEC.md section 6 and
+// HelixTrajectory (core/include/auv/core/trajectory.hpp): values against docs/design.md section 6 and
 // the analytic derivatives against central differences.
 #include <cmath>
 

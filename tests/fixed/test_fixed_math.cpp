@@ -188,7 +188,7 @@ TEST(FixedLog2, WithinOneLsb) {
 TEST_GROUP(FixedSignedPow){};
 
 namespace {
-// The NTSM exponents of SPEC.md section 4 (lambda and 2 - lambda) and the ends of (0, 2).
+// The NTSM exponents of docs/design.md section 4 (lambda and 2 - lambda) and the ends of (0, 2).
 const double kExponents[] = {15.0 / 13.0, 2.0 - 15.0 / 13.0, 13.0 / 11.0, 2.0 - 13.0 / 11.0,
                              11.0 / 9.0,  2.0 - 11.0 / 9.0,  17.0 / 15.0, 2.0 - 17.0 / 15.0,
                              0.01,        0.5,               1.0,         1.5,

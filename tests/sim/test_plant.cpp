@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // The 5-DOF plant (sim_host/src/plant.cpp) against closed forms: terminal speeds from the
-// damping law of SPEC.md section 1, the energy balance of the rigid-body coupling, and the
+// damping law of docs/design.md section 1, the energy balance of the rigid-body coupling, and the
 // order of its RK4 integrator.
 #include <cmath>
 
@@ -35,7 +35,7 @@ double kinetic(const PlantParams& p, const PlantState& s) {
   return e;
 }
 
-// Power dissipated by the damping, sum d_ii(nu_i) nu_i^2 (SPEC.md Table 1).
+// Power dissipated by the damping, sum d_ii(nu_i) nu_i^2 (docs/design.md section 1, Table 1).
 double dissipation(const PlantParams& p, const PlantState& s) {
   const double lin[5] = {p.d11_lin, p.d22_lin, p.d33_lin, p.d55_lin, p.d66_lin};
   const double quad[5] = {p.d11_quad, p.d22_quad, p.d33_quad, p.d55_quad, p.d66_quad};
@@ -145,7 +145,7 @@ TEST(Plant, Rk4ErrorFallsSixteenfoldWhenStepIsHalved) {
   for (int i = 0; i < 5; ++i) CHECK(c.nu[i] > 0);
 }
 
-// The paper's disturbance (SPEC.md section 1) and that scale 0 switches it off.
+// The paper's disturbance (docs/design.md section 1) and that scale 0 switches it off.
 TEST(Plant, DisturbanceIsThePapersBoundedSignal) {
   const PlantParams pp;
   const Plant plant(pp, Environment{});

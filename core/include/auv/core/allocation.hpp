@@ -4,7 +4,7 @@
 //
 // Configuration matrix T (5 x N): column i is thruster i's unit force in the five degrees of
 // freedom, [d_x, d_y, d_z, (r x d)_y, (r x d)_z] for position r (m, body frame) and direction d
-// (unit); roll ((r x d)_x) is not controlled (SPEC.md section 1) and the layout is chosen to
+// (unit); roll ((r x d)_x) is not controlled (docs/design.md section 1) and the layout is chosen to
 // produce none. tau = T f.
 //
 // The allocation is the minimum-norm pseudo-inverse f = T^+ tau, T^+ = T^T (T T^T)^-1, computed

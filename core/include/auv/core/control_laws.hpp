@@ -3,11 +3,11 @@
 //
 //   e = z1 - r,  edot = z2 - rdot
 //
-// NTSM (SPEC.md section 4, the paper's (27) and (31), with sgn(edot) kept in every channel):
+// NTSM (docs/design.md section 4, the paper's (27) and (31), with sgn(edot) kept in every channel):
 //   S = e + (1/beta) sgn(edot) |edot|^lambda
 //   U = -( (beta/lambda) sgn(edot) |edot|^(2-lambda) + J S + sigma tanh(S) + z3 - rddot )
 //
-// LADRC (SPEC.md section 5, Gao 2003):
+// LADRC (docs/design.md section 5, Gao 2003):
 //   U = kp (r - z1) + kd (c1 rdot - z2) - z3 + c2 rddot,  kp = wc^2, kd = 2 wc,
 //   c1, c2 in {0, 1}: whether the reference's rate and acceleration are fed forward.
 #pragma once

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// Decoupling of SPEC.md section 2: the virtual control U = B(theta, psi) tau and its inverse.
+// Decoupling of docs/design.md section 2: the virtual control U = B(theta, psi) tau and its inverse.
 //
 // The upper-left block of B is R(theta, psi) diag(1/m11, 1/m22, 1/m33) with R orthonormal, so
 //   tau_uvw = diag(m11, m22, m33) R^T U_xyz,  tau_q = m55 U_theta,  tau_r = m66 cos(theta) U_psi,

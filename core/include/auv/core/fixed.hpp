@@ -220,8 +220,9 @@ class Fixed {
   int32_t raw_;
 };
 
-/// The default format of the controller's signals. Ranges it must hold (SPEC.md): positions to
-/// +-1000 m, velocities +-10 m/s, unwrapped heading +-100 rad, disturbance estimates +-100 m/s^2,
+/// The default format of the controller's signals. Ranges it must hold (docs/design.md,
+/// "Fixed point"): positions to +-1000 m, velocities +-10 m/s, unwrapped heading +-100 rad,
+/// disturbance estimates +-100 m/s^2,
 /// virtual controls +-50, thrust m U to +-20000 N (the largest: 1.6x headroom), time to a few
 /// thousand s. Resolution 1.5e-5 m is 1 % of the 1.5 mm tracking-error budget. Squares of large
 /// signals (a 1000 m position squared) do not fit: they saturate.

@@ -304,7 +304,7 @@ struct Math<Fixed<F>> {
   /// saturate to +-max(). Defined for every a (a <= 0 included); the bound is for 0 < a < 2.
   /// Bound (Q16.16), against std::pow(|x|, a.toDouble()) clipped to the range:
   ///   |err| <= 1 LSB + 2e-9 |x|^a
-  /// (measured 0.5 LSB + 5.5e-10 |x|^a for the 8 NTSM exponents of SPEC.md and a = 0.01, 0.5,
+  /// (measured 0.5 LSB + 5.5e-10 |x|^a for the 8 NTSM exponents of docs/design.md section 4 and a = 0.01, 0.5,
   /// 1, 1.5, 1.99: at most 0.51 LSB for |x| <= 20, 1.66 LSB where |x|^a is near 32768;
   /// with the former bit-by-bit log2, 4.9e-10 and 1.51 LSB).
   /// Cost: a table step and 5 multiplies for log2, 11 for exp2; signedPowPair shares the log2.

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Heading unwrapping: a compass heading wrapped to (-pi, pi] becomes a continuous angle, so the
 // yaw channel's observer and error see no 2 pi jump when the heading crosses +-pi while the
-// reference psi_d = psi0 + r t is continuous (SPEC.md section 7).
+// reference psi_d = psi0 + r t is continuous (docs/design.md section 7).
 //
 // Assumes the true heading changes by less than pi between two samples (at 20 Hz: below
 // 62 rad/s). A measurement outside (-pi, pi] is accepted and treated by the same rule.

@@ -3,12 +3,12 @@
 // zero-order hold in the "current observer" form (Miklosovic, Radke, Gao 2006).
 //
 // Channel model: x1' = x2, x2' = x3 + u, x3' = h(t), y = x1, where u is the virtual control
-// (SPEC.md section 2, b0 = 1) and x3 the channel's total disturbance.
+// (docs/design.md section 2, b0 = 1) and x3 the channel's total disturbance.
 //
 // Each update(y_k, u_{k-1}) first predicts the state over the last period with the exact ZOH
 // transition (u and x3 held over the period), then corrects it with the measurement y_k taken at
 // the same instant. The estimate therefore refers to t_k, the instant at which the control law
-// pairs it with the reference r(t_k): no one-period lag as with forward Euler (SPEC.md section 3).
+// pairs it with the reference r(t_k): no one-period lag as with forward Euler (docs/design.md section 3).
 //
 // Gains: the error dynamics e_{k+1} = (I - L H) Phi e_k have all three poles at
 // beta = exp(-w0 h), the ZOH image of the continuous observer's triple pole at -w0:

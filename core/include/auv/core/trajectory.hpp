@@ -39,7 +39,7 @@ class ITrajectory {
   ~ITrajectory() = default;
 };
 
-/// The paper's cylindrical helix (SPEC.md section 6) generalised:
+/// The paper's cylindrical helix (docs/design.md section 6) generalised:
 ///   x = cx + R sin(w t), y = cy + R cos(w t), z = z0 + c t, theta = theta_d, psi = psi0 + r t.
 /// The rates are Math<T>::Coef, precise small constants: in Q16.16 a rate of 0.03 rad/s would
 /// be 4e-5 off (1.2 mm on the 10 m helix after 100 s).

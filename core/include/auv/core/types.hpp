@@ -8,7 +8,7 @@
 
 namespace auv {
 
-/// The five decoupled channels, in the order of eta = [x y z theta psi] (SPEC.md section 1).
+/// The five decoupled channels, in the order of eta = [x y z theta psi] (docs/design.md section 1).
 enum Channel : std::size_t { kChX = 0, kChY = 1, kChZ = 2, kChTheta = 3, kChPsi = 4 };
 inline constexpr std::size_t kNumChannels = 5;
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// Error metrics of SPEC.md section 6, over the samples at the control instants.
+// Error metrics of docs/design.md section 6, over the samples at the control instants.
 #pragma once
 
 #include <vector>

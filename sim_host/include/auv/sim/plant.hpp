@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// The 5-DOF AUV plant of SPEC.md section 1 in double precision, for the host simulator.
+// The 5-DOF AUV plant of docs/design.md section 1 in double precision, for the host simulator.
 #pragma once
 
 #include <array>

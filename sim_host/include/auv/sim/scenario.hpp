@@ -34,7 +34,7 @@ struct Scenario {
   double window_start_s = 20.0;
   double converge_threshold_m = 0.05;
 
-  // Helix reference (SPEC.md section 6).
+  // Helix reference (docs/design.md section 6).
   double ref_center_x_m = 5, ref_center_y_m = 5, ref_radius_m = 10, ref_rate_rad_s = 0.03;
   double ref_z0_m = 0, ref_descent_m_s = 0.05, ref_pitch_rad = 0.03;
   double ref_yaw0_rad = 0, ref_yaw_rate_rad_s = 0.03;

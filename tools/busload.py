@@ -63,7 +63,7 @@ def parse_dbc(text):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--dbc", default=str(DEFAULT_DBC))
+    ap.add_argument("--dbc", default=str(DEFAULT_DBC), help="CAN database (default: firmware/protocol/auv.dbc)")
     ap.add_argument("--rates", type=float, nargs="+", default=[20.0, 100.0], help="control rates, Hz")
     ap.add_argument("--bitrate", type=int, help="bit/s (default: the DBC's Baudrate, else 500000)")
     ap.add_argument("--markdown", action="store_true", help="print a Markdown table")

@@ -347,7 +347,7 @@ def check_decoder(db, vectors):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--dbc", required=True)
+    ap.add_argument("--dbc", required=True, help="the CAN database, firmware/protocol/auv.dbc")
     ap.add_argument("--vectors", required=True, help="path of the auv-dbc-vectors program")
     args = ap.parse_args()
     db = load_db(args.dbc)

@@ -97,13 +97,15 @@ def realtime(args):
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = p.add_subparsers(dest="cmd", required=True)
-    a = sub.add_parser("lockstep")
-    a.add_argument("--ref", required=True)
-    a.add_argument("--hil", required=True)
-    b = sub.add_parser("realtime")
-    b.add_argument("--hil", required=True)
-    b.add_argument("--max-missed", type=int, default=0)
-    b.add_argument("--max-missed-by-controller", type=int, default=0)
+    a = sub.add_parser("lockstep", help="compare a lockstep HIL run with the in-process run")
+    a.add_argument("--ref", required=True, metavar="DIR", help="results of the in-process run")
+    a.add_argument("--hil", required=True, metavar="DIR", help="results of the HIL run")
+    b = sub.add_parser("realtime", help="check the deadlines and latency of a realtime run")
+    b.add_argument("--hil", required=True, metavar="DIR", help="results of the HIL run")
+    b.add_argument("--max-missed", type=int, default=0, metavar="N",
+                   help="missed deadlines allowed per case (default 0)")
+    b.add_argument("--max-missed-by-controller", type=int, default=0, metavar="M",
+                   help="of those, how many may be the controller's (default 0)")
     args = p.parse_args()
     return lockstep(args) if args.cmd == "lockstep" else realtime(args)
 

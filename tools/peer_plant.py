@@ -159,11 +159,12 @@ class Peer:
 
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--ctl", required=True)
-    p.add_argument("--dbc", required=True)
-    p.add_argument("--scenario", required=True)
-    p.add_argument("--iface", default=os.environ.get("AUV_VM_IFACE", "vcan0"))
-    p.add_argument("--samples", type=int, default=40)
+    p.add_argument("--ctl", required=True, help="path of the auv-ctl program to test")
+    p.add_argument("--dbc", required=True, help="the CAN database, firmware/protocol/auv.dbc")
+    p.add_argument("--scenario", required=True, help="scenario file auv-ctl is started with")
+    p.add_argument("--iface", default=os.environ.get("AUV_VM_IFACE", "vcan0"),
+                   help="CAN interface (default: $AUV_VM_IFACE, else vcan0)")
+    p.add_argument("--samples", type=int, default=40, help="navigation samples to send (default 40)")
     args = p.parse_args()
     dbc = Dbc(args.dbc)
     # The DBC states commands in % of the limit; here they are fractions of it.

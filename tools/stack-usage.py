@@ -181,10 +181,11 @@ def analyse(funcs, indirect):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("image")
-    ap.add_argument("--root", action="append", required=True)
-    ap.add_argument("--ci-dir")
-    ap.add_argument("--json", action="store_true")
+    ap.add_argument("image", help="the firmware image (ELF)")
+    ap.add_argument("--root", action="append", required=True, metavar="REGEX",
+                    help="functions to analyse, by a regular expression on the demangled name (repeatable)")
+    ap.add_argument("--ci-dir", metavar="DIR", help="folder searched for GCC's .ci files, to cross-check frames")
+    ap.add_argument("--json", action="store_true", help="print the result as JSON")
     a = ap.parse_args()
     if not os.path.isfile(a.image):
         print("stack-usage.py: no such image %s" % a.image, file=sys.stderr)

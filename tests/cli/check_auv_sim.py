@@ -12,7 +12,8 @@ import sys
 
 KEYS = {"scenario", "controller", "scalar", "max_m", "min_m", "avg_m", "converge_s",
         "window_start_s"}
-# Issue thresholds (the paper's Tables 2 and 3): (avg_m, max_m, converge_s) upper bounds.
+# Acceptance thresholds (docs/design.md section 6, after the paper's Tables 2 and 3):
+# (avg_m, max_m, converge_s) upper bounds.
 LIMITS = {"paper-undisturbed": (0.00146, 0.0020, 8.0), "paper-disturbed": (0.00162, 0.0030, 10.0)}
 
 failures = []

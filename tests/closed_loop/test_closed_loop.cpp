@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// The closed loop on the shipped paper scenarios against the thresholds of the issue (the
-// paper's Tables 2 and 3): oracle = the paper's reported figures, bound = the issue's limits.
+// The closed loop on the shipped paper scenarios against the acceptance thresholds (the
+// paper's Tables 2 and 3): oracle = the paper's reported figures, bound = docs/design.md section 6.
 #include <string>
 
 #include "auv/sim/run.hpp"
@@ -49,7 +49,7 @@ TEST(PaperScenarios, NtsmDisturbedFixedMeetsTable3) {
   checkNtsm("paper-disturbed.scn", ScalarKind::kFixed, 0.00162, 0.0030, 10.0);
 }
 
-// Issue 3: the Q16.16 controller converges within 0.5 s of the double one in both cases.
+// The Q16.16 controller converges within 0.5 s of the double one in both cases.
 TEST(PaperScenarios, FixedConvergesWithinHalfASecondOfDouble) {
   for (const char* f : {"paper-undisturbed.scn", "paper-disturbed.scn"}) {
     const Scenario s = load(f);

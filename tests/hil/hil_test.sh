@@ -93,7 +93,7 @@ case "$cmd" in
       local rc=$?
       [[ $rc -ne 77 ]] || return 77
       print_logs
-      # The requirement is zero missed deadlines at 20 Hz. Natively that is the
+      # The requirement is zero missed deadlines at 20 Hz (docs/hil.md). Natively that is the
       # assertion. In the TCG VM the controller answers in well under a millisecond (median), but
       # the whole VM stalls now and then when the host is busy (seen: one 50+ ms stall in 30 s
       # while other jobs compiled), and the plant then sends a sample late: there the assertion

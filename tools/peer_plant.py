@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: Apache-2.0
 """A peer that no part of our code writes: plays the navigation side of the bus from the DBC
 (python3-can on SocketCAN, python3-canmatrix for the DBC, the E2E header implemented here from
 the DBC's description) against auv-ctl, and checks the controller's answers.
@@ -18,12 +19,17 @@ for the thruster commands answering k). Checks:
 Exit 0 pass, 1 fail, 77 skip (no python-can/canmatrix, or no CAN interface), 2 usage.
 """
 import argparse
+import logging
 import os
 import signal
 import subprocess
 import sys
 import time
 
+# canmatrix logs a warning for every optional format whose module is missing (ldf, xls,
+# ...) while it is imported; this tool reads only DBC, so those lines are noise.
+_CANMATRIX_LOG = logging.getLogger("canmatrix.formats")
+_CANMATRIX_LOG.setLevel(logging.ERROR)
 try:
     import can
     import canmatrix.formats
@@ -31,6 +37,7 @@ except ImportError as exc:  # pragma: no cover - depends on the machine
     print(f"SKIP: python-can or canmatrix not importable by {sys.executable} ({exc}); install "
           "Debian's python3-can and python3-canmatrix and run with /usr/bin/python3")
     sys.exit(77)
+_CANMATRIX_LOG.setLevel(logging.NOTSET)  # its load errors are real
 
 NAV = ("NavPosX", "NavPosY", "NavDepth", "NavAtt")
 THR = ("ThrCmd01", "ThrCmd23", "ThrCmd45")  # six thrusters: three frames
@@ -152,14 +159,16 @@ class Peer:
 
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--ctl", required=True)
-    p.add_argument("--dbc", required=True)
-    p.add_argument("--scenario", required=True)
-    p.add_argument("--iface", default=os.environ.get("AUV_VM_IFACE", "vcan0"))
-    p.add_argument("--samples", type=int, default=40)
+    p.add_argument("--ctl", required=True, help="path of the auv-ctl program to test")
+    p.add_argument("--dbc", required=True, help="the CAN database, firmware/protocol/auv.dbc")
+    p.add_argument("--scenario", required=True, help="scenario file auv-ctl is started with")
+    p.add_argument("--iface", default=os.environ.get("AUV_VM_IFACE", "vcan0"),
+                   help="CAN interface (default: $AUV_VM_IFACE, else vcan0)")
+    p.add_argument("--samples", type=int, default=40, help="navigation samples to send (default 40)")
     args = p.parse_args()
     dbc = Dbc(args.dbc)
-    lsb = dbc.by_name["ThrCmd01"].signal_by_name("Thr0").factor
+    # The DBC states commands in % of the limit; here they are fractions of it.
+    lsb = dbc.by_name["ThrCmd01"].signal_by_name("Thr0").factor / 100
 
     try:
         bus = can.Bus(interface="socketcan", channel=args.iface,
@@ -185,7 +194,7 @@ def main():
             answered += 1
             thr = [got["ThrCmd01"]["Thr0"], got["ThrCmd01"]["Thr1"], got["ThrCmd23"]["Thr2"],
                    got["ThrCmd23"]["Thr3"], got["ThrCmd45"]["Thr4"], got["ThrCmd45"]["Thr5"]]
-            thr = [float(v) for v in thr]
+            thr = [float(v) / 100 for v in thr]
             if first is None:
                 first = thr
             in_range = all(-1.0 <= v < 1.0 for v in thr)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The fault injector (auv/sim/fault.hpp). Each fault is a stage of a pipeline applied to the
 // frames of one period; its window, selection counter and random stream are its own.
 #include "auv/sim/fault.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The fault.* and expect.* scenario keys (docs/faults.md "Keys"). parseScenario() hands every
 // such key here; errors come back as one line naming the key, to which it adds file and line.
 #include <algorithm>

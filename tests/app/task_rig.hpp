@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A test rig for ControlTask: the task on one end of an in-memory bus; on the other end a
 // navigation node written byte by byte from the catalogue in protocol.hpp (not with NavEncoder,
 // so a bad frame is exactly the one a test means), an ESC and a monitor that decode what the

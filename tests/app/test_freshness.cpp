@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The freshness rules (firmware/app/include/auv/app/freshness.hpp) through ControlTask's public
 // interface, over the bus: replayed, repeated, delayed and frozen samples, lost samples, a
 // restarted navigation node, and the relation between the rules' parameters. Each test states

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME auv_sim_cli
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_auv_sim.py
@@ -15,3 +16,8 @@ add_test(NAME host_inputs_cli
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_host_inputs.py
           ${CMAKE_CURRENT_BINARY_DIR}/host_inputs ${_host_input_progs})
 set_tests_properties(host_inputs_cli PROPERTIES LABELS "cli" TIMEOUT 300)
+add_test(NAME auv_sim_outputs
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_outputs.py
+          $<TARGET_FILE:auv-sim> ${PROJECT_SOURCE_DIR}/sim_host/scenarios
+          ${CMAKE_CURRENT_BINARY_DIR}/outputs)
+set_tests_properties(auv_sim_outputs PROPERTIES LABELS "cli" TIMEOUT 300)

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: Apache-2.0
 """CLI contract of auv-sim: --json keys and the paper thresholds, --help, exit status 2 with a
 one-line error naming the key for every kind of bad input (values the chosen --scalar cannot
 hold, periods out of range, bounds at their edges, a directory or a device as the scenario),
@@ -14,7 +15,8 @@ import sys
 
 KEYS = {"scenario", "controller", "scalar", "status", "max_m", "min_m", "avg_m", "converge_s",
         "window_start_s"}
-# Issue thresholds (the paper's Tables 2 and 3): (avg_m, max_m, converge_s) upper bounds.
+# Acceptance thresholds (docs/design.md section 6, after the paper's Tables 2 and 3):
+# (avg_m, max_m, converge_s) upper bounds.
 LIMITS = {"paper-undisturbed": (0.00146, 0.0020, 8.0), "paper-disturbed": (0.00162, 0.0030, 10.0)}
 
 failures = []

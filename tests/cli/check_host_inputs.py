@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: Apache-2.0
 """Input handling of the host programs around the control task (auv-replay, auv-ctl, auv-plant)
 and of auv-bench's one option:
 a directory, a device or a FIFO as the scenario or the log, a log line over the length cap, a

@@ -1,4 +1,5 @@
-// HelixTrajectory (core/include/auv/core/trajectory.hpp): values against SPEC.md section 6 and
+// SPDX-License-Identifier: Apache-2.0
+// HelixTrajectory (core/include/auv/core/trajectory.hpp): values against docs/design.md section 6 and
 // the analytic derivatives against central differences.
 #include <cmath>
 

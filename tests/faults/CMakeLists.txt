@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Fault injection (docs/faults.md): the injector's unit suite, and the fault catalogue
 # (sim_host/scenarios/faults/*.scn) run through auv-sim and checked against each case's expect.*
 # keys, once per controller scalar; each case's log is replayed by auv-replay with the same faults. `ctest -L faults` runs them alone.

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: Apache-2.0
 """Runs the fault catalogue (sim_host/scenarios/faults/*.scn) through auv-sim and asserts each
 case's expect.* keys against its --json line (docs/faults.md "Expectations").
 

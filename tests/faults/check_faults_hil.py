@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: Apache-2.0
 """Fault cases over SocketCAN: auv-ctl and auv-plant in lockstep on a vcan (tools/can-run.sh:
 native vcan0, else the throwaway VM), the faults injected by auv-plant, against auv-sim in-process.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Fault injector (sim_host/src/fault.cpp) and its metrics on a synthetic stream: the navigation
 // node's real E2E-protected frames, one sample per period with index k and x = k mm. Each kind
 // does exactly what docs/faults.md says, and nothing outside its window, direction and message.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Fuzzing and sanitizers (docs/fuzzing.md). This folder has three roles, by tree:
 #   - the `fuzz` preset's tree (AUV_FUZZ=ON, clang-19, -fsanitize=fuzzer-no-link,address,undefined
 #     everywhere): the libFuzzer targets;

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # cmake -DSRC=<source dir> -P build_asan.cmake
 # Fixture setup of the `sanitize` label: configures the asan preset (build/asan) and builds the
 # programs that the unit suites run, and nothing else: every test labelled `unit` (ctest

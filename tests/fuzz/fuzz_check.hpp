@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // How a fuzz target reports a broken oracle: one line "FINDING <oracle>: <details>" on stderr,
 // then abort(), which libFuzzer turns into a saved reproducer (crash-<sha1>) and a non-zero
 // exit. The contract hook auvAssertFailed (sim_host/src/assert_abort.cpp) aborts the same way.

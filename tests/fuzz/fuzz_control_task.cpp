@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: the frame stream into ControlTask, in every scalar (double, float, Q16.16),
 // over the in-memory bus, with the clock in the harness's hands. The input (fuzz_format.hpp,
 // TaskOp) decides which frames arrive and how far time moves between them: normal periods,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: every receiver of the protocol (SensorSampleAssembler,
 // ThrusterCommandAssembler, StatusReceiver) and e2e::check / e2e::protect alone, fed arbitrary
 // frame sequences (fuzz_format.hpp). Each receiver runs beside a reference model written here

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The byte formats the fuzz targets read, shared by the targets (reader side) and by the seed
 // corpus generator make_corpus.cpp (writer side), so the two cannot drift apart. Host-only
 // (tests/): the writer side uses std::vector.

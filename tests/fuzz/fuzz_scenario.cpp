@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: the scenario parser (sim_host parseScenario) on arbitrary text.
 //
 // Oracles (FINDING line and abort on failure; docs/fuzzing.md). Crashes, sanitizer reports and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // auv-fuzz-corpus: writes the seed corpus of the fuzz targets (tests/fuzz/corpus/) from the
 // project's own encoders (NavEncoder, ThrusterCommandEncoder, StatusEncoder) in the byte formats
 // of fuzz_format.hpp, the regression inputs of past findings, and copies the shipped scenario

@@ -3,6 +3,7 @@
 # One bounded fuzz run for CTest: EXE reads the checked-in seeds (never written to) and keeps
 # what it finds new in WORK_DIR/corpus; a finding leaves its reproducer in WORK_DIR/artifacts
 # and makes the exit status non-zero. Replay one with: EXE WORK_DIR/artifacts/crash-...
+# SPDX-License-Identifier: Apache-2.0
 set -eu
 if [ $# -lt 3 ]; then echo "usage: run_fuzz.sh EXE SEED_DIR WORK_DIR [libFuzzer flags...]" >&2; exit 2; fi
 exe=$1; seeds=$2; work=$3; shift 3

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Scenario limits (sim_host/include/auv/sim/scenario_limits.hpp): the simulator's ranges for
 // periods, steps and duration; the open/closed bounds of the pitch, lambda and timeout keys on
 // both sides; the per-scalar checks (a value Q16.16 cannot hold is refused, naming the key and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Fault injection between the bus nodes of a simulated run (docs/faults.md): a frame filter that
 // the run loop calls once per control period and per direction, with the frames the sender put
 // on the bus in that period; it returns the frames that reach the receiver in that period.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What a fault did to the closed loop, measured on the plant's side of the bus (docs/faults.md
 // "Metrics"): the controller's CtrlStatus / CtrlErrors frames and its thruster commands as it
 // sent them (before command-side faults), the plant's E(t), and, in-process only, the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Reading the host programs' input files (scenarios, candump logs) without hanging or
 // misreading: only a regular file is input. A directory, a device (/dev/zero), a FIFO or a socket
 // is an error, so is a file over the caller's size cap; a log is read line by line with a

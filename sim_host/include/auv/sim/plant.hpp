@@ -1,4 +1,5 @@
-// The 5-DOF AUV plant of SPEC.md section 1 in double precision, for the host simulator.
+// SPDX-License-Identifier: Apache-2.0
+// The 5-DOF AUV plant of docs/design.md section 1 in double precision, for the host simulator.
 #pragma once
 
 #include <array>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Scenarios: small key = value text files a user copies and edits (README "Scenario files").
 #pragma once
 
@@ -34,7 +35,7 @@ struct Scenario {
   double window_start_s = 20.0;
   double converge_threshold_m = 0.05;
 
-  // Helix reference (SPEC.md section 6).
+  // Helix reference (docs/design.md section 6).
   double ref_center_x_m = 5, ref_center_y_m = 5, ref_radius_m = 10, ref_rate_rad_s = 0.03;
   double ref_z0_m = 0, ref_descent_m_s = 0.05, ref_pitch_rad = 0.03;
   double ref_yaw0_rad = 0, ref_yaw_rate_rad_s = 0.03;

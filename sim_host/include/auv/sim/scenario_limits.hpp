@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Every limit a scenario is checked against, in one place (docs/configuration.md explains them).
 //
 // Two layers:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The freshness rules of navigation samples, in one place: which complete sample the controller
 // may act on, on which reference step, and when a navigation node counts as restarted.
 //

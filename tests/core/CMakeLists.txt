@@ -10,3 +10,15 @@ auv_add_cpputest(
     test_tracking_controller.cpp
   LIBS auv_core
   LABELS core)
+
+# Gap-closing suites of the mutation campaign (docs/mutation.md): the decoupling with an inertia
+# whose entries all differ, the step-indexed reference against the sampled one, the designed
+# constants of the paper and of the vehicle.
+auv_add_cpputest(
+  NAME test_core_contracts
+  SOURCES
+    test_distinct_inertia.cpp
+    test_reference_steps.cpp
+    test_designed_constants.cpp
+  LIBS auv_core
+  LABELS core)

@@ -37,5 +37,7 @@ if(AUV_ARM_CXX AND AUV_ARM_NM)
       -DINC=${PROJECT_SOURCE_DIR}/core/include -DEIGEN_INC=${AUV_EIGEN3_INCLUDE_DIR}
       -DOUT=${CMAKE_CURRENT_BINARY_DIR}/target_probe.o
       -P ${CMAKE_CURRENT_SOURCE_DIR}/check_target_probe.cmake)
-  set_tests_properties(fixed_target_no_soft_float PROPERTIES LABELS "unit;fixed;target")
+  # Runs on the host (a cross compile and nm, no QEMU): labelled `cross`, not `target`, so that
+  # -LE "hil|target" keeps it.
+  set_tests_properties(fixed_target_no_soft_float PROPERTIES LABELS "unit;fixed;cross")
 endif()

@@ -1,7 +1,9 @@
 # Target checks: the portable float math, and (with the cross toolchain and QEMU) the self-test
 # and benchmark images of the m4f / m3 presets run under QEMU against a host reference.
+# Labels say where a test runs: test_portable_math runs on the host, so it is not `target`
+# (which -LE "hil|target" leaves out) but in the fast set.
 auv_add_cpputest(NAME test_portable_math SOURCES test_portable_math.cpp LIBS auv_core
-  LABELS target)
+  LABELS core)
 
 # Host reference of the self-test images: the same selftest_main.cpp, built by the host
 # compiler with the contraction and vectorisation choices of the target (no FMA, Eigen's scalar

@@ -1,0 +1,532 @@
+#!/usr/bin/python3
+"""Mutation campaign: does the fast test suite notice a plausible bug?
+
+  tools/mutate.py [--jobs N] [--only ID,...] [--filter FILE] [--timeout S] [--work DIR]
+                  [--report DIR] [--min-kill-rate PCT] [--targets T,...] [--tests REGEX]
+                  [--check | --list]
+
+The catalogue is tools/mutants/*.tsv: one mutant a line, tab-separated columns
+  id  file  occurrence  expect  pattern  replacement  why
+`pattern` is a literal string (not a regex) and `occurrence` says which of its occurrences in
+`file` (1-based) is replaced; `\\t`, `\\n` and `\\\\` are escapes in pattern and replacement.
+`expect` is `kill` (a bug the tests must catch) or `equivalent` (the program is the same; `why`
+gives the reason). Lines starting with '#' and blank lines are comments.
+tools/mutants/modules.tsv lists the modules the catalogue must cover (a glob per line, or a
+file with the reason why it holds nothing to mutate).
+
+How a run works: each worker copies the source tree once into WORK/worker-N/tree (the files git
+knows, tracked or untracked, without build/), configures WORK/worker-N/tree/build/host with the
+host preset and ccache, builds it and runs the fast suite unmutated (the baseline must pass).
+Then per mutant: replace the occurrence, rebuild incrementally (only what depends on the file),
+run `ctest -LE "hil|target|lint|mutation"` with a timeout, put the file back. A worker takes the
+mutants of one file in a row, so the restoring rebuild is skipped (the next mutant of the same
+file is applied before the build) and only a change of file costs a (ccache-hit) rebuild.
+The work directories are kept, so a second run is incremental.
+
+Outcomes: killed (by which tests; a timeout counts as killed), survived, equivalent (an
+`equivalent` mutant that survived, as it must), did not build, pattern not found (the code
+changed: refresh the catalogue). Kill rate = killed / (killed + survived) over the mutants
+expected to be killed that built.
+
+Exit status: 0 when every mutant's pattern was found, no `equivalent` mutant was killed and the
+kill rate is at least --min-kill-rate; 1 otherwise (or when the baseline fails); 2 bad usage.
+Progress goes to stderr; the table to REPORT/mutation.md and REPORT/mutation.json.
+"""
+import argparse
+import fnmatch
+import json
+import os
+import queue
+import shutil
+import signal
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+CATALOGUE_DIR = ROOT / "tools" / "mutants"
+MODULES_FILE = CATALOGUE_DIR / "modules.tsv"
+COLUMNS = ["id", "file", "occurrence", "expect", "pattern", "replacement", "why"]
+EXPECTS = ("kill", "equivalent")
+# The fast suite: every host test but those that need a VM or QEMU, the linters and this
+# campaign itself (its label regex also matches the smoke subset's mutation_smoke).
+FAST_EXCLUDE = "hil|target|lint|mutation"
+
+KILLED, SURVIVED, EQUIVALENT = "killed", "survived", "equivalent"
+NO_BUILD, NOT_FOUND = "did not build", "pattern not found"
+
+
+class UsageError(Exception):
+    pass
+
+
+def log(msg):
+    print(msg, file=sys.stderr, flush=True)
+
+
+def unescape(s):
+    out, i = [], 0
+    while i < len(s):
+        c = s[i]
+        if c == "\\" and i + 1 < len(s):
+            nxt = s[i + 1]
+            out.append({"t": "\t", "n": "\n", "\\": "\\"}.get(nxt, "\\" + nxt))
+            i += 2
+        else:
+            out.append(c)
+            i += 1
+    return "".join(out)
+
+
+def load_catalogue(directory):
+    """Every mutant of directory/*.tsv (except modules.tsv), in file order."""
+    mutants, seen = [], {}
+    files = sorted(p for p in directory.glob("*.tsv") if p.name != MODULES_FILE.name)
+    if not files:
+        raise UsageError(f"no catalogue files in {directory}")
+    for path in files:
+        for lineno, raw in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
+            if not raw.strip() or raw.startswith("#"):
+                continue
+            where = f"{path.relative_to(ROOT) if path.is_relative_to(ROOT) else path}:{lineno}"
+            cols = raw.split("\t")
+            if cols[0] == "id":
+                continue  # header
+            if len(cols) != len(COLUMNS):
+                raise UsageError(f"{where}: {len(cols)} columns, expected {len(COLUMNS)} "
+                                 f"({', '.join(COLUMNS)})")
+            m = dict(zip(COLUMNS, cols))
+            if m["id"] in seen:
+                raise UsageError(f"{where}: duplicate id {m['id']} (first at {seen[m['id']]})")
+            seen[m["id"]] = where
+            if not m["occurrence"].isdigit() or int(m["occurrence"]) < 1:
+                raise UsageError(f"{where}: occurrence must be a whole number >= 1")
+            if m["expect"] not in EXPECTS:
+                raise UsageError(f"{where}: expect must be one of {', '.join(EXPECTS)}")
+            if not m["why"].strip():
+                raise UsageError(f"{where}: the why column is empty")
+            m["occurrence"] = int(m["occurrence"])
+            m["pattern"] = unescape(m["pattern"])
+            m["replacement"] = unescape(m["replacement"])
+            if not m["pattern"] or m["pattern"] == m["replacement"]:
+                raise UsageError(f"{where}: empty pattern or replacement equal to the pattern")
+            m["where"] = where
+            mutants.append(m)
+    return mutants
+
+
+def load_modules(path):
+    """(glob, reason-or-None) per line of modules.tsv."""
+    out = []
+    for raw in path.read_text(encoding="utf-8").splitlines():
+        if not raw.strip() or raw.startswith("#"):
+            continue
+        cols = raw.split("\t")
+        out.append((cols[0], cols[1] if len(cols) > 1 and cols[1].strip() else None))
+    return out
+
+
+def apply_mutant(text, m):
+    """The mutated text, or None if the occurrence is not there."""
+    pos = -1
+    for _ in range(m["occurrence"]):
+        pos = text.find(m["pattern"], pos + 1)
+        if pos < 0:
+            return None
+    return text[:pos] + m["replacement"] + text[pos + len(m["pattern"]):]
+
+
+def source_files(src):
+    """Relative paths of the tree's files: what git knows (tracked or untracked, not ignored)."""
+    try:
+        out = subprocess.run(["git", "-C", str(src), "ls-files", "-z", "--cached", "--others",
+                              "--exclude-standard"], check=True, capture_output=True).stdout
+        files = [f for f in out.decode().split("\0") if f]
+        return [f for f in files if (src / f).is_file()]
+    except (OSError, subprocess.CalledProcessError):
+        files = []
+        for dirpath, dirnames, filenames in os.walk(src):
+            rel = Path(dirpath).relative_to(src)
+            dirnames[:] = [d for d in dirnames if not (rel == Path(".") and d in ("build", "out", ".git"))]
+            files += [str(rel / f) for f in filenames]
+        return files
+
+
+def sync_tree(src, dst):
+    """Mirror src's files into dst like rsync -a --delete: copy what differs in size or mtime,
+    delete what src no longer has (build/ is left alone). Returns the number of files copied."""
+    want = set(source_files(src))
+    copied = 0
+    for rel in want:
+        s, d = src / rel, dst / rel
+        st = s.stat()
+        try:
+            dt = d.stat()
+            if dt.st_size == st.st_size and dt.st_mtime_ns == st.st_mtime_ns:
+                continue
+        except FileNotFoundError:
+            pass
+        d.parent.mkdir(parents=True, exist_ok=True)
+        shutil.copy2(s, d)
+        copied += 1
+    for dirpath, dirnames, filenames in os.walk(dst):
+        rel = Path(dirpath).relative_to(dst)
+        if rel == Path("."):
+            dirnames[:] = [x for x in dirnames if x != "build"]
+        for f in filenames:
+            if str(rel / f) not in want:
+                (Path(dirpath) / f).unlink()
+    return copied
+
+
+def run(cmd, cwd, timeout_s, env=None):
+    """(returncode or None on timeout, combined output). The child gets its own process group,
+    which is killed on timeout."""
+    p = subprocess.Popen(cmd, cwd=cwd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                         start_new_session=True)
+    try:
+        out, _ = p.communicate(timeout=timeout_s)
+        return p.returncode, out.decode(errors="replace")
+    except subprocess.TimeoutExpired:
+        os.killpg(p.pid, signal.SIGKILL)
+        out, _ = p.communicate()
+        return None, out.decode(errors="replace")
+
+
+class Worker:
+    def __init__(self, index, args, build_jobs):
+        self.index = index
+        self.args = args
+        self.base = Path(args.work) / f"worker-{index}"
+        self.tree = self.base / "tree"
+        self.build = self.tree / "build" / "host"
+        self.build_jobs = build_jobs
+        self.env = dict(os.environ, CMAKE_CXX_COMPILER_LAUNCHER="ccache",
+                        CMAKE_C_COMPILER_LAUNCHER="ccache", CTEST_OUTPUT_ON_FAILURE="0")
+
+    def prepare(self):
+        """Copy, configure, build and run the baseline. Returns an error text or None."""
+        self.tree.mkdir(parents=True, exist_ok=True)
+        n = sync_tree(ROOT, self.tree)
+        log(f"worker {self.index}: tree {self.tree} ({n} files copied)")
+        if not (self.build / "CMakeCache.txt").exists():
+            rc, out = run(["cmake", "--preset", "host"], self.tree, self.args.build_timeout, self.env)
+            if rc != 0:
+                return f"configure failed:\n{out[-3000:]}"
+        rc, out = self.build_tree()
+        if rc != 0:
+            return f"baseline build failed:\n{out[-3000:]}"
+        t0 = time.monotonic()
+        failed, out = self.run_suite(self.args.build_timeout)
+        self.baseline_s = time.monotonic() - t0
+        if failed:
+            return f"baseline suite failed ({', '.join(failed)}):\n{out[-3000:]}"
+        log(f"worker {self.index}: baseline passed in {self.baseline_s:.1f} s")
+        return None
+
+    def build_tree(self):
+        cmd = ["cmake", "--build", str(self.build), "-j", str(self.build_jobs)]
+        for t in self.args.targets:
+            cmd += ["--target", t]
+        return run(cmd, self.tree, self.args.build_timeout, self.env)
+
+    def run_suite(self, timeout_s):
+        """Names of the failed tests ([] if all passed; ['timeout'] if the suite hung)."""
+        failed_log = self.build / "Testing" / "Temporary" / "LastTestsFailed.log"
+        if failed_log.exists():
+            failed_log.unlink()
+        cmd = ["ctest", "--test-dir", str(self.build), "-LE", FAST_EXCLUDE, "--timeout",
+               str(int(timeout_s)), "--no-tests=error"]
+        if self.args.tests:
+            cmd += ["-R", self.args.tests]
+        rc, out = run(cmd, self.tree, timeout_s + 30, self.env)
+        if rc is None:
+            return ["timeout"], out
+        if rc == 0:
+            return [], out
+        names = []
+        if failed_log.exists():
+            for line in failed_log.read_text().splitlines():
+                names.append(line.split(":", 1)[-1])
+        for line in out.splitlines():  # ctest marks the hung ones "(Timeout)"
+            if "(Timeout)" in line:
+                name = line.split("-", 1)[-1].split("(")[0].strip()
+                names = [f"{x} (timeout)" if x == name else x for x in names]
+        return names or ["ctest"], out
+
+    def mutate(self, m, pending_restore):
+        """Run one mutant. pending_restore: (path, text) of the last mutant's file, restored
+        here before this one is applied."""
+        target = self.tree / m["file"]
+        if pending_restore and pending_restore[0] != target:
+            pending_restore[0].write_text(pending_restore[1], encoding="utf-8")
+            pending_restore = None
+        original = pending_restore[1] if pending_restore else target.read_text(encoding="utf-8")
+        mutated = apply_mutant(original, m)
+        if mutated is None:
+            return {"outcome": NOT_FOUND}, (target, original) if pending_restore else None
+        target.write_text(mutated, encoding="utf-8")
+        t0 = time.monotonic()
+        rc, out = self.build_tree()
+        build_s = time.monotonic() - t0
+        if rc != 0:
+            first_error = next((ln for ln in out.splitlines() if "error" in ln), out[-300:])
+            return {"outcome": NO_BUILD, "detail": first_error.strip()[:300],
+                    "build_s": round(build_s, 1)}, (target, original)
+        t1 = time.monotonic()
+        failed, _ = self.run_suite(self.args.timeout)
+        test_s = time.monotonic() - t1
+        res = {"build_s": round(build_s, 1), "test_s": round(test_s, 1)}
+        if failed:
+            res["outcome"] = KILLED
+            res["killed_by"] = failed
+        else:
+            res["outcome"] = EQUIVALENT if m["expect"] == "equivalent" else SURVIVED
+        return res, (target, original)
+
+    def finish(self, pending_restore):
+        if pending_restore:
+            pending_restore[0].write_text(pending_restore[1], encoding="utf-8")
+
+
+def coverage(mutants, modules):
+    """(module file -> mutant count, problems) over modules.tsv: every file a glob matches is a
+    module; a line with a reason exempts the files it matches (a specific line may exempt some
+    files of a broader glob)."""
+    files = source_files(ROOT)
+    reasons, problems = {}, []
+    for glob, reason in modules:
+        matched = [f for f in files if fnmatch.fnmatch(f, glob)]
+        if not matched:
+            problems.append(f"modules.tsv: '{glob}' matches no file")
+        for f in matched:
+            if reason is not None or f not in reasons:
+                reasons[f] = reason if reason is not None else reasons.get(f)
+    counts = {}
+    for f, reason in sorted(reasons.items()):
+        n = sum(1 for m in mutants if m["file"] == f)
+        counts[f] = n
+        if n == 0 and reason is None:
+            problems.append(f"{f}: no mutant in the catalogue and no reason in modules.tsv")
+        if n > 0 and reason is not None:
+            problems.append(f"{f}: has mutants but modules.tsv says: {reason}")
+    return counts, problems
+
+
+def check_patterns(mutants):
+    """Outcome NOT_FOUND per mutant whose occurrence is not in the source tree."""
+    bad = {}
+    for m in mutants:
+        path = ROOT / m["file"]
+        if not path.is_file() or apply_mutant(path.read_text(encoding="utf-8"), m) is None:
+            bad[m["id"]] = {"outcome": NOT_FOUND}
+    return bad
+
+
+def schedule(mutants, jobs):
+    """Batches of mutants of one file (at most a few each, for balance), largest files first."""
+    by_file = {}
+    for m in mutants:
+        by_file.setdefault(m["file"], []).append(m)
+    per_batch = max(1, -(-len(mutants) // (jobs * 4)))
+    batches = []
+    for ms in by_file.values():
+        for i in range(0, len(ms), per_batch):
+            batches.append(ms[i:i + per_batch])
+    return batches
+
+
+def summarise(mutants, results):
+    counts = {k: 0 for k in (KILLED, SURVIVED, EQUIVALENT, NO_BUILD, NOT_FOUND)}
+    wrong_equivalent = []
+    for m in mutants:
+        r = results[m["id"]]
+        counts[r["outcome"]] += 1
+        if m["expect"] == "equivalent" and r["outcome"] == KILLED:
+            wrong_equivalent.append(m["id"])
+    killed = sum(1 for m in mutants if m["expect"] == "kill" and results[m["id"]]["outcome"] == KILLED)
+    survived = counts[SURVIVED]
+    rate = 100.0 * killed / (killed + survived) if killed + survived else 100.0
+    return counts, killed, survived, rate, wrong_equivalent
+
+
+def write_report(mutants, results, summary, elapsed_s, args, report_dir):
+    counts, killed, survived, rate, wrong_eq = summary
+    report_dir.mkdir(parents=True, exist_ok=True)
+    data = {"elapsed_s": round(elapsed_s, 1), "jobs": args.jobs, "counts": counts,
+            "kill_rate_percent": round(rate, 1), "killed": killed, "survived": survived,
+            "equivalent_killed": wrong_eq,
+            "mutants": [dict({k: m[k] for k in ("id", "file", "expect", "why")}, **results[m["id"]])
+                        for m in mutants]}
+    (report_dir / "mutation.json").write_text(json.dumps(data, indent=1) + "\n")
+    lines = [f"Mutants: {len(mutants)}; killed {counts[KILLED]}, survived {counts[SURVIVED]}, "
+             f"equivalent {counts[EQUIVALENT]}, did not build {counts[NO_BUILD]}, pattern not found "
+             f"{counts[NOT_FOUND]}. Kill rate {rate:.1f} % ({killed} of {killed + survived} "
+             f"non-equivalent mutants that built). {elapsed_s / 60:.1f} min with --jobs {args.jobs}.",
+             "", "| id | file | outcome | killed by | why |", "|---|---|---|---|---|"]
+    for m in mutants:
+        r = results[m["id"]]
+        by = ", ".join(r.get("killed_by", [])) or r.get("detail", "")
+        why = m["why"].replace("|", "\\|")
+        lines.append(f"| {m['id']} | {m['file']} | {r['outcome']} | {by.replace('|', '/')} | {why} |")
+    (report_dir / "mutation.md").write_text("\n".join(lines) + "\n")
+    return lines[0]
+
+
+def parse_args(argv):
+    p = argparse.ArgumentParser(
+        prog="mutate.py", description=__doc__.split("\n\n")[0],
+        epilog="Example: tools/mutate.py --jobs 2 --filter core/src/protocol.cpp")
+    p.add_argument("--jobs", type=int, default=os.cpu_count() or 1,
+                   help="parallel workers, each with its own tree copy (default: nproc)")
+    p.add_argument("--only", default="", help="comma-separated mutant ids to run")
+    p.add_argument("--filter", default="",
+                   help="only the mutants of this file (a path or glob relative to the root)")
+    p.add_argument("--timeout", type=float, default=300.0,
+                   help="seconds the test suite may take per mutant (default 300)")
+    p.add_argument("--build-timeout", type=float, default=3600.0,
+                   help="seconds a build may take (default 3600)")
+    p.add_argument("--work", default=str(ROOT / "build" / "mutation"),
+                   help="scratch directory of the worker trees (default build/mutation)")
+    p.add_argument("--report", default="", help="directory of mutation.md and mutation.json "
+                   "(default: WORK/report)")
+    p.add_argument("--min-kill-rate", type=float, default=95.0,
+                   help="percent of the non-equivalent mutants that must be killed (default 95)")
+    p.add_argument("--targets", default="",
+                   help="comma-separated build targets instead of all (with --tests)")
+    p.add_argument("--tests", default="", help="ctest -R regex: run only these fast tests")
+    p.add_argument("--catalogue", default=str(CATALOGUE_DIR), help="catalogue directory")
+    mode = p.add_mutually_exclusive_group()
+    mode.add_argument("--check", action="store_true",
+                      help="only check the catalogue: columns, patterns found, modules covered")
+    mode.add_argument("--list", action="store_true", help="list the selected mutants and exit")
+    a = p.parse_args(argv)
+    if a.jobs < 1:
+        p.error("--jobs must be >= 1")
+    if a.timeout <= 0 or a.build_timeout <= 0:
+        p.error("timeouts must be > 0")
+    a.targets = [t for t in a.targets.split(",") if t]
+    a.work = str(Path(a.work).resolve())
+    return a
+
+
+def main(argv):
+    args = parse_args(argv)
+    try:
+        mutants = load_catalogue(Path(args.catalogue))
+    except UsageError as e:
+        log(f"mutate.py: {e}")
+        return 2
+    known = {m["id"] for m in mutants}
+    only = [x for x in args.only.split(",") if x]
+    unknown = [x for x in only if x not in known]
+    if unknown:
+        log(f"mutate.py: unknown mutant id(s): {', '.join(unknown)}")
+        return 2
+    selected = [m for m in mutants if (not only or m["id"] in only) and
+                (not args.filter or fnmatch.fnmatch(m["file"], args.filter))]
+    if not selected:
+        log("mutate.py: no mutant selected")
+        return 2
+
+    if args.list:
+        for m in selected:
+            print(f"{m['id']}\t{m['file']}\t{m['expect']}\t{m['why']}")
+        return 0
+
+    if args.check:
+        bad = check_patterns(selected)
+        for mid in bad:
+            m = next(x for x in selected if x["id"] == mid)
+            log(f"{m['where']}: {mid}: pattern not found in {m['file']} "
+                f"(occurrence {m['occurrence']} of {m['pattern']!r}): refresh the catalogue")
+        problems = []
+        if not only and not args.filter and MODULES_FILE.exists():
+            counts, problems = coverage(mutants, load_modules(MODULES_FILE))
+            for pr in problems:
+                log(pr)
+        n_eq = sum(1 for m in selected if m["expect"] == "equivalent")
+        print(f"{len(selected)} mutants ({n_eq} equivalent), {len(bad)} not found, "
+              f"{len(problems)} coverage problems", flush=True)
+        return 1 if bad or problems else 0
+
+    results = check_patterns(selected)
+    runnable = [m for m in selected if m["id"] not in results]
+    jobs = max(1, min(args.jobs, len(runnable)))
+    args.jobs = jobs
+    build_jobs = max(1, (os.cpu_count() or 1) // jobs)
+    started = time.monotonic()
+    log(f"mutate.py: {len(selected)} mutants ({len(results)} pattern not found), {jobs} workers, "
+        f"work dir {args.work}")
+
+    batches = queue.Queue()
+    for b in schedule(runnable, jobs):
+        batches.put(b)
+    lock = threading.Lock()
+    done = [len(results)]
+    errors = []
+
+    def work(w):
+        err = w.prepare()
+        if err:
+            with lock:
+                errors.append(f"worker {w.index}: {err}")
+            return
+        pending = None
+        while not errors:
+            try:
+                batch = batches.get_nowait()
+            except queue.Empty:
+                break
+            for m in batch:
+                t0 = time.monotonic()
+                res, pending = w.mutate(m, pending)
+                with lock:
+                    results[m["id"]] = res
+                    done[0] += 1
+                    by = f" by {', '.join(res['killed_by'])}" if res.get("killed_by") else ""
+                    log(f"[{done[0]:3d}/{len(selected)}] {m['id']}: {res['outcome']}{by} "
+                        f"({time.monotonic() - t0:.0f} s, worker {w.index})")
+        w.finish(pending)
+
+    workers = [Worker(i, args, build_jobs) for i in range(jobs)]
+    threads = [threading.Thread(target=work, args=(w,)) for w in workers]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    if errors:
+        for e in errors:
+            log(f"mutate.py: {e}")
+        return 1
+    elapsed = time.monotonic() - started
+    summary = summarise(selected, results)
+    report_dir = Path(args.report) if args.report else Path(args.work) / "report"
+    headline = write_report(selected, results, summary, elapsed, args, report_dir)
+    print(headline)
+    print(f"report: {report_dir / 'mutation.md'}, {report_dir / 'mutation.json'}")
+    counts, killed, survived, rate, wrong_eq = summary
+    ok = True
+    for m in selected:
+        r = results[m["id"]]
+        if r["outcome"] == NOT_FOUND:
+            log(f"{m['where']}: {m['id']}: pattern not found in {m['file']}: refresh the catalogue")
+            ok = False
+        elif r["outcome"] == SURVIVED:
+            log(f"survived: {m['id']} ({m['file']}): {m['why']}")
+    for mid in wrong_eq:
+        log(f"mutate.py: {mid} is listed as equivalent but was killed: fix the catalogue")
+        ok = False
+    if rate < args.min_kill_rate:
+        log(f"mutate.py: kill rate {rate:.1f} % is below {args.min_kill_rate} %")
+        ok = False
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    try:
+        sys.exit(main(sys.argv[1:]))
+    except KeyboardInterrupt:
+        sys.exit(130)

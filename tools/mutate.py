@@ -37,6 +37,7 @@ import fnmatch
 import json
 import os
 import queue
+import re
 import shutil
 import signal
 import subprocess
@@ -56,6 +57,7 @@ FAST_EXCLUDE = "hil|target|lint|mutation"
 
 KILLED, SURVIVED, EQUIVALENT = "killed", "survived", "equivalent"
 NO_BUILD, NOT_FOUND = "did not build", "pattern not found"
+NOT_RUN = "not run yet"  # only in the report written while a run is in progress
 
 
 class UsageError(Exception):
@@ -218,13 +220,56 @@ class Worker:
         rc, out = self.build_tree()
         if rc != 0:
             return f"baseline build failed:\n{out[-3000:]}"
+        self.tests = self.list_tests()
+        if not self.tests:
+            return "no fast tests found (ctest --show-only failed or listed none)"
         t0 = time.monotonic()
-        failed, out = self.run_suite(self.args.build_timeout)
+        failed, out = self.run_suite(self.args.build_timeout, sorted(self.tests))
         self.baseline_s = time.monotonic() - t0
         if failed:
             return f"baseline suite failed ({', '.join(failed)}):\n{out[-3000:]}"
         log(f"worker {self.index}: baseline passed in {self.baseline_s:.1f} s")
         return None
+
+    def list_tests(self):
+        """{name: [file or directory arguments inside the build tree]} of the fast suite."""
+        cmd = ["ctest", "--test-dir", str(self.build), "-LE", FAST_EXCLUDE, "--show-only=json-v1"]
+        if self.args.tests:
+            cmd += ["-R", self.args.tests]
+        rc, out = run(cmd, self.tree, 300, self.env)
+        if rc != 0:
+            return None
+        tests = {}
+        build = str(self.build)
+        for t in json.loads(out[out.index("{"):])["tests"]:
+            args = [a for a in t.get("command", []) if a.startswith(build)]
+            tests[t["name"]] = args
+        return tests
+
+    def stamps(self):
+        """mtime of every build-tree file the fast tests name, and of the newest file under
+        each directory they name (a directory stands for the programs in it)."""
+        out = {}
+        for args in self.tests.values():
+            for a in args:
+                if a in out:
+                    continue
+                p = Path(a)
+                try:
+                    out[a] = p.stat().st_mtime_ns if p.is_file() else max(
+                        (q.stat().st_mtime_ns for q in p.rglob("*") if q.is_file() and os.access(q, os.X_OK)),
+                        default=0)
+                except OSError:
+                    out[a] = 0
+        return out
+
+    def affected(self, before):
+        """The fast tests whose executables (or program directories) the last build changed.
+        make rebuilds exactly what depends on the mutated file, so a test none of whose programs
+        changed runs the same code as the baseline and cannot notice the mutant."""
+        after = self.stamps()
+        changed = {a for a in after if after[a] != before.get(a)}
+        return sorted(n for n, args in self.tests.items() if any(a in changed for a in args))
 
     def build_tree(self):
         cmd = ["cmake", "--build", str(self.build), "-j", str(self.build_jobs)]
@@ -232,15 +277,17 @@ class Worker:
             cmd += ["--target", t]
         return run(cmd, self.tree, self.args.build_timeout, self.env)
 
-    def run_suite(self, timeout_s):
-        """Names of the failed tests ([] if all passed; ['timeout'] if the suite hung)."""
+    def run_suite(self, timeout_s, names):
+        """Names of the failed tests among names ([] if all passed; ['timeout'] if the suite
+        hung)."""
+        if not names:
+            return [], ""
         failed_log = self.build / "Testing" / "Temporary" / "LastTestsFailed.log"
         if failed_log.exists():
             failed_log.unlink()
-        cmd = ["ctest", "--test-dir", str(self.build), "-LE", FAST_EXCLUDE, "--timeout",
-               str(int(timeout_s)), "--no-tests=error"]
-        if self.args.tests:
-            cmd += ["-R", self.args.tests]
+        regex = "^(" + "|".join(re.escape(n) for n in names) + ")$"
+        cmd = ["ctest", "--test-dir", str(self.build), "-LE", FAST_EXCLUDE, "-R", regex,
+               "--timeout", str(int(timeout_s)), "--no-tests=error", "-j", str(self.build_jobs)]
         rc, out = run(cmd, self.tree, timeout_s + 30, self.env)
         if rc is None:
             return ["timeout"], out
@@ -268,6 +315,7 @@ class Worker:
         if mutated is None:
             return {"outcome": NOT_FOUND}, (target, original) if pending_restore else None
         target.write_text(mutated, encoding="utf-8")
+        before = self.stamps()
         t0 = time.monotonic()
         rc, out = self.build_tree()
         build_s = time.monotonic() - t0
@@ -276,9 +324,10 @@ class Worker:
             return {"outcome": NO_BUILD, "detail": first_error.strip()[:300],
                     "build_s": round(build_s, 1)}, (target, original)
         t1 = time.monotonic()
-        failed, _ = self.run_suite(self.args.timeout)
+        names = self.affected(before)
+        failed, _ = self.run_suite(self.args.timeout, names)
         test_s = time.monotonic() - t1
-        res = {"build_s": round(build_s, 1), "test_s": round(test_s, 1)}
+        res = {"build_s": round(build_s, 1), "test_s": round(test_s, 1), "tests_run": len(names)}
         if failed:
             res["outcome"] = KILLED
             res["killed_by"] = failed
@@ -339,7 +388,7 @@ def schedule(mutants, jobs):
 
 
 def summarise(mutants, results):
-    counts = {k: 0 for k in (KILLED, SURVIVED, EQUIVALENT, NO_BUILD, NOT_FOUND)}
+    counts = {k: 0 for k in (KILLED, SURVIVED, EQUIVALENT, NO_BUILD, NOT_FOUND, NOT_RUN)}
     wrong_equivalent = []
     for m in mutants:
         r = results[m["id"]]
@@ -363,7 +412,8 @@ def write_report(mutants, results, summary, elapsed_s, args, report_dir):
     (report_dir / "mutation.json").write_text(json.dumps(data, indent=1) + "\n")
     lines = [f"Mutants: {len(mutants)}; killed {counts[KILLED]}, survived {counts[SURVIVED]}, "
              f"equivalent {counts[EQUIVALENT]}, did not build {counts[NO_BUILD]}, pattern not found "
-             f"{counts[NOT_FOUND]}. Kill rate {rate:.1f} % ({killed} of {killed + survived} "
+             f"{counts[NOT_FOUND]}" + (f", not run yet {counts[NOT_RUN]}" if counts[NOT_RUN] else "") +
+             f". Kill rate {rate:.1f} % ({killed} of {killed + survived} "
              f"non-equivalent mutants that built). {elapsed_s / 60:.1f} min with --jobs {args.jobs}.",
              "", "| id | file | outcome | killed by | why |", "|---|---|---|---|---|"]
     for m in mutants:
@@ -486,11 +536,15 @@ def main(argv):
                 with lock:
                     results[m["id"]] = res
                     done[0] += 1
+                    partial = {x["id"]: results.get(x["id"], {"outcome": NOT_RUN}) for x in selected}
+                    write_report(selected, partial, summarise(selected, partial),
+                                 time.monotonic() - started, args, report_dir)
                     by = f" by {', '.join(res['killed_by'])}" if res.get("killed_by") else ""
                     log(f"[{done[0]:3d}/{len(selected)}] {m['id']}: {res['outcome']}{by} "
                         f"({time.monotonic() - t0:.0f} s, worker {w.index})")
         w.finish(pending)
 
+    report_dir = Path(args.report) if args.report else Path(args.work) / "report"
     workers = [Worker(i, args, build_jobs) for i in range(jobs)]
     threads = [threading.Thread(target=work, args=(w,)) for w in workers]
     for t in threads:
@@ -503,7 +557,6 @@ def main(argv):
         return 1
     elapsed = time.monotonic() - started
     summary = summarise(selected, results)
-    report_dir = Path(args.report) if args.report else Path(args.work) / "report"
     headline = write_report(selected, results, summary, elapsed, args, report_dir)
     print(headline)
     print(f"report: {report_dir / 'mutation.md'}, {report_dir / 'mutation.json'}")

@@ -4,3 +4,10 @@ auv_add_cpputest(NAME test_app
   SOURCES test_control_task.cpp
   LIBS auv_app auv_hal_memory
   LABELS app)
+
+# Gap-closing suite of the mutation campaign (docs/mutation.md): every status and fault bit set
+# and cleared, the designed defaults seen through behaviour.
+auv_add_cpputest(NAME test_app_status_bits
+  SOURCES test_status_bits.cpp
+  LIBS auv_app auv_hal_memory
+  LABELS app)

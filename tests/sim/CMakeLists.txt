@@ -9,3 +9,10 @@ auv_add_cpputest(
   LABELS sim)
 target_compile_definitions(test_sim PRIVATE
   AUV_TEST_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/sim_host/scenarios")
+
+# Gap-closing suite of the mutation campaign (docs/mutation.md): the scenario parser at every
+# edge of its documented contract.
+auv_add_cpputest(NAME test_sim_parser_bounds
+  SOURCES test_parser_bounds.cpp
+  LIBS auv_sim auv_core
+  LABELS sim)

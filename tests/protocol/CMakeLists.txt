@@ -28,3 +28,9 @@ add_test(NAME busload
   COMMAND ${AUV_SYSTEM_PYTHON3} ${CMAKE_CURRENT_LIST_DIR}/../../tools/busload.py --dbc ${_auv_dbc}
           --check-max-load 0.5)
 set_tests_properties(busload PROPERTIES LABELS "unit;protocol")
+
+# Gap-closing suite of the mutation campaign (docs/mutation.md): the receivers and encoders at
+# every edge of their documented contract.
+auv_add_cpputest(NAME test_protocol_bounds
+  SOURCES test_assembler_bounds.cpp
+  LABELS protocol)

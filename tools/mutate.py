@@ -374,17 +374,42 @@ def check_patterns(mutants):
     return bad
 
 
-def schedule(mutants, jobs):
-    """Batches of mutants of one file (at most a few each, for balance), largest files first."""
+def rebuild_cost(files):
+    """Per file, how many objects of the host build (build/host, if built) depend on it: what a
+    mutant of that file costs to rebuild. 1 for files no dependency file names."""
+    counts = {f: 0 for f in files}
+    build = ROOT / "build" / "host"
+    if build.is_dir():
+        names = {f: "/" + f for f in files}
+        for dep in build.rglob("*.o.d"):
+            try:
+                text = dep.read_text(errors="replace")
+            except OSError:
+                continue
+            for f, tail in names.items():
+                if tail in text:
+                    counts[f] += 1
+    return {f: max(1, n) for f, n in counts.items()}
+
+
+def schedule(mutants, jobs, first):
+    """Batches of mutants of one file (a few each, for balance): the mutants named by first
+    (their files) at the head, then the files cheapest to rebuild first, so that a run cut
+    short has tested as many mutants as it could."""
     by_file = {}
     for m in mutants:
         by_file.setdefault(m["file"], []).append(m)
-    per_batch = max(1, -(-len(mutants) // (jobs * 4)))
-    batches = []
-    for ms in by_file.values():
-        for i in range(0, len(ms), per_batch):
-            batches.append(ms[i:i + per_batch])
-    return batches
+    cost = rebuild_cost(list(by_file))
+    per_batch = max(1, min(8, -(-len(mutants) // (jobs * 4))))
+    head, tail = [], []
+    for f in sorted(by_file, key=lambda f: (cost[f], f)):
+        ms = by_file[f]
+        pri = [m for m in ms if m["id"] in first]
+        rest = [m for m in ms if m["id"] not in first]
+        for group, out in ((pri, head), (rest, tail)):
+            for i in range(0, len(group), per_batch):
+                out.append(group[i:i + per_batch])
+    return head + tail
 
 
 def summarise(mutants, results):
@@ -447,6 +472,8 @@ def parse_args(argv):
     p.add_argument("--targets", default="",
                    help="comma-separated build targets instead of all (with --tests)")
     p.add_argument("--tests", default="", help="ctest -R regex: run only these fast tests")
+    p.add_argument("--first", default="",
+                   help="comma-separated mutant ids to run before the others")
     p.add_argument("--catalogue", default=str(CATALOGUE_DIR), help="catalogue directory")
     mode = p.add_mutually_exclusive_group()
     mode.add_argument("--check", action="store_true",
@@ -512,7 +539,8 @@ def main(argv):
         f"work dir {args.work}")
 
     batches = queue.Queue()
-    for b in schedule(runnable, jobs):
+    first = {x for x in args.first.split(",") if x}
+    for b in schedule(runnable, jobs, first):
         batches.put(b)
     lock = threading.Lock()
     done = [len(results)]

@@ -16,3 +16,9 @@ auv_add_cpputest(NAME test_sim_parser_bounds
   SOURCES test_parser_bounds.cpp
   LIBS auv_sim auv_core
   LABELS sim)
+
+# Gap-closing suite of the mutation campaign: the candump -L parser at every edge of its format.
+auv_add_cpputest(NAME test_sim_candump
+  SOURCES test_candump_parser.cpp
+  LIBS auv_host_candump auv_core
+  LABELS sim)

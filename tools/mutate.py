@@ -1,9 +1,9 @@
 #!/usr/bin/python3
 """Mutation campaign: does the fast test suite notice a plausible bug?
 
-  tools/mutate.py [--jobs N] [--only ID,...] [--filter FILE] [--timeout S] [--work DIR]
-                  [--report DIR] [--min-kill-rate PCT] [--targets T,...] [--tests REGEX]
-                  [--check | --list]
+  tools/mutate.py [--jobs N] [--only ID,...] [--filter FILE] [--first ID,...] [--timeout S]
+                  [--work DIR] [--report DIR] [--min-kill-rate PCT] [--targets T,...]
+                  [--tests REGEX] [--check | --list]
 
 The catalogue is tools/mutants/*.tsv: one mutant a line, tab-separated columns
   id  file  occurrence  expect  pattern  replacement  why
@@ -18,10 +18,15 @@ How a run works: each worker copies the source tree once into WORK/worker-N/tree
 knows, tracked or untracked, without build/), configures WORK/worker-N/tree/build/host with the
 host preset and ccache, builds it and runs the fast suite unmutated (the baseline must pass).
 Then per mutant: replace the occurrence, rebuild incrementally (only what depends on the file),
-run `ctest -LE "hil|target|lint|mutation"` with a timeout, put the file back. A worker takes the
+run the fast tests (`ctest -LE "hil|target|lint|mutation"`) whose programs that rebuild changed,
+with a timeout, and put the file back. A test whose programs did not change runs exactly the
+baseline's code and cannot notice the mutant; a test that names no program of the build tree
+(a script reading only sources, e.g. busload.py) runs in the baseline only. A worker takes the
 mutants of one file in a row, so the restoring rebuild is skipped (the next mutant of the same
-file is applied before the build) and only a change of file costs a (ccache-hit) rebuild.
-The work directories are kept, so a second run is incremental.
+file is applied before the build) and only a change of file costs a (ccache-hit) rebuild. Files
+cheap to rebuild go first (--first puts chosen mutants ahead), and the report is rewritten after
+every mutant, so a run cut short still leaves its table. The work directories are kept, so a
+second run is incremental.
 
 Outcomes: killed (by which tests; a timeout counts as killed), survived, equivalent (an
 `equivalent` mutant that survived, as it must), did not build, pattern not found (the code
@@ -157,21 +162,21 @@ def source_files(src):
 
 
 def sync_tree(src, dst):
-    """Mirror src's files into dst like rsync -a --delete: copy what differs in size or mtime,
-    delete what src no longer has (build/ is left alone). Returns the number of files copied."""
+    """Mirror src's files into dst: copy what differs in content (with a fresh mtime, so that
+    make rebuilds what depends on it), delete what src no longer has (build/ is left alone).
+    Returns the number of files copied."""
     want = set(source_files(src))
     copied = 0
     for rel in want:
         s, d = src / rel, dst / rel
-        st = s.stat()
         try:
-            dt = d.stat()
-            if dt.st_size == st.st_size and dt.st_mtime_ns == st.st_mtime_ns:
+            if d.stat().st_size == s.stat().st_size and d.read_bytes() == s.read_bytes():
                 continue
         except FileNotFoundError:
             pass
         d.parent.mkdir(parents=True, exist_ok=True)
-        shutil.copy2(s, d)
+        shutil.copyfile(s, d)
+        shutil.copymode(s, d)
         copied += 1
     for dirpath, dirnames, filenames in os.walk(dst):
         rel = Path(dirpath).relative_to(dst)
@@ -204,6 +209,7 @@ class Worker:
         self.base = Path(args.work) / f"worker-{index}"
         self.tree = self.base / "tree"
         self.build = self.tree / "build" / "host"
+        self.dirty = self.base / "mutated-file"  # names the file a mutant is applied to
         self.build_jobs = build_jobs
         self.env = dict(os.environ, CMAKE_CXX_COMPILER_LAUNCHER="ccache",
                         CMAKE_C_COMPILER_LAUNCHER="ccache", CTEST_OUTPUT_ON_FAILURE="0")
@@ -212,6 +218,13 @@ class Worker:
         """Copy, configure, build and run the baseline. Returns an error text or None."""
         self.tree.mkdir(parents=True, exist_ok=True)
         n = sync_tree(ROOT, self.tree)
+        # A run interrupted during a mutant left objects built from it: the file is restored
+        # above (or was), so make it newer than those objects.
+        if self.dirty.exists():
+            stale = self.tree / self.dirty.read_text().strip()
+            if stale.is_file():
+                os.utime(stale)
+            self.dirty.unlink()
         log(f"worker {self.index}: tree {self.tree} ({n} files copied)")
         if not (self.build / "CMakeCache.txt").exists():
             rc, out = run(["cmake", "--preset", "host"], self.tree, self.args.build_timeout, self.env)
@@ -309,11 +322,12 @@ class Worker:
         target = self.tree / m["file"]
         if pending_restore and pending_restore[0] != target:
             pending_restore[0].write_text(pending_restore[1], encoding="utf-8")
-            pending_restore = None
+            pending_restore = None  # the build below rebuilds its objects too
         original = pending_restore[1] if pending_restore else target.read_text(encoding="utf-8")
         mutated = apply_mutant(original, m)
         if mutated is None:
             return {"outcome": NOT_FOUND}, (target, original) if pending_restore else None
+        self.dirty.write_text(m["file"])
         target.write_text(mutated, encoding="utf-8")
         before = self.stamps()
         t0 = time.monotonic()
@@ -336,6 +350,8 @@ class Worker:
         return res, (target, original)
 
     def finish(self, pending_restore):
+        """Puts the last mutated file back. Its objects are still the mutant's: the next run
+        rebuilds them (the dirty marker stays for that)."""
         if pending_restore:
             pending_restore[0].write_text(pending_restore[1], encoding="utf-8")
 
@@ -452,7 +468,7 @@ def write_report(mutants, results, summary, elapsed_s, args, report_dir):
 
 def parse_args(argv):
     p = argparse.ArgumentParser(
-        prog="mutate.py", description=__doc__.split("\n\n")[0],
+        prog="mutate.py", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter,
         epilog="Example: tools/mutate.py --jobs 2 --filter core/src/protocol.cpp")
     p.add_argument("--jobs", type=int, default=os.cpu_count() or 1,
                    help="parallel workers, each with its own tree copy (default: nproc)")

@@ -11,3 +11,6 @@ auv_add_cpputest(NAME test_app_status_bits
   SOURCES test_status_bits.cpp
   LIBS auv_app auv_hal_memory
   LABELS app)
+
+# Gap-closing suite of the mutation campaign: the bus <-> scalar conversions at their edges.
+auv_add_cpputest(NAME test_app_scalar_io SOURCES test_scalar_io.cpp LIBS auv_app LABELS app)

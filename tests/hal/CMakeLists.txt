@@ -18,3 +18,6 @@ if(TARGET auv_hal_socketcan)
     "LINKER:--wrap=socket,--wrap=ioctl,--wrap=setsockopt,--wrap=bind,--wrap=send")
   # The port on a real vcan0 (natively or in the VM): tests/hil, hil_socketcan_port.
 endif()
+
+# Gap-closing suite of the mutation campaign (docs/mutation.md): the HAL's contracts at their edges.
+auv_add_cpputest(NAME test_hal_edges SOURCES test_hal_edges.cpp LIBS auv_hal_memory LABELS hal)

@@ -1,0 +1,71 @@
+// The bus <-> scalar conversions of the control application (firmware/app/.../scalar_io.hpp):
+// roundClamp() rounds half away from zero in both signs and clamps at both ends (a non-finite
+// value gives 0); the fixed-point fromTenThousandths() equals the correctly rounded quotient
+// raw 2^16 / 10^4 (computed here in 64 bits) in both signs, over every residue modulo 625, the
+// denominator of its 32-bit path; the fixed-point roundClamp() clamps at both ends.
+#include <cstdint>
+#include <limits>
+
+#include "auv/app/scalar_io.hpp"
+#include "auv/core/fixed_math.hpp"
+
+#include <CppUTest/TestHarness.h>
+
+using auv::Q16_16;
+using IoD = auv::app::ScalarIo<double>;
+using IoQ = auv::app::ScalarIo<Q16_16>;
+
+namespace {
+
+/// round(raw * 2^16 / 10^4), ties away from zero, in 64 bits.
+std::int64_t wantRaw(std::int32_t raw) {
+  const std::int64_t num = std::int64_t{raw} * 65536;
+  return num >= 0 ? (num + 5000) / 10000 : -((-num + 5000) / 10000);
+}
+
+}  // namespace
+
+TEST_GROUP(ScalarIo){};
+
+TEST(ScalarIo, DoubleRoundsHalfAwayFromZeroAndClamps) {
+  CHECK_EQUAL(3, IoD::roundClamp(2.5, -10, 10));
+  CHECK_EQUAL(2, IoD::roundClamp(2.4, -10, 10));
+  CHECK_EQUAL(-3, IoD::roundClamp(-2.5, -10, 10));
+  CHECK_EQUAL(-2, IoD::roundClamp(-2.4, -10, 10));
+  CHECK_EQUAL(-1, IoD::roundClamp(-0.6, -10, 10));
+  CHECK_EQUAL(0, IoD::roundClamp(-0.4, -10, 10));
+  CHECK_EQUAL(-10, IoD::roundClamp(-10.0, -10, 10));
+  CHECK_EQUAL(-10, IoD::roundClamp(-1e9, -10, 10));
+  CHECK_EQUAL(10, IoD::roundClamp(10.4, -10, 10));
+  CHECK_EQUAL(10, IoD::roundClamp(1e9, -10, 10));
+  CHECK_EQUAL(0, IoD::roundClamp(std::numeric_limits<double>::quiet_NaN(), -10, 10));
+}
+
+TEST(ScalarIo, DoubleLsbIsATenThousandth) {
+  DOUBLES_EQUAL(1.2345, IoD::fromTenThousandths(12345), 1e-12);
+  DOUBLES_EQUAL(-0.0001, IoD::fromTenThousandths(-1), 1e-16);
+}
+
+TEST(ScalarIo, FixedEqualsTheRoundedQuotientInBothSignsOverEveryResidue) {
+  for (std::int32_t base : {0, 625 * 1000, 625 * 524287}) {
+    for (std::int32_t b = 0; b < 625; ++b) {
+      for (std::int32_t sign : {1, -1}) {
+        const std::int32_t raw = sign * (base + b);
+        if (IoQ::fromTenThousandths(raw).raw() != wantRaw(raw)) {
+          FAIL_TEST(StringFromFormat("raw %d: %d, want %lld", static_cast<int>(raw),
+                                     static_cast<int>(IoQ::fromTenThousandths(raw).raw()),
+                                     static_cast<long long>(wantRaw(raw)))
+                        .asCharString());
+        }
+      }
+    }
+  }
+}
+
+TEST(ScalarIo, FixedRoundClampClampsAtBothEnds) {
+  CHECK_EQUAL(8191, IoQ::roundClamp(Q16_16(9000), -8192, 8191));
+  CHECK_EQUAL(-8192, IoQ::roundClamp(Q16_16(-9000), -8192, 8191));
+  CHECK_EQUAL(-4, IoQ::roundClamp(Q16_16::fromRaw(-3 * 65536 - 32768), -8192, 8191));  // -3.5
+  CHECK_EQUAL(-3, IoQ::roundClamp(Q16_16::fromRaw(-3 * 65536 - 32767), -8192, 8191));
+  CHECK_EQUAL(42, IoQ::roundClamp(Q16_16(42), -8192, 8191));
+}

@@ -234,3 +234,41 @@ TEST(AssemblerBounds, EveryDefinedFaultBitIsSentAndNoReservedOne) {
     CHECK_EQUAL(on_wire, got.faults);
   }
 }
+
+TEST(AssemblerBounds, AnInvalidModeGoesOnTheBusAsFailsafe) {
+  proto::StatusEncoder tx;
+  proto::ControllerStatus st;
+  st.mode = static_cast<proto::Mode>(7);
+  CanFrame f;
+  tx.encodeStatus(st, f);
+  CHECK_EQUAL(static_cast<int>(proto::Mode::Failsafe), f.data[2]);
+  st.mode = proto::Mode::Stopped;  // the largest valid mode is sent as it is
+  tx.encodeStatus(st, f);
+  CHECK_EQUAL(static_cast<int>(proto::Mode::Stopped), f.data[2]);
+}
+
+TEST(AssemblerBounds, TheAliveCounterRuns0To14AndNeverSends15) {
+  e2e::ProtectState st{};
+  const e2e::Config cfg{proto::info(proto::Message::NavPosX).data_id, 1U};
+  for (unsigned i = 0; i < 3U * e2e::kCounterModulo; ++i) {
+    CanFrame f;
+    f.id = proto::info(proto::Message::NavPosX).can_id;
+    e2e::protect(cfg, st, f);
+    CHECK_EQUAL(i % 15U, f.data[1] & 0x0FU);
+  }
+}
+
+TEST(AssemblerBounds, MaxDeltaCounterZeroMeansOne) {
+  const e2e::Config cfg{proto::info(proto::Message::NavPosX).data_id, 0U};
+  e2e::ProtectState tx{};
+  e2e::CheckState rx{};
+  CanFrame f;
+  f.id = proto::info(proto::Message::NavPosX).can_id;
+  e2e::protect(cfg, tx, f);
+  CHECK(e2e::Status::Initial == e2e::check(cfg, rx, f));
+  e2e::protect(cfg, tx, f);
+  CHECK(e2e::Status::Ok == e2e::check(cfg, rx, f));
+  e2e::protect(cfg, tx, f);  // this one is lost
+  e2e::protect(cfg, tx, f);
+  CHECK(e2e::Status::Skipped == e2e::check(cfg, rx, f));
+}

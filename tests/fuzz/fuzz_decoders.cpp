@@ -57,23 +57,38 @@ std::uint8_t modelFrameCrc(std::uint16_t data_id, const CanFrame& f) {
 struct ModelState {
   bool synced = false;
   std::uint8_t last = 0;
+  bool have_candidate = false;
+  std::uint8_t candidate = 0;  ///< meaningful only with have_candidate
 };
+
+/// The states agree as the contract defines them (the candidate only while there is one).
+bool sameState(const e2e::CheckState& a, const ModelState& m) {
+  return a.synced == m.synced && a.last_counter == m.last && a.have_candidate == m.have_candidate &&
+         (!m.have_candidate || a.candidate == m.candidate);
+}
 
 e2e::Status modelCheck(std::uint16_t data_id, std::uint8_t max_delta, ModelState& st, const CanFrame& f) {
   if (f.len != 8U || (f.flags & (kCanFlagRemote | kCanFlagError)) != 0U) return e2e::Status::WrongLength;
   if (modelFrameCrc(data_id, f) != f.data[0]) return e2e::Status::BadCrc;
   const unsigned counter = f.data[1] & 0x0FU;
   if (counter == 15U) return e2e::Status::BadCounter;
-  if (!st.synced) {
-    st = ModelState{true, static_cast<std::uint8_t>(counter)};
-    return e2e::Status::Initial;
-  }
+  const auto take = [&st, counter](e2e::Status s) {  // an accepted frame: the sequence from it
+    st.synced = true;
+    st.last = static_cast<std::uint8_t>(counter);
+    st.have_candidate = false;
+    return s;
+  };
+  if (!st.synced) return take(e2e::Status::Initial);
   const unsigned md = max_delta == 0U ? 1U : (max_delta > 14U ? 14U : max_delta);
   const unsigned delta = (counter + 15U - st.last) % 15U;
   if (delta == 0U) return e2e::Status::Repeated;
-  st.last = static_cast<std::uint8_t>(counter);
-  if (delta == 1U) return e2e::Status::Ok;
-  return delta <= md ? e2e::Status::OkSomeLost : e2e::Status::Skipped;
+  if (delta <= md) return take(delta == 1U ? e2e::Status::Ok : e2e::Status::OkSomeLost);
+  // Out of sequence: Skipped, the sequence stays; in sequence after the candidate: resync.
+  const unsigned from_candidate = (counter + 15U - st.candidate) % 15U;
+  if (st.have_candidate && from_candidate != 0U && from_candidate <= md) return take(e2e::Status::Initial);
+  st.have_candidate = true;
+  st.candidate = static_cast<std::uint8_t>(counter);
+  return e2e::Status::Skipped;
 }
 
 FrameStatus modelFrameStatus(e2e::Status s) {
@@ -103,25 +118,30 @@ void fuzzE2e(Input& in) {
     const e2e::Config cfg{in.u16(), in.u8()};
     const std::uint8_t last = static_cast<std::uint8_t>(in.u8() % 15U);  // states check() can reach
     const bool synced = (in.u8() & 1U) != 0U;
+    const std::uint8_t cand_byte = in.u8();
+    const bool have_candidate = (cand_byte & fuzz::kCandidateFlag) != 0U;
+    const std::uint8_t candidate = static_cast<std::uint8_t>((cand_byte & 0x7FU) % 15U);
     const std::uint8_t protect_counter = in.u8();
     CanFrame f = fuzz::readFrame(in);
 
     AUV_FUZZ_CHECK(e2e::crc8SaeJ1850(f.data, f.len > 8U ? 8U : f.len) == bitwiseCrc(f.data, f.len > 8U ? 8U : f.len),
                    "e2e-model", "crc8SaeJ1850 differs from the bitwise CRC over %u bytes", static_cast<unsigned>(f.len));
-    e2e::CheckState st{last, synced};
-    ModelState ms{synced, last};
+    e2e::CheckState st{last, synced, candidate, have_candidate};
+    const ModelState before{synced, last, have_candidate, candidate};
+    ModelState ms = before;
     const e2e::Status got = e2e::check(cfg, st, f);
     const e2e::Status want = modelCheck(cfg.data_id, cfg.max_delta_counter, ms, f);
     AUV_FUZZ_CHECK(got == want, "e2e-model", "check() gave %u, the model %u (data id 0x%04x, max delta %u, len %u)",
                    static_cast<unsigned>(got), static_cast<unsigned>(want), cfg.data_id,
                    static_cast<unsigned>(cfg.max_delta_counter), static_cast<unsigned>(f.len));
     const bool may_change = e2e::accepted(got) || got == e2e::Status::Skipped;
-    AUV_FUZZ_CHECK(may_change ? (st.synced == ms.synced && st.last_counter == ms.last)
-                              : (st.synced == synced && st.last_counter == last),
-                   "e2e-model", "check() status %u left state (%d, %u), expected (%d, %u)",
+    const ModelState& want_st = may_change ? ms : before;
+    AUV_FUZZ_CHECK(sameState(st, want_st), "e2e-model",
+                   "check() status %u left state (synced %d, last %u, candidate %d:%u), expected (%d, %u, %d:%u)",
                    static_cast<unsigned>(got), st.synced ? 1 : 0, static_cast<unsigned>(st.last_counter),
-                   may_change ? (ms.synced ? 1 : 0) : (synced ? 1 : 0),
-                   static_cast<unsigned>(may_change ? ms.last : last));
+                   st.have_candidate ? 1 : 0, static_cast<unsigned>(st.candidate), want_st.synced ? 1 : 0,
+                   static_cast<unsigned>(want_st.last), want_st.have_candidate ? 1 : 0,
+                   static_cast<unsigned>(want_st.candidate));
 
     // protect() then check() from the counter before: Ok, whatever the frame held.
     e2e::ProtectState ps{protect_counter};
@@ -133,7 +153,7 @@ void fuzzE2e(Input& in) {
                    static_cast<unsigned>(protect_counter), static_cast<unsigned>(f.data[1] & 0x0FU),
                    static_cast<unsigned>(ps.counter), static_cast<unsigned>(f.len));
     f.flags = 0;
-    e2e::CheckState prev{static_cast<std::uint8_t>((sent + 14U) % 15U), true};
+    e2e::CheckState prev{static_cast<std::uint8_t>((sent + 14U) % 15U), true, candidate, have_candidate};
     const e2e::Status rt = e2e::check(cfg, prev, f);
     AUV_FUZZ_CHECK(rt == e2e::Status::Ok, "e2e-model", "a protected frame (counter %u) checked as %u",
                    static_cast<unsigned>(sent), static_cast<unsigned>(rt));
@@ -143,10 +163,12 @@ void fuzzE2e(Input& in) {
 // ---------------------------------------------------------------------------------------------
 // Receivers
 
-constexpr std::size_t kCounterFields = 6;
+constexpr std::size_t kCounterFields = 8;
+constexpr std::size_t kCtrlErrorsFields = 6;  ///< the first six travel in CtrlErrors (bytes 2..7)
 
 void counterArray(const proto::ErrorCounters& c, std::uint8_t (&out)[kCounterFields]) {
-  const std::uint8_t v[kCounterFields] = {c.crc, c.counter, c.length, c.range, c.mismatch, c.incomplete};
+  const std::uint8_t v[kCounterFields] = {c.crc,      c.counter,    c.length, c.range,
+                                          c.mismatch, c.incomplete, c.stale,  c.repeated_index};
   std::memcpy(out, v, kCounterFields);
 }
 
@@ -160,6 +182,7 @@ int counterOf(FrameStatus st) {
     case FrameStatus::WrongLength: return 2;
     case FrameStatus::OutOfRange: return 3;
     case FrameStatus::Mismatch: return 4;
+    case FrameStatus::Stale: return 6;
     case FrameStatus::Accepted:
     case FrameStatus::NotHandled: break;
   }
@@ -167,9 +190,11 @@ int counterOf(FrameStatus st) {
 }
 
 constexpr int kIncomplete = 5;
+constexpr int kRepeatedIndex = 7;
 
+/// repeated_sample: the model says this frame completes a sample of repeated base indices.
 void checkCounters(const proto::ErrorCounters& before, const proto::ErrorCounters& after, FrameStatus st,
-                   const char* who) {
+                   const char* who, bool repeated_sample = false) {
   std::uint8_t b[kCounterFields], a[kCounterFields];
   counterArray(before, b);
   counterArray(after, a);
@@ -178,18 +203,24 @@ void checkCounters(const proto::ErrorCounters& before, const proto::ErrorCounter
     unsigned want_lo = b[i], want_hi = b[i];
     if (i == own) want_lo = want_hi = b[i] == 0xFFU ? 0xFFU : b[i] + 1U;
     if (i == kIncomplete && st == FrameStatus::Accepted && b[i] != 0xFFU) want_hi = b[i] + 1U;
+    if (i == kRepeatedIndex && repeated_sample) want_lo = want_hi = b[i] == 0xFFU ? 0xFFU : b[i] + 1U;
     AUV_FUZZ_CHECK(a[i] >= want_lo && a[i] <= want_hi, "counters",
                    "%s: counter %d went %u -> %u on a frame of status %u", who, i, static_cast<unsigned>(b[i]),
                    static_cast<unsigned>(a[i]), static_cast<unsigned>(st));
   }
 }
 
-/// What a receiver is modelled with: the messages it handles and their E2E model states.
+/// What a receiver is modelled with: the messages it handles, their E2E model states and (the
+/// sensor receiver) its index window.
 struct Handled {
   std::size_t first;  ///< kMessages index of the first message handled
   std::size_t count;
   std::uint8_t max_delta;
   ModelState state[proto::kThrusterFrameMax]{};
+  bool window = false;
+  std::uint16_t base = 0;
+  std::uint16_t max_ahead = 0;
+  std::uint8_t repeated_mask = 0;  ///< slots that repeated the base index under a fresh counter
 
   /// The slot of a frame the receiver must look at; false for NotHandled.
   bool slot(const CanFrame& f, std::size_t& s) const {
@@ -202,8 +233,14 @@ struct Handled {
     }
     return false;
   }
-  void reset() {
+  void resetSequences() {
     for (ModelState& m : state) m = ModelState{};
+  }
+  void setWindow(std::uint16_t b, std::uint16_t ahead) {
+    if (!window || b != base) repeated_mask = 0;
+    window = true;
+    base = b;
+    max_ahead = ahead;
   }
 };
 
@@ -213,33 +250,61 @@ struct Last {  ///< the last accepted frame of one slot
   std::int32_t a = 0, b = 0;
 };
 
-/// Runs the shared part of one push: NotHandled / E2E against the model, the range verdict,
-/// counters. Returns the receiver's status.
+/// Runs the shared part of one push against the model: NotHandled; E2E checked on a copy of
+/// the slot's state, committed only for a frame taken (Accepted or Mismatch), a Skipped one
+/// (its candidate) and a Stale one of the window's base index with a fresh (not Initial)
+/// counter; the range verdict; the index window (Stale, repeated_index); the counters.
+/// Returns the receiver's status.
 template <class Rx, class RangeOk>
 FrameStatus pushChecked(Rx& rx, Handled& h, const CanFrame& f, RangeOk range_ok, const char* who, std::size_t& s) {
   const proto::ErrorCounters before = rx.counters();
   const FrameStatus got = rx.push(f);
-  checkCounters(before, rx.counters(), got, who);
   if (!h.slot(f, s)) {
+    checkCounters(before, rx.counters(), got, who);
     AUV_FUZZ_CHECK(got == FrameStatus::NotHandled, "accepted-e2e",
                    "%s: id 0x%" PRIx32 " flags %u is not its message, status %u", who, f.id,
                    static_cast<unsigned>(f.flags), static_cast<unsigned>(got));
     return got;
   }
-  const FrameStatus e2e_want =
-      modelFrameStatus(modelCheck(proto::kMessages[h.first + s].data_id, h.max_delta, h.state[s], f));
+  ModelState seq = h.state[s];
+  const e2e::Status e2e_status = modelCheck(proto::kMessages[h.first + s].data_id, h.max_delta, seq, f);
+  const FrameStatus e2e_want = modelFrameStatus(e2e_status);
   if (e2e_want != FrameStatus::Accepted) {
+    checkCounters(before, rx.counters(), got, who);
     AUV_FUZZ_CHECK(got == e2e_want, "accepted-e2e", "%s: id 0x%" PRIx32 " got status %u, the E2E model says %u", who,
                    f.id, static_cast<unsigned>(got), static_cast<unsigned>(e2e_want));
+    if (e2e_want == FrameStatus::Skipped) h.state[s] = seq;
     return got;
   }
   if (!range_ok(s)) {
+    checkCounters(before, rx.counters(), got, who);
     AUV_FUZZ_CHECK(got == FrameStatus::OutOfRange, "range", "%s: id 0x%" PRIx32 " with a field out of range got %u",
                    who, f.id, static_cast<unsigned>(got));
-  } else {
-    AUV_FUZZ_CHECK(got == FrameStatus::Accepted || got == FrameStatus::Mismatch, "range",
-                   "%s: id 0x%" PRIx32 " passing E2E and range got %u", who, f.id, static_cast<unsigned>(got));
+    return got;
   }
+  const std::uint16_t index = le::loadU16(&f.data[6]);
+  const auto ahead = static_cast<std::uint16_t>(index - h.base);
+  if (h.window && (ahead == 0U || ahead > h.max_ahead)) {
+    bool repeated_sample = false;
+    if (ahead == 0U && e2e_status != e2e::Status::Initial) {
+      h.state[s] = seq;
+      h.repeated_mask = static_cast<std::uint8_t>(h.repeated_mask | (1U << s));
+      if (h.repeated_mask == (1U << h.count) - 1U) {
+        repeated_sample = true;
+        h.repeated_mask = 0;
+      }
+    }
+    checkCounters(before, rx.counters(), got, who, repeated_sample);
+    AUV_FUZZ_CHECK(got == FrameStatus::Stale, "window",
+                   "%s: id 0x%" PRIx32 " index %u outside the window %u + 1..%u got %u", who, f.id,
+                   static_cast<unsigned>(index), static_cast<unsigned>(h.base), static_cast<unsigned>(h.max_ahead),
+                   static_cast<unsigned>(got));
+    return got;
+  }
+  checkCounters(before, rx.counters(), got, who);
+  AUV_FUZZ_CHECK(got == FrameStatus::Accepted || got == FrameStatus::Mismatch, "range",
+                 "%s: id 0x%" PRIx32 " passing E2E, range and window got %u", who, f.id, static_cast<unsigned>(got));
+  h.state[s] = seq;
   return got;
 }
 
@@ -250,11 +315,25 @@ void fuzzSensor(Input& in, std::uint8_t max_delta) {
   Handled h{static_cast<std::size_t>(proto::Message::NavPosX), proto::kNavFrameCount, max_delta};
   Last last[proto::kNavFrameCount];
   while (!in.empty()) {
-    if (in.u8() % fuzz::kDecoderOpModulo == fuzz::kDecoderResetOp) {
+    const std::uint8_t op = static_cast<std::uint8_t>(in.u8() % fuzz::kDecoderOpModulo);
+    if (op >= fuzz::kDecoderResetOp) {
       const proto::ErrorCounters before = rx.counters();
-      rx.reset();
-      h.reset();
-      checkCounters(before, rx.counters(), FrameStatus::NotHandled, "sensor reset");
+      if (op == fuzz::kDecoderResetOp) {
+        rx.reset();
+        h.resetSequences();
+      } else if (op == fuzz::kDecoderResetSequencesOp) {
+        rx.resetSequences();
+        h.resetSequences();
+      } else if (op == fuzz::kDecoderSetWindowOp) {
+        const std::uint16_t base = in.u16();
+        const std::uint16_t max_ahead = in.u16();
+        rx.setIndexWindow(base, max_ahead);
+        h.setWindow(base, max_ahead);
+      } else {
+        rx.clearIndexWindow();
+        h.window = false;
+      }
+      checkCounters(before, rx.counters(), FrameStatus::NotHandled, "sensor reset/window");
       continue;
     }
     const CanFrame f = fuzz::readFrame(in);
@@ -304,10 +383,10 @@ void fuzzThruster(Input& in, std::uint8_t max_delta, std::uint8_t thrusters) {
   Handled h{static_cast<std::size_t>(proto::Message::ThrCmd01), (count + 1U) / 2U, max_delta};
   Last last[proto::kThrusterFrameMax];
   while (!in.empty()) {
-    if (in.u8() % fuzz::kDecoderOpModulo == fuzz::kDecoderResetOp) {
+    if (in.u8() % fuzz::kDecoderOpModulo >= fuzz::kDecoderResetOp) {
       const proto::ErrorCounters before = rx.counters();
       rx.reset();
-      h.reset();
+      h.resetSequences();
       checkCounters(before, rx.counters(), FrameStatus::NotHandled, "thruster reset");
       continue;
     }
@@ -342,10 +421,10 @@ void fuzzStatus(Input& in, std::uint8_t max_delta) {
   proto::StatusReceiver rx(max_delta);
   Handled h{static_cast<std::size_t>(proto::Message::CtrlStatus), 2U, max_delta};
   while (!in.empty()) {
-    if (in.u8() % fuzz::kDecoderOpModulo == fuzz::kDecoderResetOp) {
+    if (in.u8() % fuzz::kDecoderOpModulo >= fuzz::kDecoderResetOp) {
       const proto::ErrorCounters before = rx.counters();
       rx.reset();
-      h.reset();
+      h.resetSequences();
       checkCounters(before, rx.counters(), FrameStatus::NotHandled, "status reset");
       continue;
     }
@@ -370,10 +449,10 @@ void fuzzStatus(Input& in, std::uint8_t max_delta) {
                      static_cast<unsigned>(st.sample_index), static_cast<unsigned>(st.sample_age));
     }
     if (have_errors) {
-      const std::uint8_t want[kCounterFields] = {f.data[2], f.data[3], f.data[4], f.data[5], f.data[6], f.data[7]};
+      const std::uint8_t want[kCtrlErrorsFields] = {f.data[2], f.data[3], f.data[4], f.data[5], f.data[6], f.data[7]};
       std::uint8_t gotc[kCounterFields];
       counterArray(ec, gotc);
-      AUV_FUZZ_CHECK(s == 1U && std::memcmp(want, gotc, kCounterFields) == 0, "completed-fields",
+      AUV_FUZZ_CHECK(s == 1U && std::memcmp(want, gotc, kCtrlErrorsFields) == 0, "completed-fields",
                      "status: CtrlErrors decoded differently from its bytes");
     }
   }

@@ -119,11 +119,18 @@ inline constexpr std::uint32_t kTickUnitUs = 16;
 // fuzz_decoders: [receiver][max_delta_counter][thruster count][op...]
 //   receiver % 4: 0 SensorSampleAssembler, 1 ThrusterCommandAssembler, 2 StatusReceiver,
 //                 3 e2e::check / e2e::protect alone
-//   receivers 0..2, op % 8: 0..6 one frame (format above), 7 reset()
+//   receivers 0..2, op % 16: 0..11 one frame (format above), 12 reset(); for the sensor
+//                 receiver 13 resetSequences(), 14 setIndexWindow(u16 base, u16 max_ahead),
+//                 15 clearIndexWindow() (receivers 1 and 2: 13..15 are reset() too)
 //   receiver 3, each op: u16 data id, u8 max_delta_counter, u8 last_counter, u8 synced,
+//                        u8 candidate (bits 0..6 % 15: the counter, bit 7: have_candidate),
 //                        u8 protect counter, one frame
 inline constexpr std::uint8_t kDecoderCount = 4;
-inline constexpr std::uint8_t kDecoderResetOp = 7;
-inline constexpr std::uint8_t kDecoderOpModulo = 8;
+inline constexpr std::uint8_t kDecoderResetOp = 12;
+inline constexpr std::uint8_t kDecoderResetSequencesOp = 13;
+inline constexpr std::uint8_t kDecoderSetWindowOp = 14;
+inline constexpr std::uint8_t kDecoderClearWindowOp = 15;
+inline constexpr std::uint8_t kDecoderOpModulo = 16;
+inline constexpr std::uint8_t kCandidateFlag = 0x80U;
 
 }  // namespace auv::fuzz

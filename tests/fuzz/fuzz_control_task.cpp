@@ -16,8 +16,11 @@
 //   thrust-fresh      a command set with a non-zero command is sent only within the sensor
 //                     timeout of a step (the time passed to the call where stepsRun() moved)
 //   reference-monotonic  lastStep().step never decreases over the run
-//   reference-ahead   (step - first step) * period <= (now - time of the first step) + period:
-//                     the reference never runs ahead of the controller's own clock
+//   reference-ahead   (step - first step) * period <= elapsed + elapsed / 100 + 1.5 period, with
+//                     elapsed = now - time of the first step: the reference never runs ahead of
+//                     the controller's own clock by more than freshness.hpp allows (a sample at
+//                     most one period ahead of the clock step kc, which rounds to the nearest
+//                     period, and clock drift up to 1 % absorbed)
 #include <cinttypes>
 #include <cstddef>
 #include <cstdint>
@@ -45,6 +48,8 @@ constexpr std::size_t kQueueDepth = 64;
 /// The NAV node's start values and per-period drift (raw LSBs: 1e-4 m, 1e-4 rad).
 constexpr proto::NavSampleRaw kNavStart{0, 1000, -2000, 3000, 100, -200};
 constexpr std::int32_t kDriftX = 100, kDriftY = 50, kDriftZ = 10, kDriftPsi = 10;
+/// The clock drift the freshness rules absorb (freshness.hpp rule 3: below 1 %): elapsed / 100.
+constexpr std::uint64_t kDriftDivisor = 100;
 
 template <class I>
 I clampTo(std::int64_t v, std::int64_t lo, std::int64_t hi) {
@@ -178,7 +183,8 @@ class Harness {
     }
     const std::uint64_t ref_elapsed_us = ref_us - first_ref_us_;
     const std::uint64_t clock_elapsed_us = now_ - first_step_now_us_;
-    AUV_FUZZ_CHECK(ref_elapsed_us <= clock_elapsed_us + period, "reference-ahead",
+    const std::uint64_t allowed_us = clock_elapsed_us + clock_elapsed_us / kDriftDivisor + period + period / 2U;
+    AUV_FUZZ_CHECK(ref_elapsed_us <= allowed_us, "reference-ahead",
                    "%s: reference at %.3f s after the first step, the controller's clock at %.6f s "
                    "(sample index %u, step %" PRIu32 ", first step %" PRIu64 ")",
                    scalar_, 1e-6 * static_cast<double>(ref_elapsed_us), 1e-6 * static_cast<double>(clock_elapsed_us),

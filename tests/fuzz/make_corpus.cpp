@@ -212,6 +212,37 @@ void decoderSeeds(std::vector<Seed>& out) {
     }
     out.push_back({"sensor-samples", b});
   }
+  {
+    // The controller's use: a window after each sample, then a replay of the last sample (Stale
+    // at the base index, counters fresh only when re-encoded), a sample too far ahead, a
+    // sensor timeout (resetSequences, no window) and a sender restart.
+    Bytes b{0U, proto::kDefaultMaxDeltaCounter, 0U};
+    auto window = [&b](std::uint16_t base, std::uint16_t ahead) {
+      b.push_back(fuzz::kDecoderSetWindowOp);
+      fuzz::put16(b, base);
+      fuzz::put16(b, ahead);
+    };
+    proto::NavEncoder enc;
+    CanFrame fr[proto::kNavFrameCount];
+    for (std::uint16_t k = 1; k <= 8; ++k) {
+      enc.encode(navAt(k), fr);
+      for (const CanFrame& f : fr) frameOp(b, f);
+      window(k, 2U);
+    }
+    for (const CanFrame& f : fr) frameOp(b, f);  // the last sample again, bit for bit: Repeated
+    enc.encode(navAt(8), fr);                    // index 8 again under fresh counters: Stale
+    for (const CanFrame& f : fr) frameOp(b, f);
+    enc.encode(navAt(40), fr);                   // far ahead: Stale
+    for (const CanFrame& f : fr) frameOp(b, f);
+    b.push_back(fuzz::kDecoderResetSequencesOp);
+    b.push_back(fuzz::kDecoderClearWindowOp);
+    proto::NavEncoder restarted;
+    for (std::uint16_t k = 500; k <= 503; ++k) {
+      restarted.encode(navAt(k), fr);
+      for (const CanFrame& f : fr) frameOp(b, f);
+    }
+    out.push_back({"sensor-window", b});
+  }
   for (std::uint8_t count : {std::uint8_t{6}, std::uint8_t{8}, std::uint8_t{1}}) {
     Bytes b{1U, proto::kDefaultMaxDeltaCounter, count};
     proto::ThrusterCommandEncoder enc;
@@ -259,6 +290,7 @@ void decoderSeeds(std::vector<Seed>& out) {
         b.push_back(proto::kDefaultMaxDeltaCounter);
         b.push_back(static_cast<std::uint8_t>((fr[i].data[1] + 14U) % 15U));  // the counter before
         b.push_back(1U);                                                        // synced
+        b.push_back(0U);                                                        // no candidate
         b.push_back(static_cast<std::uint8_t>(k));                              // protect counter
         fuzz::writeFrame(b, fr[i]);
       }

@@ -85,6 +85,10 @@ else()
     COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh ${_auv_fuzz_bin}/fuzz_control_task
             ${CMAKE_CURRENT_SOURCE_DIR}/regressions/control_task ${CMAKE_CURRENT_BINARY_DIR}/run_regressions -runs=0)
   set_tests_properties(fuzz.control_task_regressions PROPERTIES FIXTURES_REQUIRED fuzz_tree LABELS fuzz TIMEOUT 300)
+  add_test(NAME fuzz.decoders_regressions
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh ${_auv_fuzz_bin}/fuzz_decoders
+            ${CMAKE_CURRENT_SOURCE_DIR}/regressions/decoders ${CMAKE_CURRENT_BINARY_DIR}/run_regressions_decoders -runs=0)
+  set_tests_properties(fuzz.decoders_regressions PROPERTIES FIXTURES_REQUIRED fuzz_tree LABELS fuzz TIMEOUT 300)
 endif()
 
 # --- label `sanitize`: every unit suite under ASan + UBSan, in build/asan --------------------

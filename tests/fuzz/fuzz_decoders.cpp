@@ -7,18 +7,30 @@
 //
 // Oracles (FINDING line and abort on failure; docs/fuzzing.md):
 //   e2e-model        e2e::check returns the model's status for every frame and state (length,
-//                    CRC, counter value, sequence with the clamped max delta), changes the state
-//                    only for accepted frames and Skipped; crc8SaeJ1850 equals the bitwise CRC;
-//                    a frame after protect() passes check() as Ok from the previous counter
+//                    CRC, counter value, sequence with the clamped max delta, the resync
+//                    candidate: Skipped records it and leaves the sequence, a frame 1..max delta
+//                    after it and not in sequence is Initial), changes the state only for
+//                    accepted frames and Skipped; crc8SaeJ1850 equals the bitwise CRC; a frame
+//                    after protect() passes check() as Ok from the previous counter
 //   accepted-e2e     no frame a receiver accepts fails the model's E2E check; a frame failing it
-//                    gets exactly the model's status; frames of other ids are NotHandled
+//                    gets exactly the model's status; frames of other ids are NotHandled. The
+//                    model checks on a copy of the slot's state and commits it only for a frame
+//                    taken (Accepted, Mismatch), a Skipped one and a Stale one of the window's
+//                    base index with a fresh (not Initial) counter
+//   no-trace         the same verdicts, named so when a frame of the slot passed E2E and was
+//                    dropped (OutOfRange, Stale) since its state was last committed: the
+//                    receiver let a dropped frame move its sequence
 //   range            an accepted frame has every field in range (an out-of-range field gives
 //                    OutOfRange); a completed sample, command set or status is in range
+//   window           with setIndexWindow(base, max_ahead), a frame passing E2E and range whose
+//                    index is not base + 1 .. base + max_ahead is Stale, any other not
 //   completed-fields a completed sample / command set / status / error frame holds exactly the
 //                    fields of the last accepted frames of its index (unused thrusters 0)
 //   counters         each push moves only the counter of its status, by one, saturating at 255
-//                    (never wrapping); `incomplete` moves by at most one and only on an accepted
-//                    frame; reset() keeps the counters
+//                    (never wrapping; Stale moves `stale`); `incomplete` moves by at most one and
+//                    only on an accepted frame; `repeated_index` moves by one exactly when the
+//                    model's fourth slot repeats the base index under a fresh counter; reset(),
+//                    resetSequences() and the window calls keep the counters
 #include <cinttypes>
 #include <cstddef>
 #include <cstdint>
@@ -221,6 +233,13 @@ struct Handled {
   std::uint16_t base = 0;
   std::uint16_t max_ahead = 0;
   std::uint8_t repeated_mask = 0;  ///< slots that repeated the base index under a fresh counter
+  /// A frame of the slot passed E2E and was then dropped (OutOfRange, Stale) since its state was
+  /// last committed: a verdict that then differs from the model is named no-trace.
+  bool dropped[proto::kThrusterFrameMax]{};
+  /// A no-trace finding was reported on the slot (only when AUV_FUZZ_IGNORE lists it): the model
+  /// no longer knows the receiver's sequence, so the slot's verdicts go unchecked until the
+  /// sequences are reset (a campaign then reports each such finding once, not its echoes).
+  bool diverged[proto::kThrusterFrameMax]{};
 
   /// The slot of a frame the receiver must look at; false for NotHandled.
   bool slot(const CanFrame& f, std::size_t& s) const {
@@ -235,6 +254,16 @@ struct Handled {
   }
   void resetSequences() {
     for (ModelState& m : state) m = ModelState{};
+    for (bool& d : dropped) d = false;
+    for (bool& d : diverged) d = false;
+  }
+  /// Notes a verdict that differs from the model after a dropped frame (see diverged).
+  void note(std::size_t s, bool ok, bool was_dropped) {
+    if (!ok && was_dropped) diverged[s] = true;
+  }
+  void commit(std::size_t s, const ModelState& seq) {
+    state[s] = seq;
+    dropped[s] = false;
   }
   void setWindow(std::uint16_t b, std::uint16_t ahead) {
     if (!window || b != base) repeated_mask = 0;
@@ -266,20 +295,33 @@ FrameStatus pushChecked(Rx& rx, Handled& h, const CanFrame& f, RangeOk range_ok,
                    static_cast<unsigned>(f.flags), static_cast<unsigned>(got));
     return got;
   }
+  if (h.diverged[s]) {
+    checkCounters(before, rx.counters(), got, who);
+    return got;
+  }
   ModelState seq = h.state[s];
+  const bool was_dropped = h.dropped[s];
+  const char* const seq_oracle = was_dropped ? "no-trace" : "accepted-e2e";
+  const char* const take_oracle = was_dropped ? "no-trace" : "range";
+  const char* const window_oracle = was_dropped ? "no-trace" : "window";
   const e2e::Status e2e_status = modelCheck(proto::kMessages[h.first + s].data_id, h.max_delta, seq, f);
   const FrameStatus e2e_want = modelFrameStatus(e2e_status);
   if (e2e_want != FrameStatus::Accepted) {
     checkCounters(before, rx.counters(), got, who);
-    AUV_FUZZ_CHECK(got == e2e_want, "accepted-e2e", "%s: id 0x%" PRIx32 " got status %u, the E2E model says %u", who,
+    h.note(s, got == e2e_want, was_dropped);
+    AUV_FUZZ_CHECK(got == e2e_want, seq_oracle, "%s: id 0x%" PRIx32 " got status %u, the E2E model says %u", who,
                    f.id, static_cast<unsigned>(got), static_cast<unsigned>(e2e_want));
+    // A Skipped frame records the candidate but leaves last_counter: a sequence that a dropped
+    // frame moved stays moved, so `dropped` stays too.
     if (e2e_want == FrameStatus::Skipped) h.state[s] = seq;
     return got;
   }
   if (!range_ok(s)) {
     checkCounters(before, rx.counters(), got, who);
-    AUV_FUZZ_CHECK(got == FrameStatus::OutOfRange, "range", "%s: id 0x%" PRIx32 " with a field out of range got %u",
+    h.note(s, got == FrameStatus::OutOfRange, was_dropped);
+    AUV_FUZZ_CHECK(got == FrameStatus::OutOfRange, take_oracle, "%s: id 0x%" PRIx32 " with a field out of range got %u",
                    who, f.id, static_cast<unsigned>(got));
+    h.dropped[s] = true;
     return got;
   }
   const std::uint16_t index = le::loadU16(&f.data[6]);
@@ -287,24 +329,28 @@ FrameStatus pushChecked(Rx& rx, Handled& h, const CanFrame& f, RangeOk range_ok,
   if (h.window && (ahead == 0U || ahead > h.max_ahead)) {
     bool repeated_sample = false;
     if (ahead == 0U && e2e_status != e2e::Status::Initial) {
-      h.state[s] = seq;
+      h.commit(s, seq);
       h.repeated_mask = static_cast<std::uint8_t>(h.repeated_mask | (1U << s));
       if (h.repeated_mask == (1U << h.count) - 1U) {
         repeated_sample = true;
         h.repeated_mask = 0;
       }
+    } else {
+      h.dropped[s] = true;
     }
     checkCounters(before, rx.counters(), got, who, repeated_sample);
-    AUV_FUZZ_CHECK(got == FrameStatus::Stale, "window",
+    h.note(s, got == FrameStatus::Stale, was_dropped);
+    AUV_FUZZ_CHECK(got == FrameStatus::Stale, window_oracle,
                    "%s: id 0x%" PRIx32 " index %u outside the window %u + 1..%u got %u", who, f.id,
                    static_cast<unsigned>(index), static_cast<unsigned>(h.base), static_cast<unsigned>(h.max_ahead),
                    static_cast<unsigned>(got));
     return got;
   }
   checkCounters(before, rx.counters(), got, who);
-  AUV_FUZZ_CHECK(got == FrameStatus::Accepted || got == FrameStatus::Mismatch, "range",
+  h.note(s, got == FrameStatus::Accepted || got == FrameStatus::Mismatch, was_dropped);
+  AUV_FUZZ_CHECK(got == FrameStatus::Accepted || got == FrameStatus::Mismatch, take_oracle,
                  "%s: id 0x%" PRIx32 " passing E2E, range and window got %u", who, f.id, static_cast<unsigned>(got));
-  h.state[s] = seq;
+  h.commit(s, seq);
   return got;
 }
 

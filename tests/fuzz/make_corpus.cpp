@@ -28,7 +28,7 @@ constexpr int kRunPeriods = 40;             // 2 s of control: several status an
 const char* const kUsage =
     "usage: auv-fuzz-corpus OUT_DIR [SCENARIO.scn...]\n"
     "Writes the fuzz targets' seed corpus into OUT_DIR/corpus/{control_task,decoders}/ and the\n"
-    "regression inputs into OUT_DIR/regressions/control_task/ from the project's encoders, and\n"
+    "regression inputs into OUT_DIR/regressions/{control_task,decoders}/ from the project's encoders, and\n"
     "copies each SCENARIO file into OUT_DIR/corpus/scenario/.\n"
     "Exit status: 0 written, 1 a file could not be read or written, 2 bad arguments.\n";
 
@@ -194,6 +194,45 @@ void taskRegressions(std::uint8_t scalar, std::vector<Seed>& out) {
   }
 }
 
+/// Findings open on 2026-12-16 after the freshness rules (docs/fuzzing.md "Findings"): each
+/// input fails until the code and its contract agree, then pins the fix.
+void openTaskRegressions(std::uint8_t scalar, std::vector<Seed>& out) {
+  const std::string sc = scalar == 0 ? "double" : (scalar == 1 ? "float" : "q16");
+  // Three periods, then 20 samples with index +1 each, all in the same instant: each one is one
+  // period ahead of the clock step and moves the epoch one period back (freshness.hpp rule 3),
+  // so the reference runs one period further per sample while the clock stands still.
+  Bytes b = taskHeader(scalar, false);
+  for (int k = 0; k < 3; ++k) op(b, TaskOp::Period);
+  for (int k = 0; k < 20; ++k) {
+    op(b, TaskOp::Sample);
+    b.push_back(1U);           // index +1
+    fuzz::put16(b, 5U);        // dx: not a stuck source
+    for (int i = 0; i < 6; ++i) b.push_back(0U);
+    b.push_back(0U);           // all four frames
+  }
+  out.push_back({sc + "-burst-ahead", b});
+}
+
+void openDecoderRegressions(std::vector<Seed>& out) {
+  // StatusReceiver: CtrlStatus counter 0 (mode 0), counter 1 with mode 4 (OutOfRange), counter 1
+  // with mode 0: the dropped frame must not move the sequence, so the third is Ok from 0.
+  Bytes b{2U, proto::kDefaultMaxDeltaCounter, 0U};
+  proto::StatusEncoder enc;
+  CanFrame f;
+  enc.encodeStatus(proto::ControllerStatus{}, f);
+  b.push_back(0U);
+  fuzz::writeFrame(b, f);
+  CanFrame bad;
+  enc.encodeStatus(proto::ControllerStatus{}, bad);
+  CanFrame good = bad;
+  bad.data[2] = 4U;  // mode nibble above kModeMax; the reader recomputes the CRC
+  b.push_back(0U);
+  fuzz::writeFrame(b, bad);
+  b.push_back(0U);
+  fuzz::writeFrame(b, good);
+  out.push_back({"status-range-moves-sequence", b});
+}
+
 /// Decoder streams: [receiver][max delta][thruster count] then (op byte 0 + frame)...
 void decoderSeeds(std::vector<Seed>& out) {
   auto frameOp = [](Bytes& b, const CanFrame& f) {
@@ -316,10 +355,15 @@ int main(int argc, char** argv) {
   for (std::uint8_t s = 0; s < 3; ++s) {
     taskSeeds(s, task);
     taskRegressions(s, regress);
+    openTaskRegressions(s, regress);
   }
   decoderSeeds(dec);
-  const std::pair<const char*, const std::vector<Seed>*> sets[] = {
-      {"corpus/control_task", &task}, {"corpus/decoders", &dec}, {"regressions/control_task", &regress}};
+  std::vector<Seed> dec_regress;
+  openDecoderRegressions(dec_regress);
+  const std::pair<const char*, const std::vector<Seed>*> sets[] = {{"corpus/control_task", &task},
+                                                                   {"corpus/decoders", &dec},
+                                                                   {"regressions/control_task", &regress},
+                                                                   {"regressions/decoders", &dec_regress}};
   for (const auto& [sub, seeds] : sets) {
     std::error_code ec;
     std::filesystem::create_directories(dir + "/" + sub, ec);
@@ -345,6 +389,6 @@ int main(int argc, char** argv) {
     }
   }
   std::printf("auv-fuzz-corpus: %zu control_task, %zu decoders, %d scenario seeds, %zu regression inputs in %s\n",
-              task.size(), dec.size(), argc - 2, regress.size(), dir.c_str());
+              task.size(), dec.size(), argc - 2, regress.size() + dec_regress.size(), dir.c_str());
   return 0;
 }

@@ -58,7 +58,7 @@ for entry in "${images[@]}"; do
   python3 tests/target/bench_report.py "$work/$label.out" "$work/$label.insn" --check --json \
     >"$work/$label.bench.json"
   python3 tools/stack-usage.py "$img" --json \
-    --root 'Replay<.*>::feed' --root 'TrackingController<.*>::update' >"$work/$label.stack.json"
+    --root 'Replay<.*>::feed' --root 'TrackingController<.*>::(update|step)\(' >"$work/$label.stack.json"
   arm-none-eabi-size -B "$img" | awk 'NR==2{print $1, $2, $3}' >"$work/$label.size"
 done
 for p in m4f m3; do
@@ -96,7 +96,10 @@ for base, alt in (("m4f-float", "m4f-float-newlib"), ("m3-float", "m3-float-newl
         "%.0f / %.0f = %.2fx" % (n["mean"], a["mean"], n["mean"] / a["mean"]), "", "insn ratio")
 for l in labels:
     s = json.load(open(os.path.join(work, l + ".stack.json")))
-    r = {("feed" if "feed" in x["root"] else "update"): x["bytes"] for x in s["roots"]}
+    r = {}
+    for x in s["roots"]:  # update() is a forwarder to step() where GCC keeps step() out of line
+        k = "feed" if "feed" in x["root"] else "update"
+        r[k] = max(r.get(k) or 0, x["bytes"] or 0)
     add("worst-case stack, ControlTask::onFrame / TrackingController::update, bytes", l,
         "%s / %s" % (r.get("feed"), r.get("update")), "<= 512", "static (objdump call graph)")
 for l in labels:

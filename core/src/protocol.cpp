@@ -402,8 +402,11 @@ FrameStatus StatusReceiver::push(const CanFrame& f) noexcept {
   if (!slotFor(f, static_cast<std::size_t>(Message::CtrlStatus), 2U, slot)) return FrameStatus::NotHandled;
   const Message m = slot == 0U ? Message::CtrlStatus : Message::CtrlErrors;
   const e2e::Config cfg{info(m).data_id, max_delta_counter_};
-  FrameStatus st = fromE2e(e2e::check(cfg, slot == 0U ? status_e2e_ : errors_e2e_, f));
+  e2e::CheckState& live = slot == 0U ? status_e2e_ : errors_e2e_;
+  e2e::CheckState seq = live;  // committed only for a frame taken (see the sensor side)
+  FrameStatus st = fromE2e(e2e::check(cfg, seq, f));
   if (st != FrameStatus::Accepted) {
+    if (st == FrameStatus::Skipped) live = seq;
     countError(counters_, st);
     return st;
   }
@@ -415,12 +418,14 @@ FrameStatus StatusReceiver::push(const CanFrame& f) noexcept {
       countError(counters_, FrameStatus::OutOfRange);
       return FrameStatus::OutOfRange;
     }
+    live = seq;
     status_.mode = static_cast<Mode>(mode);
     status_.faults = faults;
     status_.sample_index = le::loadU16(&f.data[5]);
     status_.sample_age = f.data[7];
     status_fresh_ = true;
   } else {
+    live = seq;
     errors_.crc = f.data[2];
     errors_.counter = f.data[3];
     errors_.length = f.data[4];

@@ -183,6 +183,21 @@ TEST(Freshness, RestartedNavigationNodeIsRecognisedByTheDocumentedRule) {
   UNSIGNED_LONGS_EQUAL(k - 1U, rig->task.lastStep().step);
 }
 
+// Rules 2 and 3: a burst of samples with advancing indices, all at one instant, moves the
+// reference at most one period ahead of the clock (one epoch move; the next one is at least
+// kDriftSamples samples away), and the rest of the burst is stale.
+TEST(Freshness, BurstOfSamplesAtOneInstantNeverRunsTheReferenceAheadOfTheClock) {
+  run(0, 10);
+  const std::uint64_t now = 10 * kPeriodUs;
+  for (std::uint16_t k = 10; k < 40; ++k) {
+    proto::NavSampleRaw s = sampleAt(k);
+    for (std::size_t i = 0; i < kNav; ++i) rig->feed(rig->nav.frame(i, s), now);
+    CHECK(rig->task.lastStep().step <= 11U);
+  }
+  CHECK(rig->task.stepsRun() <= 13U);  // samples 10, 11 and 12 at most
+  CHECK(rig->task.counters().stale > 0U);
+}
+
 // Rule 4: while the link is healthy, a burst of samples under other indices never restarts.
 TEST(Freshness, NoRestartWhileTheLinkIsHealthy) {
   run(0, 50);
@@ -311,4 +326,24 @@ TEST(AssemblerWindow, WindowAcrossTheIndexWrap) {
   for (const CanFrame& fr : f) CHECK(proto::FrameStatus::Accepted == asmb.push(fr));
   CHECK(asmb.popSample(out));
   UNSIGNED_LONGS_EQUAL(1, out.sample_index);
+}
+
+// A status frame dropped after its E2E check (a mode out of range) leaves no trace: the next
+// frame in sequence is taken.
+TEST(AssemblerWindow, StatusFrameOutOfRangeDoesNotMoveTheSequence) {
+  proto::StatusEncoder tx;
+  proto::StatusReceiver rx;
+  proto::ControllerStatus st;
+  CanFrame a, bad, b;
+  tx.encodeStatus(st, a);  // counter 0
+  proto::StatusEncoder other;
+  CanFrame skip;
+  other.encodeStatus(st, skip);  // counter 0 of another sender: burn one counter value
+  other.encodeStatus(st, bad);   // counter 1
+  bad.data[2] = 4;               // mode 4: out of range, CRC recomputed below
+  bad.data[0] = e2e::frameCrc(proto::info(proto::Message::CtrlStatus).data_id, bad);
+  tx.encodeStatus(st, b);  // counter 1
+  CHECK(proto::FrameStatus::Accepted == rx.push(a));
+  CHECK(proto::FrameStatus::OutOfRange == rx.push(bad));
+  CHECK(proto::FrameStatus::Accepted == rx.push(b));
 }

@@ -259,7 +259,7 @@ class ControlTask {
     const Measurement<T> m{Io::fromTenThousandths(s.x), Io::fromTenThousandths(s.y),
                            Io::fromTenThousandths(s.z), Io::fromTenThousandths(s.theta),
                            Io::fromTenThousandths(s.psi)};
-    const ReferenceSample<T> ref = traj_.sampleStep(static_cast<std::int32_t>(d.step));
+    const ReferenceSample<T> ref = traj_.sampleStep(static_cast<std::int32_t>(d.ref_step));
     ControlOutput<T> out;
     if (d.first) {
       ctl_.reset();
@@ -306,7 +306,7 @@ class ControlTask {
 
     last_raw_ = s;
     last_.sample_index = s.sample_index;
-    last_.step = d.step;
+    last_.step = d.ref_step;
     last_.gap_periods = d.gap_periods;
     last_.latency_periods = d.latency_periods;
     last_.output = out;

@@ -5,8 +5,10 @@
 // Time base. The controller's own clock (now_us from its caller; in lockstep the sample's
 // time) is counted in control periods h from the first sample acted on (the epoch):
 //   clock step  kc(now) = round((now - t_epoch) / h).
-// The reference time of a step s is s * h. A sample index never sets the reference time; it
-// only says how many periods a sample lies after the last one acted on.
+// A sample index never sets the reference time; it only says how many periods a sample lies
+// after the last one acted on (its index step s). The reference step of a sample acted on is
+// min(s, kc(now)): the sample's own instant, never ahead of the controller's clock, whatever the
+// sender's clock does.
 //
 // Rules (N = timeout_periods, L = max_latency_periods, K = restart_confirm_samples):
 //   1. The first complete sample after start is acted on at step 0 (the epoch).
@@ -16,10 +18,11 @@
 //      indices only (indexWindow()); everything else is Stale and leaves no trace.
 //   3. A consistent sample with latency kc(now) - s > L is Late: dropped, counted, flagged.
 //      Otherwise it is Fresh: acted on at step s. A sample one period ahead (s = kc + 1) moves
-//      the epoch one period back (the sender's clock is ahead); after kDriftSamples fresh
-//      samples in a row that were all at least one period late the epoch moves one period on
-//      (the sender's clock is behind). So clock drift below 1 % is absorbed; a sudden latency
-//      is not, and stays Late.
+//      the epoch one period back (the sender's clock is ahead), at most once per kDriftSamples
+//      samples acted on; after kDriftSamples fresh samples in a row that were all at least one
+//      period late the epoch moves one period on (the sender's clock is behind). So clock drift
+//      below 1 % is absorbed; a sudden latency is not, and stays Late, and a burst of samples
+//      cannot walk the reference ahead of the clock (the next one is outside the window).
 //   4. A navigation node that really restarted is recognised only after the sensor timeout
 //      (N periods without a fresh sample): K complete samples in a row that are not
 //      consistent with the old epoch, with indices increasing by exactly 1 and each in a later
@@ -88,7 +91,8 @@ enum class SampleVerdict : std::uint8_t {
 
 struct SampleDecision {
   SampleVerdict verdict = SampleVerdict::kStale;
-  std::uint32_t step = 0;             ///< reference step (kFresh, kRestarted)
+  std::uint32_t step = 0;             ///< index step: last acted on + index difference
+  std::uint32_t ref_step = 0;         ///< reference step, min(step, kc(now)) (kFresh, kRestarted)
   std::uint32_t gap_periods = 0;      ///< steps since the last sample acted on (kFresh; 0 first)
   std::uint16_t latency_periods = 0;  ///< kc(now) - step, saturating (kFresh, kLate)
   bool first = false;                 ///< the first sample since start (kFresh)
@@ -150,6 +154,7 @@ class SampleFreshness {
     const auto ahead = static_cast<std::uint16_t>(index - last_index_);
     if (ahead != 0U && ahead <= aheadAllowed(now_us)) {
       d.step = last_step_ + ahead;
+      d.ref_step = d.step < kc ? d.step : kc;
       d.gap_periods = ahead;
       const std::uint32_t lat = kc > d.step ? kc - d.step : 0U;
       d.latency_periods = static_cast<std::uint16_t>(lat > 0xFFFFU ? 0xFFFFU : lat);
@@ -172,6 +177,7 @@ class SampleFreshness {
     }
     d.verdict = SampleVerdict::kRestarted;
     d.step = kc;
+    d.ref_step = kc;
     d.gap_periods = kc - last_step_;
     return d;
   }
@@ -184,8 +190,12 @@ class SampleFreshness {
       epoch_step_ = 0;
     } else if (d.verdict == SampleVerdict::kFresh) {
       const std::uint32_t kc = clockStep(now_us);
+      if (since_rebase_ < kDriftSamples) ++since_rebase_;
       if (d.step > kc) {
-        ++epoch_step_;  // the sender is ahead of our clock (rule 3): the epoch one period back
+        if (since_rebase_ >= kDriftSamples) {
+          ++epoch_step_;  // the sender is ahead of our clock (rule 3): the epoch one period back
+          since_rebase_ = 0;
+        }
         late_run_ = 0;
       } else if (d.latency_periods >= 1U) {
         if (++late_run_ >= kDriftSamples) {
@@ -227,6 +237,7 @@ class SampleFreshness {
   std::uint32_t last_step_ = 0;
   std::uint64_t last_acted_us_ = 0;
   std::uint16_t late_run_ = 0;
+  std::uint16_t since_rebase_ = kDriftSamples;  ///< samples acted on since the epoch moved back
   bool have_candidate_ = false;
   std::uint16_t candidate_index_ = 0;
   std::uint32_t candidate_step_ = 0;

@@ -18,9 +18,10 @@
 //   reference-monotonic  lastStep().step never decreases over the run
 //   reference-ahead   (step - first step) * period <= elapsed + elapsed / 100 + 1.5 period, with
 //                     elapsed = now - time of the first step: the reference never runs ahead of
-//                     the controller's own clock by more than freshness.hpp allows (a sample at
-//                     most one period ahead of the clock step kc, which rounds to the nearest
-//                     period, and clock drift up to 1 % absorbed)
+//                     the controller's own clock by more than freshness.hpp allows (reference
+//                     step min(index step, kc(now)), kc rounding to the nearest period: h / 2;
+//                     the epoch moves one period back at most once per 100 samples acted on, the
+//                     first time at once: h, then drift up to 1 %)
 #include <cinttypes>
 #include <cstddef>
 #include <cstdint>

@@ -194,9 +194,9 @@ void taskRegressions(std::uint8_t scalar, std::vector<Seed>& out) {
   }
 }
 
-/// Findings open on 2026-12-16 after the freshness rules (docs/fuzzing.md "Findings"): each
-/// input fails until the code and its contract agree, then pins the fix.
-void openTaskRegressions(std::uint8_t scalar, std::vector<Seed>& out) {
+/// Findings 5 and 6 of 2026-12-16, after the freshness rules (docs/fuzzing.md "Findings"): each
+/// input failed until the code and its contract agreed (commit c8454a8) and now pins the fix.
+void laterTaskRegressions(std::uint8_t scalar, std::vector<Seed>& out) {
   const std::string sc = scalar == 0 ? "double" : (scalar == 1 ? "float" : "q16");
   // Three periods, then 20 samples with index +1 each, all in the same instant: each one is one
   // period ahead of the clock step and moves the epoch one period back (freshness.hpp rule 3),
@@ -213,7 +213,7 @@ void openTaskRegressions(std::uint8_t scalar, std::vector<Seed>& out) {
   out.push_back({sc + "-burst-ahead", b});
 }
 
-void openDecoderRegressions(std::vector<Seed>& out) {
+void decoderRegressions(std::vector<Seed>& out) {
   // StatusReceiver: CtrlStatus counter 0 (mode 0), counter 1 with mode 4 (OutOfRange), counter 1
   // with mode 0: the dropped frame must not move the sequence, so the third is Ok from 0.
   Bytes b{2U, proto::kDefaultMaxDeltaCounter, 0U};
@@ -355,11 +355,11 @@ int main(int argc, char** argv) {
   for (std::uint8_t s = 0; s < 3; ++s) {
     taskSeeds(s, task);
     taskRegressions(s, regress);
-    openTaskRegressions(s, regress);
+    laterTaskRegressions(s, regress);
   }
   decoderSeeds(dec);
   std::vector<Seed> dec_regress;
-  openDecoderRegressions(dec_regress);
+  decoderRegressions(dec_regress);
   const std::pair<const char*, const std::vector<Seed>*> sets[] = {{"corpus/control_task", &task},
                                                                    {"corpus/decoders", &dec},
                                                                    {"regressions/control_task", &regress},

@@ -220,12 +220,20 @@ TEST(Freshness, RealCommandsAfterRecoveryAreNeverDroppedByTheEsc) {
     rig->tick(k * kPeriodUs);
   }
   CHECK(proto::Mode::Failsafe == rig->task.mode());
-  const Captured c = capture(*rig, 20);
+  const Captured c = capture(*rig, 20);  // sent at period 20, delivered one period late
+  rig->tick(20 * kPeriodUs);
   for (const CanFrame& f : c.f) rig->feed(f, 21 * kPeriodUs);
   rig->tick(21 * kPeriodUs);
   CHECK(proto::Mode::Running == rig->task.mode());
-  CHECK(rig->answered(20));
+  // The zero set of period 20 carried index 20; the real set supersedes it under 21, and the ESC
+  // took it (its last command is the controller's, not zero).
   UNSIGNED_LONGS_EQUAL(0, rig->esc.counters().mismatch);
+  const proto::ThrusterCommandRaw& last = rig->commands[rig->n_commands - 1];
+  UNSIGNED_LONGS_EQUAL(21, last.sample_index);
+  bool nonzero = false;
+  for (std::size_t j = 0; j < kNumThrusters; ++j) nonzero = nonzero || last.cmd[j] != 0;
+  CHECK(nonzero);
+  for (std::size_t j = 0; j < kNumThrusters; ++j) LONGS_EQUAL(rig->task.lastStep().commands.cmd[j], last.cmd[j]);
 }
 
 // After an outage longer than coast_max_periods the observers restart from the measurement

@@ -220,9 +220,16 @@ class ControlTask {
         now_us - last_zero_us_ >= cfg_.period_us) {
       last_zero_us_ = now_us;
       proto::ThrusterCommandRaw zero{};
-      // Numbered after the last set sent: a receiver drops a set under an index it has already
-      // completed, and freshness rule 5 keeps these below the next real set's index.
-      zero.sample_index = ++last_sent_index_;
+      // Numbered as the sample the navigation is at now on our clock (the last one acted on
+      // plus the periods since), so that a lockstep plant sees its sample answered; strictly
+      // after the last set sent, so that a receiver (which drops a set under an index it has
+      // already completed) takes every one. runStep() keeps real sets after these.
+      const auto now_index =
+          static_cast<std::uint16_t>(fresh_.lastIndex() + fresh_.periodsSinceLast(now_us));
+      zero.sample_index = static_cast<std::int16_t>(static_cast<std::uint16_t>(now_index - last_sent_index_)) > 0
+                              ? now_index
+                              : static_cast<std::uint16_t>(last_sent_index_ + 1U);
+      last_sent_index_ = zero.sample_index;
       zero.count = static_cast<std::uint8_t>(kNumThrusters);
       if (mode_ == proto::Mode::Failsafe) saturatingAdd(health_.failsafe_periods, 1U);
       sendCommands(zero, now_us);
@@ -283,7 +290,14 @@ class ControlTask {
     (void)alloc_.allocateForces(out.tau, a);
 
     proto::ThrusterCommandRaw cmd{};
+    // The sample it answers; right after a failsafe whose last zero set already carried that
+    // index (a recovery sample up to max_latency_periods late), the next index, so that the set
+    // supersedes the zero set at every receiver instead of being dropped as already completed.
     cmd.sample_index = s.sample_index;
+    if (before != proto::Mode::Running && !d.first &&
+        static_cast<std::int16_t>(static_cast<std::uint16_t>(s.sample_index - last_sent_index_)) <= 0) {
+      cmd.sample_index = static_cast<std::uint16_t>(last_sent_index_ + 1U);
+    }
     cmd.count = static_cast<std::uint8_t>(kNumThrusters);
     typename Allocator::Forces applied;
     for (std::size_t i = 0; i < kNumThrusters; ++i) {

@@ -29,9 +29,11 @@
 //      clock period than the one before. The last of them is acted on at step kc(now): the
 //      reference continues with the controller's clock. One replayed sample, a source stuck on
 //      one index and a burst of garbage never qualify.
-//   5. Failsafe zero command sets are numbered after the last set sent (+1 each), and since
-//      L <= N - 2 every sample fresh after an outage has an index above the last zero set's, so
-//      a receiver following the protocol never drops the real commands after a recovery.
+//   5. Failsafe zero command sets are numbered as the sample the navigation is at on the
+//      controller's clock (strictly after the last set sent); the first real set after a
+//      recovery answers its sample, or carries the next index where a zero set already used that
+//      one (a recovery sample up to L periods late), so a receiver following the protocol never
+//      drops the real commands after a recovery. L <= N - 2 keeps that case to the first set.
 //   6. The E2E alive-counter step accepted is N + L, at most 14: the first sample after N - 1
 //      lost ones, by a sender that was L periods late before, is in sequence. Beyond the timeout
 //      the sequences restart (SensorSampleAssembler::resetSequences), so the E2E tolerance and

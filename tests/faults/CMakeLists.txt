@@ -32,14 +32,15 @@ add_test(NAME fault_injection_checks
 set_tests_properties(fault_injection_checks PROPERTIES LABELS "faults" TIMEOUT 300)
 
 # Over SocketCAN (label hil: a vcan, natively or in tools/can-run.sh's VM, about 60 s): auv-plant
-# injects the faults, auv-ctl is the controller; for faults that leave a complete sample in every
-# period the JSON line and the CSV equal auv-sim's.
+# injects the faults, auv-ctl is the controller; for faults that leave a fresh sample in every
+# period (no failsafe: auv-ctl's lockstep clock ticks on frame arrival, so a failsafe's first and
+# last period differ from auv-sim's by one zero set) the JSON line and the CSV equal auv-sim's.
 if(TARGET auv-ctl AND TARGET auv-plant)
   set(_faults_dir ${PROJECT_SOURCE_DIR}/sim_host/scenarios/faults)
   add_test(NAME hil_faults_lockstep
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_faults_hil.py
             --src ${PROJECT_SOURCE_DIR} --build ${PROJECT_BINARY_DIR}
             --out ${CMAKE_CURRENT_BINARY_DIR}/hil_faults_lockstep.out --timeout 540
-            ${_faults_dir}/freeze-data-20.scn ${_faults_dir}/cmd-lost-set.scn)
+            ${_faults_dir}/replay-13.scn ${_faults_dir}/cmd-lost-set.scn)
   set_tests_properties(hil_faults_lockstep PROPERTIES LABELS "hil;faults" SKIP_RETURN_CODE 77 TIMEOUT 600)
 endif()

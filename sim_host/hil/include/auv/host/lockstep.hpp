@@ -86,7 +86,11 @@ class LockstepFeeder {
     }
     call_us_ = time_.nowUs();
     const bool stepped = task_.onFrame(f, call_us_);
-    if (stepped) {
+    // Out of Running (a failsafe, e.g. for a stuck source) no step answers the sample: the tick
+    // sends the period's zero set now, as auv-sim's loop does, instead of when the next sample
+    // begins (a lockstep plant waits for an answer before it sends that one). Ticks are
+    // idempotent within a period.
+    if (stepped || task_.mode() == proto::Mode::Failsafe) {
       task_.onTick(call_us_);
       ticked_ = true;
     }

@@ -19,7 +19,7 @@ How a run works: each worker copies the source tree once into WORK/worker-N/tree
 knows, tracked or untracked, without build/), configures WORK/worker-N/tree/build/host with the
 host preset and ccache, builds it and runs the fast suite unmutated (the baseline must pass).
 Then per mutant: replace the occurrence, rebuild incrementally (only what depends on the file),
-run the fast tests (`ctest -LE "hil|target|lint|mutation"`) whose programs that rebuild changed,
+run the fast tests (`ctest -LE "hil|target|lint|mutation|fuzz|sanitize|package"`) whose programs that rebuild changed,
 with a timeout, and put the file back. A test whose programs did not change runs exactly the
 baseline's code and cannot notice the mutant; a test that names no program of the build tree
 (a script reading only sources, e.g. busload.py) runs in the baseline only. A worker takes the
@@ -59,7 +59,7 @@ COLUMNS = ["id", "file", "occurrence", "expect", "pattern", "replacement", "why"
 EXPECTS = ("kill", "equivalent")
 # The fast suite: every host test but those that need a VM or QEMU, the linters and this
 # campaign itself (its label regex also matches the smoke subset's mutation_smoke).
-FAST_EXCLUDE = "hil|target|lint|mutation"
+FAST_EXCLUDE = "hil|target|lint|mutation|fuzz|sanitize|package"
 
 KILLED, SURVIVED, EQUIVALENT = "killed", "survived", "equivalent"
 NO_BUILD, NOT_FOUND = "did not build", "pattern not found"

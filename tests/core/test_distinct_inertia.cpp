@@ -2,7 +2,7 @@
 // The decoupling map (core/include/auv/core/decoupling.hpp) with an inertia whose five entries
 // are all different. The paper's Table 1 has m22 = m33 and m55 = m66, so a map that uses one
 // for the other gives the same numbers there; here every entry is distinct, and both maps are
-// checked against B built independently from its definition (SPEC.md section 2):
+// checked against B built independently from its definition (docs/design.md, section 2):
 //   B = blockdiag(R(theta, psi) diag(1/m11, 1/m22, 1/m33), 1/m55, 1/(m66 cos(theta)))
 // with R = Rz(psi) Ry(theta), and against each other (B B^-1 = I).
 #include <cmath>

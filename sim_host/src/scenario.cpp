@@ -14,6 +14,7 @@
 #include <cstdio>
 
 #include "auv/app/freshness.hpp"
+#include "auv/sim/task_config.hpp"
 #include "auv/core/paper_params.hpp"
 #include "auv/sim/input_file.hpp"
 #include "auv/sim/scenario_limits.hpp"
@@ -216,13 +217,7 @@ bool checkSimulatorLimits(const Scenario& s, Violation& v) {
     return bad("duration_s", "plant_step_s",
                "duration_s / plant_step_s exceeds " + num(kMaxPlantSteps) + " plant steps");
   // The freshness parameters must agree with each other (firmware/app freshness.hpp).
-  app::FreshnessConfig f;
-  f.period_us = static_cast<std::uint32_t>(h_us);
-  f.timeout_periods = static_cast<std::uint16_t>(s.sensor_timeout_periods);
-  f.max_latency_periods = static_cast<std::uint16_t>(s.max_latency_periods);
-  f.restart_confirm_samples = static_cast<std::uint16_t>(s.restart_confirm_samples);
-  f.coast_max_periods = static_cast<std::uint16_t>(s.coast_max_periods);
-  switch (app::validate(f)) {
+  switch (app::validate(app::freshnessOf(taskConfigFromScenario<double>(s, LawKind::kNtsm)))) {
     case app::FreshnessError::kOk:
     case app::FreshnessError::kPeriod:  // checked above
       break;

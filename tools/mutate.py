@@ -18,9 +18,14 @@ file with the reason why it holds nothing to mutate).
 How a run works: each worker copies the source tree once into WORK/worker-N/tree (the files git
 knows, tracked or untracked, without build/), configures WORK/worker-N/tree/build/host with the
 host preset and ccache, builds it and runs the fast suite unmutated (the baseline must pass).
-Then per mutant: replace the occurrence, rebuild incrementally (only what depends on the file),
-run the fast tests (`ctest -LE "hil|target|lint|mutation|fuzz|sanitize|package"`) whose programs that rebuild changed,
-with a timeout, and put the file back. A test whose programs did not change runs exactly the
+Then per mutant: replace the occurrence and look for the first failing fast test
+(`ctest -LE "hil|target|lint|mutation|fuzz|sanitize|package"`) in two stages. Stage 1 builds,
+one at a time, the test programs that depend on the mutated file (through their own objects or
+the static libraries they link), the ones that killed earlier mutants of the file first, then the
+cheapest to rebuild, and runs each one's tests as soon as it is built: the first failure kills
+the mutant, and the rest of the tree is not rebuilt. Stage 2, only for a mutant stage 1 did not
+kill, rebuilds everything and runs the fast tests whose programs that rebuild changed and that
+stage 1 did not run already. Then the file is put back. A test whose programs did not change runs exactly the
 baseline's code and cannot notice the mutant; a test that names no program of the build tree
 (a script reading only sources, e.g. busload.py) runs in the baseline only. A worker takes the
 mutants of one file in a row, so the restoring rebuild is skipped (the next mutant of the same
@@ -40,6 +45,7 @@ Progress goes to stderr; the table to REPORT/mutation.md and REPORT/mutation.jso
 """
 import argparse
 import fnmatch
+import hashlib
 import json
 import os
 import queue
@@ -237,6 +243,7 @@ class Worker:
         self.tests = self.list_tests()
         if not self.tests:
             return "no fast tests found (ctest --show-only failed or listed none)"
+        self.map_targets()
         t0 = time.monotonic()
         failed, out = self.run_suite(self.args.build_timeout, sorted(self.tests))
         self.baseline_s = time.monotonic() - t0
@@ -259,6 +266,53 @@ class Worker:
             args = [a for a in t.get("command", []) if a.startswith(build)]
             tests[t["name"]] = args
         return tests
+
+    def map_targets(self):
+        """What stage 1 needs: the objects of every target (their dependency files), the static
+        libraries each target links, and the tests that run exactly one program of the tree
+        (a target of the same name)."""
+        self.objects = {}  # target -> [dependency file of each of its objects]
+        self.links = {}    # target -> [library targets it links]
+        for d in self.build.rglob("CMakeFiles/*.dir"):
+            t = d.name[:-len(".dir")]
+            self.objects[t] = list(d.rglob("*.o.d"))
+            link = d / "link.txt"
+            libs = []
+            if link.is_file():
+                for word in link.read_text(errors="replace").split():
+                    name = Path(word).name
+                    if word.endswith(".a") and name.startswith("lib") and not word.startswith("/usr"):
+                        libs.append(name[3:-2])
+            self.links[t] = libs
+        self.unit_tests = {}  # target -> [test names]
+        for name, args in self.tests.items():
+            progs = [Path(a).name for a in args if Path(a).is_file() and os.access(a, os.X_OK)]
+            if len(progs) == 1 and len(args) == 1 and progs[0] in self.objects:
+                self.unit_tests.setdefault(progs[0], []).append(name)
+        self.dep_cache = {}
+
+    def dependents(self, rel):
+        """{test program target: objects of it (own or in a linked library) that include rel}."""
+        if rel in self.dep_cache:
+            return self.dep_cache[rel]
+        tail = "/" + rel
+        own = {}
+        for t, deps in self.objects.items():
+            n = 0
+            for dep in deps:
+                try:
+                    if tail in dep.read_text(errors="replace"):
+                        n += 1
+                except OSError:
+                    pass
+            own[t] = n
+        out = {}
+        for t in self.unit_tests:
+            n = own.get(t, 0) + sum(own.get(lib, 0) for lib in self.links.get(t, []))
+            if n:
+                out[t] = n
+        self.dep_cache[rel] = out
+        return out
 
     def stamps(self):
         """mtime of every build-tree file the fast tests name, and of the newest file under
@@ -285,15 +339,15 @@ class Worker:
         changed = {a for a in after if after[a] != before.get(a)}
         return sorted(n for n, args in self.tests.items() if any(a in changed for a in args))
 
-    def build_tree(self):
+    def build_tree(self, targets=None):
         cmd = ["cmake", "--build", str(self.build), "-j", str(self.build_jobs)]
-        for t in self.args.targets:
+        for t in (targets if targets is not None else self.args.targets):
             cmd += ["--target", t]
         return run(cmd, self.tree, self.args.build_timeout, self.env)
 
-    def run_suite(self, timeout_s, names):
+    def run_suite(self, timeout_s, names, stop_on_failure=False):
         """Names of the failed tests among names ([] if all passed; ['timeout'] if the suite
-        hung)."""
+        hung). stop_on_failure: ctest stops after the first failure (enough to kill a mutant)."""
         if not names:
             return [], ""
         failed_log = self.build / "Testing" / "Temporary" / "LastTestsFailed.log"
@@ -302,6 +356,8 @@ class Worker:
         regex = "^(" + "|".join(re.escape(n) for n in names) + ")$"
         cmd = ["ctest", "--test-dir", str(self.build), "-LE", FAST_EXCLUDE, "-R", regex,
                "--timeout", str(int(timeout_s)), "--no-tests=error", "-j", str(self.build_jobs)]
+        if stop_on_failure:
+            cmd.append("--stop-on-failure")
         rc, out = run(cmd, self.tree, timeout_s + 30, self.env)
         if rc is None:
             return ["timeout"], out
@@ -331,24 +387,59 @@ class Worker:
         self.dirty.write_text(m["file"])
         target.write_text(mutated, encoding="utf-8")
         before = self.stamps()
-        t0 = time.monotonic()
-        rc, out = self.build_tree()
-        build_s = time.monotonic() - t0
-        if rc != 0:
+        res = {"build_s": 0.0, "test_s": 0.0, "tests_run": 0}
+
+        def no_build(out):
             first_error = next((ln for ln in out.splitlines() if "error" in ln), out[-300:])
-            return {"outcome": NO_BUILD, "detail": first_error.strip()[:300],
-                    "build_s": round(build_s, 1)}, (target, original)
-        t1 = time.monotonic()
-        names = self.affected(before)
-        failed, _ = self.run_suite(self.args.timeout, names)
-        test_s = time.monotonic() - t1
-        res = {"build_s": round(build_s, 1), "test_s": round(test_s, 1), "tests_run": len(names)}
+            res.update(outcome=NO_BUILD, detail=first_error.strip()[:300])
+            return res, (target, original)
+
+        def timed(key, fn, *a, **kw):
+            t0 = time.monotonic()
+            r = fn(*a, **kw)
+            res[key] = round(res[key] + time.monotonic() - t0, 1)
+            return r
+
+        res["file_sha1"] = hashlib.sha1(original.encode()).hexdigest()
+        ran = set()
+        if not self.args.targets:  # the smoke subset names its targets: no stage 1 there
+            for prog in self.stage1_order(m["file"]):
+                rc, out = timed("build_s", self.build_tree, [prog])
+                if rc != 0:
+                    return no_build(out)
+                names = self.unit_tests[prog]
+                ran.update(names)
+                res["tests_run"] += len(names)
+                failed, _ = timed("test_s", self.run_suite, self.args.timeout, names, True)
+                if failed:
+                    self.learn(m["file"], failed)
+                    res.update(outcome=KILLED, killed_by=failed, stage=1)
+                    return res, (target, original)
+        rc, out = timed("build_s", self.build_tree)
+        if rc != 0:
+            return no_build(out)
+        names = [n for n in self.affected(before) if n not in ran]
+        res["tests_run"] += len(names)
+        failed, _ = timed("test_s", self.run_suite, self.args.timeout, names, True)
         if failed:
-            res["outcome"] = KILLED
-            res["killed_by"] = failed
+            res.update(outcome=KILLED, killed_by=failed, stage=2)
         else:
             res["outcome"] = EQUIVALENT if m["expect"] == "equivalent" else SURVIVED
         return res, (target, original)
+
+    def stage1_order(self, rel):
+        """The test programs depending on rel: the ones that killed mutants of rel before first
+        (most kills first), then the fewest objects to rebuild."""
+        deps = self.dependents(rel)
+        kills = self.killers.get(rel, {})
+        score = {t: sum(kills.get(n, 0) for n in self.unit_tests[t]) for t in deps}
+        return sorted(deps, key=lambda t: (-score[t], deps[t], t))
+
+    def learn(self, rel, failed):
+        with self.killers_lock:
+            per = self.killers.setdefault(rel, {})
+            for name in failed:
+                per[name.split(" ")[0]] = per.get(name.split(" ")[0], 0) + 1
 
     def finish(self, pending_restore):
         """Puts the last mutated file back. Its objects are still the mutant's: the next run
@@ -429,6 +520,47 @@ def schedule(mutants, jobs, first):
     return head + tail
 
 
+def previous_killers(report_dir):
+    """{file: {test name: kills}} from the last report in report_dir, so that a second run
+    builds the likely killer of each file first."""
+    out = {}
+    try:
+        data = json.loads((report_dir / "mutation.json").read_text())
+    except (OSError, ValueError):
+        return out
+    for r in data.get("mutants", []):
+        for name in r.get("killed_by", []) if r.get("outcome") == KILLED else []:
+            per = out.setdefault(r.get("file", ""), {})
+            test = name.split(" ")[0]
+            per[test] = per.get(test, 0) + 1
+    return out
+
+
+def resumed(report_dir, selected, skip):
+    """{id: result} of the last report's final verdicts for the selected mutants (not in skip)
+    whose file has the content it had when the verdict was taken."""
+    try:
+        data = json.loads((report_dir / "mutation.json").read_text())
+    except (OSError, ValueError):
+        return {}
+    last = {r["id"]: r for r in data.get("mutants", [])}
+    final = (KILLED, SURVIVED, EQUIVALENT, NO_BUILD)
+    out = {}
+    for m in selected:
+        r = last.get(m["id"])
+        if m["id"] in skip or not r or r.get("outcome") not in final or "file_sha1" not in r:
+            continue
+        if r.get("expect") != m["expect"]:
+            continue
+        text = (ROOT / m["file"]).read_text(encoding="utf-8")
+        if hashlib.sha1(text.encode()).hexdigest() == r["file_sha1"]:
+            out[m["id"]] = {k: v for k, v in r.items() if k not in ("id", "file", "expect", "why")}
+            if m["expect"] == "equivalent" and out[m["id"]]["outcome"] == SURVIVED:
+                out[m["id"]]["outcome"] = EQUIVALENT
+            out[m["id"]]["resumed"] = True
+    return out
+
+
 def summarise(mutants, results):
     counts = {k: 0 for k in (KILLED, SURVIVED, EQUIVALENT, NO_BUILD, NOT_FOUND, NOT_RUN)}
     wrong_equivalent = []
@@ -489,6 +621,9 @@ def parse_args(argv):
     p.add_argument("--targets", default="",
                    help="comma-separated build targets instead of all (with --tests)")
     p.add_argument("--tests", default="", help="ctest -R regex: run only these fast tests")
+    p.add_argument("--resume", action="store_true",
+                   help="keep the verdicts of the last report (REPORT/mutation.json) for mutants "
+                   "whose file is unchanged since, and run only the others")
     p.add_argument("--first", default="",
                    help="comma-separated mutant ids to run before the others")
     p.add_argument("--catalogue", default=str(CATALOGUE_DIR), help="catalogue directory")
@@ -546,14 +681,23 @@ def main(argv):
               f"{len(problems)} coverage problems", flush=True)
         return 1 if bad or problems else 0
 
+    report_dir = Path(args.report) if args.report else Path(args.work) / "report"
     results = check_patterns(selected)
+    if args.resume:
+        kept = resumed(report_dir, selected, results)
+        log(f"mutate.py: --resume keeps {len(kept)} verdicts of {report_dir / 'mutation.json'}")
+        results.update(kept)
     runnable = [m for m in selected if m["id"] not in results]
+    if not runnable:
+        log("mutate.py: nothing left to run")
     jobs = max(1, min(args.jobs, len(runnable)))
     args.jobs = jobs
     build_jobs = max(1, (os.cpu_count() or 1) // jobs)
     started = time.monotonic()
-    log(f"mutate.py: {len(selected)} mutants ({len(results)} pattern not found), {jobs} workers, "
-        f"work dir {args.work}")
+    n_missing = sum(1 for r in results.values() if r["outcome"] == NOT_FOUND)
+    log(f"mutate.py: {len(selected)} mutants ({n_missing} pattern not found, "
+        f"{len(selected) - len(runnable) - n_missing} resumed), {len(runnable)} to run, "
+        f"{jobs} workers, work dir {args.work}")
 
     batches = queue.Queue()
     first = {x for x in args.first.split(",") if x}
@@ -589,8 +733,10 @@ def main(argv):
                         f"({time.monotonic() - t0:.0f} s, worker {w.index})")
         w.finish(pending)
 
-    report_dir = Path(args.report) if args.report else Path(args.work) / "report"
-    workers = [Worker(i, args, build_jobs) for i in range(jobs)]
+    workers = [Worker(i, args, build_jobs) for i in range(jobs if runnable else 0)]
+    killers, killers_lock = previous_killers(report_dir), threading.Lock()
+    for w in workers:
+        w.killers, w.killers_lock = killers, killers_lock
     threads = [threading.Thread(target=work, args=(w,)) for w in workers]
     for t in threads:
         t.start()

@@ -29,3 +29,9 @@ if(TARGET auv-plant AND TARGET auv-replay)
             $<TARGET_FILE:auv-sim> $<TARGET_FILE:auv-plant> $<TARGET_FILE:auv-replay>)
   set_tests_properties(cli_arg_edges PROPERTIES LABELS "cli" TIMEOUT 120)
 endif()
+# tools/auv-log reads auv-sim's bus log with the DBC alone: same values as auv-sim's CSV, the
+# E2E verdict of every planted fault, exit 2 on bad input.
+add_test(NAME auv_log_cli
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_auv_log.py
+          ${PROJECT_SOURCE_DIR}/tools/auv-log $<TARGET_FILE:auv-sim> ${CMAKE_CURRENT_BINARY_DIR}/auv_log)
+set_tests_properties(auv_log_cli PROPERTIES LABELS "cli" TIMEOUT 300)

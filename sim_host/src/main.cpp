@@ -43,7 +43,9 @@ options:
   --json                    print one JSON object per case on stdout instead of the table
   --log DIR                 also write every bus frame of each case to
                             DIR/<scenario>_<controller>_<scalar>.log (candump -L format,
-                            for auv-replay)
+                            for auv-replay, auv-log and canplayer)
+  --log-iface NAME          interface name written into the log (default mem0); give the
+                            bus's (e.g. vcan0) to replay it there with canplayer -I
   -h, --help                this text
 
 exit status: 0 success, 1 a run failed (the control task did not start, the plant
@@ -51,6 +53,17 @@ diverged: JSON "status" says which, its figures are null) or an output failed, 2
 (including a value the chosen --scalar cannot represent; docs/configuration.md).
 scenario keys: see README.md "Scenario files"; shipped: %s
 )", AUV_SCENARIO_DIR);
+}
+
+// Linux's IFNAMSIZ is 16 with the terminating zero; candump's log syntax ends the name at a space.
+bool validInterfaceName(const std::string& name) {
+  if (name.empty() || name.size() > 15U) return false;
+  for (char c : name) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+                    c == '-' || c == '.';
+    if (!ok) return false;
+  }
+  return true;
 }
 
 [[noreturn]] void badInput(const std::string& msg) {
@@ -83,6 +96,7 @@ int main(int argc, char** argv) {
   ScalarKind scalar = ScalarKind::kDouble;
   std::string out_dir = "out";
   std::string log_dir;
+  std::string log_iface = "mem0";
   bool json = false, plots = true;
   std::vector<std::string> files;
 
@@ -102,6 +116,11 @@ int main(int argc, char** argv) {
     } else if (a == "--log") {
       log_dir = arg.value("--log");
       if (log_dir.empty()) badInput("--log needs a folder name");
+    } else if (a == "--log-iface") {
+      log_iface = arg.value("--log-iface");
+      if (!validInterfaceName(log_iface)) {
+        badInput("--log-iface needs an interface name of 1 to 15 letters, digits, '_', '-' or '.'");
+      }
     } else if (a == "--json") {
       json = true;
     } else if (a == "--no-plots") {
@@ -150,7 +169,7 @@ int main(int argc, char** argv) {
       const std::string stem = s.name + "_" + lawName(l) + "_" + scalarName(scalar);
       bool log_ok = true;
       CaseResult r = log_dir.empty() ? runCase(s, l, scalar)
-                                     : runCaseLogged(s, l, scalar, log_dir + "/" + stem + ".log", log_ok);
+                                     : runCaseLogged(s, l, scalar, log_dir + "/" + stem + ".log", log_ok, log_iface);
       if (r.status != RunStatus::kOk) {
         std::fprintf(stderr, "auv-sim: error: %s / %s / %s: %s\n", s.name.c_str(), lawName(l),
                      scalarName(scalar),

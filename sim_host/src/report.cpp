@@ -63,22 +63,23 @@ namespace {
 
 class CandumpTap final : public IFrameTap {
  public:
-  explicit CandumpTap(std::FILE* log) : log_(log) {}
+  CandumpTap(std::FILE* log, std::string iface) : log_(log), iface_(std::move(iface)) {}
   ~CandumpTap() = default;
   void onFrame(std::uint64_t now_us, const CanFrame& f) override {
-    if (log_ != nullptr) (void)std::fputs(host::formatCandumpLine(now_us, "mem0", f).c_str(), log_);
+    if (log_ != nullptr) (void)std::fputs(host::formatCandumpLine(now_us, iface_, f).c_str(), log_);
   }
 
  private:
   std::FILE* log_;
+  std::string iface_;
 };
 
 }  // namespace
 
 CaseResult runCaseLogged(const Scenario& sc, LawKind law, ScalarKind scalar, const std::string& log_path,
-                         bool& log_ok) {
+                         bool& log_ok, const std::string& iface) {
   std::FILE* log = std::fopen(log_path.c_str(), "w");
-  CandumpTap tap(log);
+  CandumpTap tap(log, iface);
   CaseResult r = runCase(sc, law, scalar, &tap);
   log_ok = log != nullptr && std::fclose(log) == 0;
   return r;

@@ -129,6 +129,17 @@ def main(argv):
             p = work / "fig" / f"case{suffix}"
             check(p.is_file() and p.stat().st_size > 1000, f"figure {p.name} missing")
 
+    # A log for a real bus: the interface name canplayer -I maps frames onto.
+    r = run([sim, "--controller", "ntsm", "--no-plots", "--out", work / "sim2", "--log", work / "log2",
+             "--log-iface", "vcan7", scn])
+    check(r.returncode == 0, f"auv-sim --log-iface exit {r.returncode}: {r.stderr}")
+    r = run([tool, "csv", work / "log2" / "logcheck_ntsm_double.log", "--out", work / "csv2"])
+    ifaces = {x["iface"] for x in rows(work / "csv2" / "NavPosX.csv")} if r.returncode == 0 else set()
+    check(ifaces == {"vcan7"}, f"--log-iface vcan7 wrote {ifaces}")
+    for name in ("", "a b", "x" * 16, "vcan0#"):
+        r = run([sim, "--log", work / "log3", "--log-iface", name, scn])
+        check(r.returncode == 2 and "--log-iface" in r.stderr, f"--log-iface {name!r}: exit {r.returncode}")
+
     # Bad input: exit 2 and one line naming the problem, never a traceback.
     garbage = work / "garbage.log"
     garbage.write_text("(0000000000.000000) mem0 100#B000000000000000\nthis is not candump\n")

@@ -30,10 +30,12 @@ std::string metricsFooter(const std::vector<Scenario>& scenarios);
 std::string plotMetricsOptions(const Scenario& sc);
 
 /// runCase() that also writes every frame pushed on the in-memory bus, by the plant node and by
-/// the control task, to log_path in candump -L format (interface "mem0", timestamp = the
-/// sample's lockstep time). Same frames, same order of calls and same result as runCase().
-/// log_ok is false if the log could not be written (the run still happens).
+/// the control task, to log_path in candump -L format (interface iface, a valid Linux interface
+/// name, so that `canplayer -I log` replays it onto that bus; timestamp = the sample's lockstep
+/// time from 0, which canplayer replays at the recorded spacing). Same frames, same order of
+/// calls and same result as runCase(). log_ok is false if the log could not be written (the
+/// run still happens).
 CaseResult runCaseLogged(const Scenario& sc, LawKind law, ScalarKind scalar, const std::string& log_path,
-                         bool& log_ok);
+                         bool& log_ok, const std::string& iface = "mem0");
 
 }  // namespace auv::sim

@@ -83,6 +83,21 @@ TEST(ParserBounds, SensorTimeoutIsAWholeNumberOfPeriodsFromTheLatencyBoundPlus2T
   DOUBLES_EQUAL(1000.0, s.sensor_timeout_periods, 0.0);
 }
 
+// Samples in sequence a restarted navigation node must send before it is taken again: 2..16
+// (docs/protocol.md, Freshness).
+TEST(ParserBounds, RestartConfirmationIsAWholeNumberOfSamplesFrom2To16) {
+  const char* key = "controller.restart_confirm_samples";
+  line(key, "0", false);
+  line(key, "1", false);
+  line(key, "2", true);
+  line(key, "16", true);
+  line(key, "17", false);
+  line(key, "2.5", false);
+  Scenario s;
+  accepts(std::string(key) + " = 16\n", s);
+  DOUBLES_EQUAL(16.0, s.restart_confirm_samples, 0.0);
+}
+
 // NTSM lambda "in (1, 2)", open at both ends, in every channel.
 TEST(ParserBounds, LambdaIsTheOpenInterval1To2InEveryChannel) {
   for (const char* ch : {"x", "y", "z", "theta", "psi"}) {

@@ -18,14 +18,15 @@ file with the reason why it holds nothing to mutate).
 How a run works: each worker copies the source tree once into WORK/worker-N/tree (the files git
 knows, tracked or untracked, without build/), configures WORK/worker-N/tree/build/host with the
 host preset and ccache, builds it and runs the fast suite unmutated (the baseline must pass).
-Then per mutant: replace the occurrence and look for the first failing fast test
-(`ctest -LE "hil|target|lint|mutation|fuzz|sanitize|package"`) in two stages. Stage 1 builds,
-one at a time, the test programs that depend on the mutated file (through their own objects or
-the static libraries they link), the ones that killed earlier mutants of the file first, then the
-cheapest to rebuild, and runs each one's tests as soon as it is built: the first failure kills
-the mutant, and the rest of the tree is not rebuilt. Stage 2, only for a mutant stage 1 did not
-kill, rebuilds everything and runs the fast tests whose programs that rebuild changed and that
-stage 1 did not run already. Then the file is put back. A test whose programs did not change runs exactly the
+Then per mutant: replace the occurrence and look for the first failing fast test (`ctest -LE
+"hil|target|lint|mutation|fuzz|sanitize|package"`) in two stages. Stage 1 builds, one at a time,
+the test programs that depend on the mutated file (through their own objects or the static
+libraries they link), the ones that killed earlier mutants of the file first, then those whose
+own sources include the file or its header, then the cheapest to rebuild, and runs each one's
+tests as soon as it is built: the first failure kills the mutant, and the rest of the tree is
+not rebuilt. Stage 2, only for a mutant stage 1 did not kill, rebuilds everything and runs the
+fast tests whose programs that rebuild changed and that stage 1 did not run already.
+Then the file is put back. A test whose programs did not change runs exactly the
 baseline's code and cannot notice the mutant; a test that names no program of the build tree
 (a script reading only sources, e.g. busload.py) runs in the baseline only. A worker takes the
 mutants of one file in a row, so the restoring rebuild is skipped (the next mutant of the same
@@ -292,25 +293,28 @@ class Worker:
         self.dep_cache = {}
 
     def dependents(self, rel):
-        """{test program target: objects of it (own or in a linked library) that include rel}."""
+        """{test program target: (objects of it, own or in a linked library, that include rel;
+        whether its own objects include rel or rel's header, i.e. it tests that module)}."""
         if rel in self.dep_cache:
             return self.dep_cache[rel]
         tail = "/" + rel
-        own = {}
+        header = "/" + Path(rel).stem + ".hpp"
+        own, direct = {}, {}
         for t, deps in self.objects.items():
-            n = 0
+            n, d = 0, False
             for dep in deps:
                 try:
-                    if tail in dep.read_text(errors="replace"):
-                        n += 1
+                    text = dep.read_text(errors="replace")
                 except OSError:
-                    pass
-            own[t] = n
+                    continue
+                n += tail in text
+                d = d or tail in text or header in text
+            own[t], direct[t] = n, d
         out = {}
         for t in self.unit_tests:
             n = own.get(t, 0) + sum(own.get(lib, 0) for lib in self.links.get(t, []))
             if n:
-                out[t] = n
+                out[t] = (n, direct.get(t, False))
         self.dep_cache[rel] = out
         return out
 
@@ -429,11 +433,12 @@ class Worker:
 
     def stage1_order(self, rel):
         """The test programs depending on rel: the ones that killed mutants of rel before first
-        (most kills first), then the fewest objects to rebuild."""
+        (most kills first), then those that test rel's module directly (their own sources
+        include it or its header), then the fewest objects to rebuild."""
         deps = self.dependents(rel)
         kills = self.killers.get(rel, {})
         score = {t: sum(kills.get(n, 0) for n in self.unit_tests[t]) for t in deps}
-        return sorted(deps, key=lambda t: (-score[t], deps[t], t))
+        return sorted(deps, key=lambda t: (-score[t], not deps[t][1], deps[t][0], t))
 
     def learn(self, rel, failed):
         with self.killers_lock:

@@ -35,3 +35,8 @@ set_tests_properties(busload PROPERTIES LABELS "unit;protocol")
 auv_add_cpputest(NAME test_protocol_bounds
   SOURCES test_assembler_bounds.cpp
   LABELS protocol)
+
+# The telemetry codec (core/include/auv/core/telemetry.hpp): layout, reserved values, receiver.
+auv_add_cpputest(NAME test_telemetry
+  SOURCES test_telemetry.cpp
+  LABELS protocol)

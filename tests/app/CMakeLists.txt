@@ -15,3 +15,6 @@ auv_add_cpputest(NAME test_app_status_bits
 
 # Gap-closing suite of the mutation campaign: the bus <-> scalar conversions at their edges.
 auv_add_cpputest(NAME test_app_scalar_io SOURCES test_scalar_io.cpp LIBS auv_app LABELS app)
+
+# What a telemetry set carries after a step (firmware/app/.../telemetry_source.hpp).
+auv_add_cpputest(NAME test_app_telemetry SOURCES test_telemetry_source.cpp LIBS auv_app LABELS app)

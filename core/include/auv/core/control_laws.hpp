@@ -62,6 +62,13 @@ class NtsmLaw {
   }
 
   T update(const ChannelEstimate<T>& z, const ChannelReference<T>& ref) const {
+    T s{};
+    return update(z, ref, s);
+  }
+
+  /// As update(); also gives the step's sliding variable (0 when the gains are invalid).
+  T update(const ChannelEstimate<T>& z, const ChannelReference<T>& ref, T& sliding) const {
+    sliding = T(0);
     if (!ok_) return T(0);
     const T e = z.z1 - ref.r;
     const T edot = z.z2 - ref.rd;
@@ -70,6 +77,7 @@ class NtsmLaw {
     T p_lambda{}, p_two_minus_lambda{};
     Math<T>::signedPowPair(edot, lambda_, two_minus_lambda_, p_lambda, p_two_minus_lambda);
     const T s = e + inv_beta_ * p_lambda;
+    sliding = s;
     return -(beta_over_lambda_ * p_two_minus_lambda + j_ * s + sigma_ * Math<T>::tanh(s) + z.z3 -
              ref.rdd);
   }

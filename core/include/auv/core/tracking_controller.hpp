@@ -81,6 +81,7 @@ class TrackingController {
     heading_.reset();
     u_applied_.setZero();
     attitude_ = makeAttitude(T(0), T(0), cfg_.pitch_limit_rad);
+    sliding_.setZero();
   }
 
   /// A measurement with a non-finite field is rejected before it reaches any state: the
@@ -138,7 +139,7 @@ class TrackingController {
       }
       const ChannelEstimate<T> z{leso_[i].z1(), leso_[i].z2(), leso_[i].z3()};
       const ChannelReference<T> r = ref.channel(i);
-      out.u_virtual(k) = cfg_.law == LawKind::kNtsm ? ntsm_[i].update(z, r) : ladrc_[i].update(z, r);
+      out.u_virtual(k) = cfg_.law == LawKind::kNtsm ? ntsm_[i].update(z, r, sliding_(k)) : ladrc_[i].update(z, r);
     }
     attitude_ = makeAttitude(m.theta_rad, m.psi_rad, cfg_.pitch_limit_rad);
     if (attitude_.pitch_guarded) out.status |= kStatusPitchGuarded;
@@ -168,6 +169,10 @@ class TrackingController {
   const Leso<T>& observer(std::size_t channel) const { return leso_[channel]; }
   const ControllerConfig<T>& config() const { return cfg_; }
   const Vec5<T>& appliedVirtualControl() const { return u_applied_; }
+  /// The NTSM law's sliding variable s of each channel at the last update() or resume() (m or
+  /// rad); 0 before the first, and always 0 under LADRC, which has none (hasSlidingVariable()).
+  const Vec5<T>& slidingVariables() const { return sliding_; }
+  bool hasSlidingVariable() const { return cfg_.law == LawKind::kNtsm; }
 
  private:
   ControllerConfig<T> cfg_;
@@ -177,6 +182,7 @@ class TrackingController {
   LadrcLaw<T> ladrc_[kNumChannels];
   HeadingUnwrapper<T> heading_;
   Vec5<T> u_applied_;
+  Vec5<T> sliding_ = Vec5<T>::Zero();
   Attitude<T> attitude_{};
 };
 

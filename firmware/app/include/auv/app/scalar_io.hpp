@@ -25,6 +25,10 @@ struct ScalarIo {
     return static_cast<std::int32_t>(x + h);
   }
   static T fromInt(std::int32_t v) { return static_cast<T>(v); }
+  /// round(x * scale) clamped to [lo, hi]; a non-finite x gives 0. scale > 0.
+  static std::int32_t scaledRound(T x, std::int32_t scale, std::int32_t lo, std::int32_t hi) {
+    return roundClamp(x * static_cast<T>(scale), lo, hi);
+  }
 };
 
 /// Fixed point: integer paths only (the M3 image has no floating point at all).
@@ -56,6 +60,11 @@ struct ScalarIo<Fixed<F>> {
     return r < lo ? lo : (r > hi ? hi : static_cast<std::int32_t>(r));
   }
   static T fromInt(std::int32_t v) { return T(v); }
+  /// round(x * scale) clamped to [lo, hi], in 64-bit integers: x * scale may not fit Q.F.
+  static std::int32_t scaledRound(T x, std::int32_t scale, std::int32_t lo, std::int32_t hi) {
+    const std::int64_t r = T::roundShift(std::int64_t{x.raw()} * scale, F);
+    return r < lo ? lo : (r > hi ? hi : static_cast<std::int32_t>(r));
+  }
 };
 
 }  // namespace auv::app

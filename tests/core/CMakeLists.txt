@@ -9,6 +9,7 @@ auv_add_cpputest(
     test_heading.cpp
     test_trajectory.cpp
     test_tracking_controller.cpp
+    test_pid_law.cpp
   LIBS auv_core
   LABELS core)
 

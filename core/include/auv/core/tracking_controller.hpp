@@ -20,12 +20,15 @@
 #include "auv/core/decoupling.hpp"
 #include "auv/core/heading.hpp"
 #include "auv/core/leso.hpp"
+#include "auv/core/pid_law.hpp"
 #include "auv/core/trajectory.hpp"
 #include "auv/core/types.hpp"
 
 namespace auv {
 
-enum class LawKind : std::uint8_t { kNtsm = 0, kLadrc = 1 };
+/// kNtsm: the paper's NTSM-ADRDC; kLadrc: the LADRC baseline; kPid: the PID cascade users fly
+/// otherwise (ArduSub's), with the observer as its state estimator (pid_law.hpp).
+enum class LawKind : std::uint8_t { kNtsm = 0, kLadrc = 1, kPid = 2 };
 
 template <class T>
 struct ControllerConfig {
@@ -36,6 +39,7 @@ struct ControllerConfig {
   T observer_bw_rad_s;    ///< LESO bandwidth w0, rad/s (> 0), same for all channels
   NtsmGains<T> ntsm[kNumChannels];
   LadrcGains<T> ladrc[kNumChannels];
+  PidGains<T> pid[kNumChannels];
   VehicleInertia<T> inertia;
   T pitch_limit_rad;      ///< decoupling guard, in (0, pi/2)
 };
@@ -69,7 +73,10 @@ class TrackingController {
         ntsm_{NtsmLaw<T>(cfg.ntsm[0]), NtsmLaw<T>(cfg.ntsm[1]), NtsmLaw<T>(cfg.ntsm[2]),
               NtsmLaw<T>(cfg.ntsm[3]), NtsmLaw<T>(cfg.ntsm[4])},
         ladrc_{LadrcLaw<T>(cfg.ladrc[0]), LadrcLaw<T>(cfg.ladrc[1]), LadrcLaw<T>(cfg.ladrc[2]),
-               LadrcLaw<T>(cfg.ladrc[3]), LadrcLaw<T>(cfg.ladrc[4])} {
+               LadrcLaw<T>(cfg.ladrc[3]), LadrcLaw<T>(cfg.ladrc[4])},
+        pid_{PidLaw<T>(cfg.pid[0], cfg.period_s), PidLaw<T>(cfg.pid[1], cfg.period_s),
+             PidLaw<T>(cfg.pid[2], cfg.period_s), PidLaw<T>(cfg.pid[3], cfg.period_s),
+             PidLaw<T>(cfg.pid[4], cfg.period_s)} {
     reset();
   }
 
@@ -82,6 +89,7 @@ class TrackingController {
     u_applied_.setZero();
     attitude_ = makeAttitude(T(0), T(0), cfg_.pitch_limit_rad);
     sliding_.setZero();
+    for (auto& p : pid_) p.reset();
   }
 
   /// A measurement with a non-finite field is rejected before it reaches any state: the
@@ -139,7 +147,12 @@ class TrackingController {
       }
       const ChannelEstimate<T> z{leso_[i].z1(), leso_[i].z2(), leso_[i].z3()};
       const ChannelReference<T> r = ref.channel(i);
-      out.u_virtual(k) = cfg_.law == LawKind::kNtsm ? ntsm_[i].update(z, r, sliding_(k)) : ladrc_[i].update(z, r);
+      switch (cfg_.law) {
+        case LawKind::kNtsm: out.u_virtual(k) = ntsm_[i].update(z, r, sliding_(k)); break;
+        case LawKind::kLadrc: out.u_virtual(k) = ladrc_[i].update(z, r); break;
+        case LawKind::kPid: out.u_virtual(k) = pid_[i].update(z, r, u_applied_(k)); break;
+        default: out.u_virtual(k) = T(0); break;
+      }
     }
     attitude_ = makeAttitude(m.theta_rad, m.psi_rad, cfg_.pitch_limit_rad);
     if (attitude_.pitch_guarded) out.status |= kStatusPitchGuarded;
@@ -180,6 +193,7 @@ class TrackingController {
   Leso<T> leso_[kNumChannels];
   NtsmLaw<T> ntsm_[kNumChannels];
   LadrcLaw<T> ladrc_[kNumChannels];
+  PidLaw<T> pid_[kNumChannels];
   HeadingUnwrapper<T> heading_;
   Vec5<T> u_applied_;
   Vec5<T> sliding_ = Vec5<T>::Zero();

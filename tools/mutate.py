@@ -541,11 +541,11 @@ def previous_killers(report_dir):
     return out
 
 
-def resumed(report_dir, selected, skip):
-    """{id: result} of the last report's final verdicts for the selected mutants (not in skip)
-    whose file has the content it had when the verdict was taken."""
+def resumed(report, selected, skip):
+    """{id: result} of a report's final verdicts (report: its mutation.json) for the selected
+    mutants (not in skip) whose file has the content it had when the verdict was taken."""
     try:
-        data = json.loads((report_dir / "mutation.json").read_text())
+        data = json.loads(Path(report).read_text())
     except (OSError, ValueError):
         return {}
     last = {r["id"]: r for r in data.get("mutants", [])}
@@ -629,6 +629,9 @@ def parse_args(argv):
     p.add_argument("--resume", action="store_true",
                    help="keep the verdicts of the last report (REPORT/mutation.json) for mutants "
                    "whose file is unchanged since, and run only the others")
+    p.add_argument("--resume-from", default="", metavar="JSON,...",
+                   help="also keep the verdicts of these reports (runs split over time or "
+                   "machines; a later file wins); implies --resume")
     p.add_argument("--first", default="",
                    help="comma-separated mutant ids to run before the others")
     p.add_argument("--catalogue", default=str(CATALOGUE_DIR), help="catalogue directory")
@@ -688,9 +691,16 @@ def main(argv):
 
     report_dir = Path(args.report) if args.report else Path(args.work) / "report"
     results = check_patterns(selected)
-    if args.resume:
-        kept = resumed(report_dir, selected, results)
-        log(f"mutate.py: --resume keeps {len(kept)} verdicts of {report_dir / 'mutation.json'}")
+    if args.resume or args.resume_from:
+        sources = [report_dir / "mutation.json"] + [Path(x) for x in args.resume_from.split(",") if x]
+        for src in sources[1:]:
+            if not src.is_file():
+                log(f"mutate.py: --resume-from {src}: no such file")
+                return 2
+        kept = {}
+        for src in sources:
+            kept.update(resumed(src, selected, results))
+        log(f"mutate.py: --resume keeps {len(kept)} verdicts of {', '.join(map(str, sources))}")
         results.update(kept)
     runnable = [m for m in selected if m["id"] not in results]
     if not runnable:

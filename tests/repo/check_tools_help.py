@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: Apache-2.0
-"""Runs every program in tools/ (*.py, *.sh) with --help and checks that the usage is clean:
+"""Runs every program in tools/ (*.py, *.sh, executables without a suffix) with --help and checks that the usage is clean:
 exit 0, nothing on stderr (no import noise), a usage text on stdout, and no line of the file's
 own bookkeeping (the SPDX line, a shell command after the usage comment).
 
@@ -18,8 +18,12 @@ def main():
     if len(sys.argv) != 2 or not os.path.isdir(sys.argv[1]):
         print(__doc__, file=sys.stderr)
         return 2
-    tools = sorted(os.path.join(sys.argv[1], n) for n in os.listdir(sys.argv[1])
-                   if n.endswith((".py", ".sh")))
+    def is_tool(n):
+        p = os.path.join(sys.argv[1], n)
+        # *.py, *.sh, and programs without a suffix (auv-log, auv-supervise): executable files
+        return os.path.isfile(p) and (n.endswith((".py", ".sh")) or ("." not in n and os.access(p, os.X_OK)))
+
+    tools = sorted(os.path.join(sys.argv[1], n) for n in os.listdir(sys.argv[1]) if is_tool(n))
     failures = []
     for t in tools:
         try:

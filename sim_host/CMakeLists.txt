@@ -10,6 +10,11 @@ target_include_directories(auv_sim PUBLIC include)
 target_link_libraries(auv_sim PUBLIC auv_core auv_app auv_hal_memory auv_host_candump)
 auv_host_flags(auv_sim)
 
+# Sensor models of the plant node (noise, bias, random walk, rates, latency, dropouts).
+add_library(auv_sim_sensors STATIC src/sensors.cpp)
+target_include_directories(auv_sim_sensors PUBLIC include)
+auv_host_flags(auv_sim_sensors)
+
 add_executable(auv-sim src/main.cpp)
 target_link_libraries(auv-sim PRIVATE auv_assert_abort)
 target_link_libraries(auv-sim PRIVATE auv_sim)

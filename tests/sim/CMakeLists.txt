@@ -24,3 +24,9 @@ auv_add_cpputest(NAME test_sim_candump
   SOURCES test_candump_parser.cpp
   LIBS auv_host_candump auv_core
   LABELS sim)
+
+# Sensor models of the plant node: statistics, rates, latency, dropouts, seeds.
+auv_add_cpputest(NAME test_sim_sensors
+  SOURCES test_sensors.cpp
+  LIBS auv_sim_sensors
+  LABELS sim)

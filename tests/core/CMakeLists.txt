@@ -23,3 +23,13 @@ auv_add_cpputest(
     test_designed_constants.cpp
   LIBS auv_core
   LABELS core)
+
+# Missions (core/include/auv/core/mission.hpp): the reference generator and every validation
+# rule at its edge, in double, float and Q16.16.
+auv_add_cpputest(
+  NAME test_mission
+  SOURCES
+    test_mission.cpp
+    test_mission_validation.cpp
+  LIBS auv_core
+  LABELS core fixed)

@@ -105,6 +105,21 @@ struct Profile {
     }
     return len + v1 * (t - tt);
   }
+  double v(double t) const {
+    if (t <= 0) return v0;
+    if (t < t1) return v0 + acc * t;
+    if (t < t1 + t2) return vp;
+    const double tt = t1 + t2 + t3;
+    return t < tt ? v1 + acc * (tt - t) : v1;
+  }
+  /// Acceleration along the path; false within margin of a phase change (where it jumps).
+  bool accel(double t, double margin, double& out) const {
+    const double ends[3] = {t1, t1 + t2, t1 + t2 + t3};
+    for (double e : ends)
+      if (std::fabs(t - e) <= margin) return false;
+    out = t < t1 ? acc : t < t1 + t2 ? 0.0 : t < t1 + t2 + t3 ? -acc : 0.0;
+    return true;
+  }
   double v0, v1, acc;
 };
 
@@ -124,11 +139,11 @@ Profile profileOf(const LineCase& c) {
   return p;
 }
 
-// Trapezoid; triangle; moving start and end; a short one (scaled length in Q16.16); one that
-// changes pitch and heading along a diagonal.
+// Trapezoid; triangle; moving start and end; a short one turning a little (its length scaled
+// in Q16.16); one that changes pitch and heading along a diagonal.
 const LineCase kLines[] = {
     {10, 0, 0, 0, 0, 1.0, 0.2, 0, 0},        {0, 1, 0, 0, 0, 2.0, 0.5, 0, 0},
-    {6, -8, 0, 0, 0, 1.0, 0.2, 0.5, 0.3},    {0.03, 0.04, 0, 0, 0, 0.5, 1.0, 0, 0},
+    {6, -8, 0, 0, 0, 1.0, 0.2, 0.5, 0.3},    {0.03, 0.04, 0, 0.01, -0.02, 0.5, 1.0, 0, 0},
     {-4, 3, 12, 0.2, -0.9, 1.5, 0.3, 0, 0},
 };
 
@@ -185,6 +200,10 @@ void checkLineProfile(const LineCase& lc) {
       const double want = start[i] + u[i] * sv;  // past the end: on at v1
       DOUBLES_EQUAL_TEXT(want, mis::d(s.r(i)), tolOf<T>(mag) * 10, where.c_str());
       CHECK_TEXT(std::fabs(mis::d(s.rd(i)) - mis::d(prev.rd(i))) <= lc.amax * 0.01 + tolOf<T>(10), where.c_str());
+      // Rate and acceleration along the profile.
+      DOUBLES_EQUAL_TEXT(u[i] * pr.v(t), mis::d(s.rd(i)), tolOf<T>(10) * 10, where.c_str());
+      double acc = 0;
+      if (pr.accel(t, 0.02, acc)) DOUBLES_EQUAL_TEXT(u[i] * acc, mis::d(s.rdd(i)), tolOf<T>(10), where.c_str());
     }
     if (t >= tt + 0.02 && lc.v1 == 0) {  // past the end in every scalar's duration
       // Arrived and at rest: exactly the end point.

@@ -35,3 +35,9 @@ set_tests_properties(busload PROPERTIES LABELS "unit;protocol")
 auv_add_cpputest(NAME test_protocol_bounds
   SOURCES test_assembler_bounds.cpp
   LABELS protocol)
+
+# Mission transfer (core/include/auv/core/mission_transfer.hpp): records, CRC-32, whole
+# transfers with loss, reordering, duplicates, corruption and timeouts, acks, start command.
+auv_add_cpputest(NAME test_mission_transfer
+  SOURCES test_mission_transfer.cpp
+  LABELS protocol fixed)

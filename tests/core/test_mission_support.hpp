@@ -30,32 +30,26 @@ double d(T x) {
 
 template <class T>
 struct Step;  // n representable values above (n > 0) or below (n < 0) x
-template <>
-struct Step<double> {
-  static double by(double x, int n) {
-    // From 0 to the smallest normal, not a subnormal (which raises FE_UNDERFLOW in the suites).
+/// IEEE types: nextafter, n times; from 0 to the smallest normal, not a subnormal (which raises
+/// FE_UNDERFLOW in the suites).
+template <class F>
+struct IeeeStep {
+  static F by(F x, int n) {
     if (x == 0 && n != 0) {
-      x = n > 0 ? std::numeric_limits<double>::min() : -std::numeric_limits<double>::min();
+      x = n > 0 ? std::numeric_limits<F>::min() : -std::numeric_limits<F>::min();
       n += n > 0 ? -1 : 1;
     }
-    for (; n > 0; --n) x = std::nextafter(x, std::numeric_limits<double>::infinity());
-    for (; n < 0; ++n) x = std::nextafter(x, -std::numeric_limits<double>::infinity());
+    for (; n > 0; --n) x = std::nextafter(x, std::numeric_limits<F>::infinity());
+    for (; n < 0; ++n) x = std::nextafter(x, -std::numeric_limits<F>::infinity());
     return x;
   }
+};
+template <>
+struct Step<double> : IeeeStep<double> {
   static constexpr const char* kName = "double";
 };
 template <>
-struct Step<float> {
-  static float by(float x, int n) {
-    // From 0 to the smallest normal, not a subnormal (which raises FE_UNDERFLOW in the suites).
-    if (x == 0 && n != 0) {
-      x = n > 0 ? std::numeric_limits<float>::min() : -std::numeric_limits<float>::min();
-      n += n > 0 ? -1 : 1;
-    }
-    for (; n > 0; --n) x = std::nextafter(x, std::numeric_limits<float>::infinity());
-    for (; n < 0; ++n) x = std::nextafter(x, -std::numeric_limits<float>::infinity());
-    return x;
-  }
+struct Step<float> : IeeeStep<float> {
   static constexpr const char* kName = "float";
 };
 template <>

@@ -40,3 +40,9 @@ auv_add_cpputest(NAME test_protocol_bounds
 auv_add_cpputest(NAME test_telemetry
   SOURCES test_telemetry.cpp
   LABELS protocol)
+
+# Mission transfer (core/include/auv/core/mission_transfer.hpp): records, CRC-32, whole
+# transfers with loss, reordering, duplicates, corruption and timeouts, acks, start command.
+auv_add_cpputest(NAME test_mission_transfer
+  SOURCES test_mission_transfer.cpp
+  LABELS protocol fixed)

@@ -1,0 +1,12 @@
+# SPDX-License-Identifier: Apache-2.0
+# Parameters over the bus: the ParamReq / ParamAck codec and the binary32 wire value
+# (core/include/auv/core/param_protocol.hpp), the parameter table and the server
+# (firmware/app/include/auv/app/parameters.hpp, param_server.hpp) in every scalar.
+auv_add_cpputest(NAME test_param_protocol
+  SOURCES test_param_protocol.cpp
+  LABELS protocol params)
+
+auv_add_cpputest(NAME test_param_server
+  SOURCES test_param_server.cpp
+  LIBS auv_app
+  LABELS app params)

@@ -29,3 +29,6 @@ if(TARGET auv_hal_socketcan)
   target_link_libraries(auv-plant PRIVATE auv_sim auv_host auv_hal_socketcan auv_hal_posix auv_assert_abort)
   auv_host_flags(auv-plant)
 endif()
+
+# auv-param (the parameter protocol's host tool): its own folder, sim_host/param.
+add_subdirectory(param)

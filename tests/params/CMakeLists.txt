@@ -10,3 +10,11 @@ auv_add_cpputest(NAME test_param_server
   SOURCES test_param_server.cpp
   LIBS auv_app
   LABELS app params)
+
+# auv-param over the in-process bus: list, get, set, every refusal and bad input.
+if(TARGET auv-param)
+  add_test(NAME auv_param_cli
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_auv_param.py
+            $<TARGET_FILE:auv-param> ${CMAKE_CURRENT_BINARY_DIR}/auv_param)
+  set_tests_properties(auv_param_cli PROPERTIES LABELS "cli;params" TIMEOUT 120)
+endif()

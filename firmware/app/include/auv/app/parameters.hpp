@@ -115,7 +115,7 @@ constexpr ParamInfo ntsm(std::uint16_t ch, std::uint16_t g, const char* name) {
   const bool lambda = g == 1U;
   return {static_cast<std::uint16_t>(0x0100U | (ch << 4U) | g),
           name,
-          g <= 1U ? "-" : (g == 2U ? "1/s^2" : "(m|rad)/s^2"),
+          g <= 1U ? "-" : (g == 2U ? "1/s^2" : "u/s^2"),  // u: m (x, y, z) or rad (theta, psi)
           static_cast<ParamField>(g),
           static_cast<std::uint8_t>(ch),
           lambda ? D::kLambdaMin : D::kGainMin,

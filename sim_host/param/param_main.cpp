@@ -82,16 +82,8 @@ exit status: 0 done; 1 refused by the controller (the reason is printed) or no a
   std::exit(kExitBadInput);
 }
 
-std::uint32_t bitsOf(float f) {
-  std::uint32_t b = 0;
-  std::memcpy(&b, &f, sizeof b);
-  return b;
-}
-float floatOf(std::uint32_t b) {
-  float f = 0;
-  std::memcpy(&f, &b, sizeof f);
-  return f;
-}
+std::uint32_t bitsOf(float f) { return proto::wireBits(f); }
+float floatOf(std::uint32_t b) { return proto::wireFloat(b); }
 
 /// %.9g: every binary32 printed so that it reads back as the same binary32.
 std::string show(float v) {

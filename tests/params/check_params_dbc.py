@@ -10,20 +10,15 @@ the ops and reasons of core/include/auv/core/param_protocol.hpp.
 
 Exit 0 pass, 1 fail, 77 skip (canmatrix not importable), 2 usage.
 """
-import logging
 import re
 import struct
 import subprocess
 import sys
 from pathlib import Path
 
-logging.getLogger("canmatrix.formats").setLevel(logging.ERROR)
-try:
-    import canmatrix.formats
-except ImportError as exc:  # pragma: no cover - depends on the machine
-    print(f"SKIP: canmatrix not importable by {sys.executable} ({exc})", file=sys.stderr)
-    sys.exit(77)
-logging.getLogger("canmatrix.formats").setLevel(logging.NOTSET)
+# The DBC checker's own canmatrix import (exit 77 when it is missing) and its E2E CRC.
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "tools"))
+from dbc_check import canmatrix, e2e_crc  # noqa: E402
 
 FAILS = []
 
@@ -32,15 +27,6 @@ def check(cond, msg):
     if not cond:
         FAILS.append(msg)
         print("FAIL:", msg)
-
-
-def crc8(data):
-    crc = 0xFF
-    for b in data:
-        crc ^= b
-        for _ in range(8):
-            crc = ((crc << 1) ^ 0x1D) & 0xFF if crc & 0x80 else (crc << 1) & 0xFF
-    return crc ^ 0xFF
 
 
 def merged_dbc(auv_dbc, params_txt):
@@ -124,7 +110,7 @@ def main(argv):
         check(int(got["AliveCounter"]) == counters[kind], f"{line}: counter")
         counters[kind] = (counters[kind] + 1) % 15
         data_id = int(frame.attributes["E2EDataID"])
-        check(int(got["Crc"]) == crc8(bytes([data_id & 0xFF, data_id >> 8]) + data[1:8]), f"{line}: CRC")
+        check(int(got["Crc"]) == e2e_crc(data_id, data), f"{line}: CRC")
     if FAILS:
         print(f"{len(FAILS)} check(s) failed")
         return 1

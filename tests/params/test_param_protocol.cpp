@@ -15,16 +15,8 @@ namespace proto = auv::proto;
 
 namespace {
 
-std::uint32_t bitsOf(float f) {
-  std::uint32_t b = 0;
-  std::memcpy(&b, &f, sizeof b);
-  return b;
-}
-float floatOf(std::uint32_t b) {
-  float f = 0;
-  std::memcpy(&f, &b, sizeof f);
-  return f;
-}
+std::uint32_t bitsOf(float f) { return proto::wireBits(f); }
+float floatOf(std::uint32_t b) { return proto::wireFloat(b); }
 
 /// A small deterministic generator (xorshift32) for bit patterns.
 struct Bits {

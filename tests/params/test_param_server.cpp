@@ -23,16 +23,8 @@ SimpleString StringFrom(proto::ParamReason r) { return StringFrom(static_cast<in
 
 namespace {
 
-std::uint32_t bitsOf(float f) {
-  std::uint32_t b = 0;
-  std::memcpy(&b, &f, sizeof b);
-  return b;
-}
-float floatOf(std::uint32_t b) {
-  float f = 0;
-  std::memcpy(&f, &b, sizeof f);
-  return f;
-}
+std::uint32_t bitsOf(float f) { return proto::wireBits(f); }
+float floatOf(std::uint32_t b) { return proto::wireFloat(b); }
 /// The neighbouring binary32 values of a finite v, by their bits (std::nextafter raises
 /// FE_UNDERFLOW next to 0, which the test harness reports).
 float nextUp(float v) {
@@ -484,4 +476,80 @@ TEST(ParamServer, RequestSequenceRestartsAfterTheIdleTime) {
   other.len = 8;
   CanFrame out;
   CHECK_FALSE(b.server.onFrame(other, b.cfg, false, 0, out));
+}
+
+namespace {
+
+/// Random requests of every kind against a server, applyPending() between them with the armed
+/// state changing at random: the configuration changes only in applyPending(), stays inside every
+/// range and the freshness rules, and never changes a guarded parameter while armed.
+template <class T>
+void randomRequestsKeepTheConfigurationValid(std::uint32_t seed) {
+  Bench<T> b;
+  std::uint32_t s = seed;
+  auto next = [&s]() {
+    s ^= s << 13U;
+    s ^= s >> 17U;
+    s ^= s << 5U;
+    return s;
+  };
+  std::size_t applied = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const std::uint32_t r = next();
+    const std::uint16_t key = (r & 3U) == 0U ? static_cast<std::uint16_t>(next())
+                                             : app::kParams[next() % app::kParamCount].id;
+    // Values near the value in force (the armed bound), near the range's bounds, or any bits.
+    std::uint32_t value = next();
+    const app::ParamInfo* p = app::paramIndex(key) < app::kParamCount ? &info(key) : nullptr;
+    if (p != nullptr && (r & 0x30U) != 0U) {
+      proto::WireStatus st{};
+      const float now = floatOf(app::paramToWire(*p, app::readParam(b.cfg, *p), st));
+      const float pick[] = {now * 1.05F, now * 0.97F, now * 1.5F, p->min, p->max, now + 1.0F, now - 1.0F};
+      value = bitsOf(pick[next() % 7U]);
+    }
+    const ParamOp ops[] = {ParamOp::Set, ParamOp::Set, ParamOp::Set, ParamOp::Get, ParamOp::List,
+                           ParamOp::Commit, ParamOp::Abort, static_cast<ParamOp>(7)};
+    const ParamOp op = ops[(r >> 8U) % 8U];
+    const std::uint16_t commit_key =
+        (r & 0x100U) != 0U ? static_cast<std::uint16_t>(b.server.stagedCount()) : static_cast<std::uint16_t>(r >> 20U);
+    const app::TaskConfig<T> before = b.cfg;
+    proto::ParamAck a;
+    CanFrame f;
+    b.req.encode({static_cast<std::uint8_t>(op), op == ParamOp::Commit ? commit_key : key, value}, f);
+    CanFrame out;
+    (void)b.server.onFrame(f, b.cfg, b.armed, b.now_us, out);
+    for (const app::ParamInfo& q : app::kParams) {
+      const auto x = app::readParam(before, q);
+      const auto y = app::readParam(b.cfg, q);
+      CHECK(x.real == y.real && x.count == y.count);  // onFrame never writes
+    }
+    if ((r & 0xC0000U) == 0U) b.armed = !b.armed;
+    if ((r & 0x3000U) != 0U) continue;
+    const app::ParamApplyResult res = b.server.applyPending(b.cfg, b.armed, out);
+    applied += res.applied;
+    CHECK(app::validate(app::freshnessOf(b.cfg)) == app::FreshnessError::kOk);
+    for (const app::ParamInfo& q : app::kParams) {
+      const auto x = app::readParam(before, q);
+      const auto y = app::readParam(b.cfg, q);
+      const bool changed = !(x.real == y.real) || x.count != y.count;
+      if (changed) {
+        CHECK(res.applied > 0U);
+        CHECK((res.changed & app::changeOf(q)) != 0U);
+        CHECK(!(b.armed && q.armed == app::ArmedRule::kRefused));
+        proto::WireStatus st{};
+        app::ParamValue<T> back;
+        CHECK(ParamReason::Ok == app::paramFromWire(q, app::paramToWire(q, y, st), back));
+      }
+    }
+    b.now_us += 50000U;
+  }
+  CHECK(applied > 100U);  // the sequence exercised real commits
+}
+
+}  // namespace
+
+TEST(ParamServer, RandomRequestsKeepTheConfigurationValidDouble) { randomRequestsKeepTheConfigurationValid<double>(1U); }
+TEST(ParamServer, RandomRequestsKeepTheConfigurationValidFloat) { randomRequestsKeepTheConfigurationValid<float>(2U); }
+TEST(ParamServer, RandomRequestsKeepTheConfigurationValidFixed) {
+  randomRequestsKeepTheConfigurationValid<auv::Q16_16>(3U);
 }

@@ -35,6 +35,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 
 #include "auv/core/can_frame.hpp"
 #include "auv/core/e2e.hpp"
@@ -159,6 +160,18 @@ enum class WireStatus : std::uint8_t {
 [[nodiscard]] constexpr std::int64_t wireOrderKey(std::uint32_t bits) noexcept {
   const std::int64_t mag = static_cast<std::int64_t>(bits & 0x7FFFFFFFU);
   return (bits & 0x80000000U) != 0U ? -mag : mag;
+}
+
+/// The binary32 bits of f, and the float of bits: a copy of the bits, no arithmetic.
+[[nodiscard]] inline std::uint32_t wireBits(float f) noexcept {
+  std::uint32_t b = 0;
+  std::memcpy(&b, &f, sizeof b);
+  return b;
+}
+[[nodiscard]] inline float wireFloat(std::uint32_t bits) noexcept {
+  float f = 0.0F;
+  std::memcpy(&f, &bits, sizeof f);
+  return f;
 }
 
 /// True unless the bits are a NaN or an infinity.

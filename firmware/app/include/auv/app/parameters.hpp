@@ -23,7 +23,6 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <cstring>
 
 #include "auv/app/control_task.hpp"
 #include "auv/core/fixed.hpp"
@@ -269,17 +268,13 @@ template <class F>
 struct IeeeParamWire {
   static proto::WireStatus fromWire(std::uint32_t bits, F& out) {
     if (!proto::wireFinite(bits)) return proto::WireStatus::NotFinite;
-    float f = 0.0F;
-    std::memcpy(&f, &bits, sizeof f);
-    out = static_cast<F>(f);
+    out = static_cast<F>(proto::wireFloat(bits));
     return proto::WireStatus::Exact;
   }
   static std::uint32_t toWire(F v, proto::WireStatus& status) {
     const auto f = static_cast<float>(v);
     status = static_cast<F>(f) == v ? proto::WireStatus::Exact : proto::WireStatus::Rounded;
-    std::uint32_t bits = 0;
-    std::memcpy(&bits, &f, sizeof bits);
-    return bits;
+    return proto::wireBits(f);
   }
 };
 }  // namespace detail
@@ -304,13 +299,6 @@ struct ParamWire<Fixed<F>> {
   }
 };
 
-/// The binary32 bits of a float constant (a load, no floating-point arithmetic).
-inline std::uint32_t floatBits(float f) {
-  std::uint32_t b = 0;
-  std::memcpy(&b, &f, sizeof b);
-  return b;
-}
-
 /// The wire value of v as p.
 template <class T>
 std::uint32_t paramToWire(const ParamInfo& p, const ParamValue<T>& v, proto::WireStatus& status) {
@@ -327,8 +315,8 @@ proto::ParamReason paramFromWire(const ParamInfo& p, std::uint32_t bits, ParamVa
   using proto::WireStatus;
   if (!proto::wireFinite(bits)) return ParamReason::OutOfRange;
   const std::int64_t key = proto::wireOrderKey(bits);
-  const std::int64_t lo = proto::wireOrderKey(floatBits(p.min));
-  const std::int64_t hi = proto::wireOrderKey(floatBits(p.max));
+  const std::int64_t lo = proto::wireOrderKey(proto::wireBits(p.min));
+  const std::int64_t hi = proto::wireOrderKey(proto::wireBits(p.max));
   if (p.min_open ? key <= lo : key < lo) return ParamReason::OutOfRange;
   if (p.max_open ? key >= hi : key > hi) return ParamReason::OutOfRange;
   if (p.integer) {
@@ -342,8 +330,8 @@ proto::ParamReason paramFromWire(const ParamInfo& p, std::uint32_t bits, ParamVa
   T hi_t{};
   const WireStatus st = ParamWire<T>::fromWire(bits, v);
   if (st == WireStatus::NotFinite || st == WireStatus::TooLarge) return ParamReason::NotRepresentable;
-  if (ParamWire<T>::fromWire(floatBits(p.min), lo_t) == WireStatus::TooLarge ||
-      ParamWire<T>::fromWire(floatBits(p.max), hi_t) == WireStatus::TooLarge) {
+  if (ParamWire<T>::fromWire(proto::wireBits(p.min), lo_t) == WireStatus::TooLarge ||
+      ParamWire<T>::fromWire(proto::wireBits(p.max), hi_t) == WireStatus::TooLarge) {
     return ParamReason::NotRepresentable;
   }
   // Rounded into T, the value must still be inside the range (Q16.16: lambda 1.000001 -> 1.0).

@@ -30,3 +30,15 @@ add_test(NAME params_dbc_check
           ${PROJECT_SOURCE_DIR}/core/include/auv/core/param_protocol.hpp $<TARGET_FILE:param-vectors>
           ${CMAKE_CURRENT_BINARY_DIR}/params_dbc)
 set_tests_properties(params_dbc_check PROPERTIES LABELS "unit;protocol;params" SKIP_RETURN_CODE 77)
+
+# auv-param over a real vcan (label hil: natively or in tools/can-run.sh's VM) against
+# param-node, the firmware's ParamServer on SocketCAN.
+if(TARGET auv_hal_socketcan AND TARGET auv-param AND COMMAND auv_add_can_test)
+  set(AUV_CAN_RUN ${PROJECT_SOURCE_DIR}/tools/can-run.sh)  # read by auv_add_can_test (tests/hil)
+  add_executable(param-node param_node.cpp)
+  target_link_libraries(param-node PRIVATE auv_app auv_hal_socketcan auv_hal_posix auv_assert_abort)
+  auv_host_flags(param-node)
+  auv_add_can_test(NAME hil_auv_param
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/hil_auv_param.sh $<TARGET_FILE:param-node> $<TARGET_FILE:auv-param>
+    TIMEOUT 300 LABELS params)
+endif()

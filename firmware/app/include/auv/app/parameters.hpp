@@ -112,7 +112,7 @@ namespace detail {
 using D = ParamDefaults;
 constexpr ParamInfo ntsm(std::uint16_t ch, std::uint16_t g, const char* name) {
   const bool lambda = g == 1U;
-  return {static_cast<std::uint16_t>(0x0100U | (ch << 4U) | g),
+  return {static_cast<std::uint16_t>(0x0100U | (static_cast<unsigned>(ch) << 4U) | g),
           name,
           g <= 1U ? "-" : (g == 2U ? "1/s^2" : "u/s^2"),  // u: m (x, y, z) or rad (theta, psi)
           static_cast<ParamField>(g),
@@ -125,14 +125,14 @@ constexpr ParamInfo ntsm(std::uint16_t ch, std::uint16_t g, const char* name) {
           ArmedRule::kBoundedStep};
 }
 constexpr ParamInfo ladrc(std::uint16_t ch, const char* name) {
-  return {static_cast<std::uint16_t>(0x0200U | (ch << 4U)), name, "rad/s", ParamField::kLadrcBandwidth,
+  return {static_cast<std::uint16_t>(0x0200U | (static_cast<unsigned>(ch) << 4U)), name, "rad/s", ParamField::kLadrcBandwidth,
           static_cast<std::uint8_t>(ch), 0.0F, D::kBandwidthMaxRadS, true, false, false, ArmedRule::kBoundedStep};
 }
 constexpr ParamInfo count(std::uint16_t id, const char* name, const char* unit, ParamField f, float lo, float hi) {
   return {id, name, unit, f, 0U, lo, hi, false, false, true, ArmedRule::kAllowed};
 }
 constexpr ParamInfo thruster(std::uint16_t t, const char* name) {
-  return {static_cast<std::uint16_t>(0x0500U | t), name, "N", ParamField::kThrusterFullScale,
+  return {static_cast<std::uint16_t>(0x0500U | static_cast<unsigned>(t)), name, "N", ParamField::kThrusterFullScale,
           static_cast<std::uint8_t>(t), D::kFullScaleMinN, D::kFullScaleMaxN, false, false, false, ArmedRule::kRefused};
 }
 }  // namespace detail

@@ -219,7 +219,10 @@ TEST(ParamServer, GetAndListReportTheValueInForce) {
   const proto::ParamAck end = b.ask(ParamOp::List, static_cast<std::uint16_t>(app::kParamCount));
   CHECK(ParamReason::UnknownId == end.reason);
   UNSIGNED_LONGS_EQUAL(app::kParamCount, end.key);
-  CHECK(ParamReason::UnknownId == b.ask(ParamOp::List, 0xFFFFU).reason);
+  // Any index past the end answers with the number of parameters, not the index asked.
+  const proto::ParamAck far = b.ask(ParamOp::List, 0xFFFFU);
+  CHECK(ParamReason::UnknownId == far.reason);
+  UNSIGNED_LONGS_EQUAL(app::kParamCount, far.key);
   CHECK(ParamReason::UnknownId == b.ask(ParamOp::Get, 0x0104U).reason);
   CHECK(ParamReason::UnknownId == b.ask(ParamOp::Set, 0x0600U, bitsOf(1.0F)).reason);
   CHECK(ParamReason::BadRequest == b.ask(static_cast<ParamOp>(5), kBetaX).reason);

@@ -32,6 +32,7 @@
 #include "auv/sim/plant_node.hpp"
 #include "auv/sim/report.hpp"
 #include "auv/sim/run.hpp"
+#include "auv/sim/supervisor_node.hpp"
 
 namespace {
 
@@ -176,7 +177,7 @@ struct RealtimeStats {
 class PlantRun {
  public:
   PlantRun(const Options& o, const Scenario& sc, hal::SocketCanBus& bus, hal::SocketCanBus* monitor)
-      : o_(o), node_(sc), bus_(bus), monitor_(monitor),
+      : o_(o), node_(sc), supervisor_(supervisorPlanOf(sc)), bus_(bus), monitor_(monitor),
         period_us_(static_cast<std::uint64_t>(std::lround(sc.control_period_s * 1e6))),
         cmd_asm_(static_cast<std::uint8_t>(kNumThrusters)), faults_(sc.faults, period_us_),
         fault_monitor_(faults_, period_us_), has_faults_(!sc.faults.empty()) {}
@@ -318,6 +319,9 @@ class PlantRun {
       }
     }
     have_expected_ = have_expected_ || expecting_;
+    // The supervisor's frames (arm at the start, the heartbeat) after the sample's, so that the
+    // Arm finds it fresh (docs/supervision.md); never faulted.
+    supervisor_.frames(periodUs(), out);
     return out;
   }
 
@@ -348,6 +352,7 @@ class PlantRun {
       fault_monitor_.onControllerFrame(node_.sampleIndex(), f);
       if (inFaultDirection(FaultDirection::kCmd, f)) sent_cmd_.push_back(f);
       else (void)node_.onFrame(f);
+      supervisor_.onFrame(f);
       if (index != nullptr && cmd_asm_.push(f) == proto::FrameStatus::Accepted) {
         proto::ThrusterCommandRaw c;
         if (cmd_asm_.popCommand(c) && c.sample_index == *index && !answered_) {
@@ -379,6 +384,7 @@ class PlantRun {
 
   const Options& o_;
   PlantNode node_;
+  SupervisorNode supervisor_;
   hal::SocketCanBus& bus_;
   hal::SocketCanBus* monitor_;
   std::uint64_t period_us_;

@@ -12,6 +12,7 @@
 #include "auv/sim/fault_metrics.hpp"
 #include "auv/sim/forwarding_bus.hpp"
 #include "auv/sim/plant_node.hpp"
+#include "auv/sim/supervisor_node.hpp"
 #include "auv/sim/task_config.hpp"
 
 namespace auv::sim {
@@ -83,6 +84,9 @@ CaseResult runTyped(const Scenario& sc, LawKind law, ScalarKind scalar, IFrameTa
   TappedBus ctl_port(bus.endpoint(1), tap, now_us);
   app::ControlTask<T> task(ctl_port, taskConfigFromScenario<T>(sc, law));
   PlantNode node(sc);
+  // The supervisor arms the controller with the first sample and sends its heartbeat
+  // (docs/supervision.md): its frames follow each instant's navigation frames.
+  SupervisorNode supervisor(supervisorPlanOf(sc));
   if (!task.start(0)) {
     CaseResult failed = node.result(law, scalar);
     failed.status = RunStatus::kStartFailed;
@@ -93,7 +97,7 @@ CaseResult runTyped(const Scenario& sc, LawKind law, ScalarKind scalar, IFrameTa
   // thruster commands after the plant's (docs/faults.md). Without a plan, frames pass untouched.
   FaultInjector faults(sc.faults, period_us);
   FaultMonitor monitor(faults, period_us);
-  std::vector<CanFrame> nav, sent_cmd, cmd;
+  std::vector<CanFrame> nav, sent_cmd, cmd, sup;
   while (!node.finished()) {
     const long k = node.sampleIndex();
     now_us = static_cast<std::uint64_t>(k) * period_us;
@@ -104,6 +108,12 @@ CaseResult runTyped(const Scenario& sc, LawKind law, ScalarKind scalar, IFrameTa
     nav.clear();
     faults.apply(FaultDirection::kNav, now_us, frames, proto::kNavFrameCount, nav);
     for (const CanFrame& f : nav) (void)plant_port.push(now_us + period_us, f);
+    sup.clear();
+    supervisor.frames(now_us, sup);
+    for (const CanFrame& f : sup) {
+      if (tap != nullptr) tap->onFrame(now_us, f);
+      (void)plant_port.push(now_us + period_us, f);
+    }
     CanFrame f;
     while (ctl_port.pop(f) == hal::PopResult::Received) {
       if (task.onFrame(f, now_us)) monitor.onControllerStep(k, task.lastStep().step, task.stepsRun());
@@ -113,6 +123,7 @@ CaseResult runTyped(const Scenario& sc, LawKind law, ScalarKind scalar, IFrameTa
     cmd.clear();
     while (plant_port.pop(f) == hal::PopResult::Received) {
       monitor.onControllerFrame(k, f);
+      supervisor.onFrame(f);
       if (inFaultDirection(FaultDirection::kCmd, f)) sent_cmd.push_back(f);
       else node.onFrame(f);
     }

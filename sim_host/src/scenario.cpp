@@ -111,6 +111,8 @@ constexpr Key kKeys[] = {
     {"controller.max_latency_periods", Range::kCountOrZero, [](Scenario& s) -> double& { return s.max_latency_periods; }},
     {"controller.restart_confirm_samples", Range::kCount, [](Scenario& s) -> double& { return s.restart_confirm_samples; }},
     {"controller.coast_max_periods", Range::kCountOrZero, [](Scenario& s) -> double& { return s.coast_max_periods; }},
+    {"controller.heartbeat_timeout_s", Range::kPositive, [](Scenario& s) -> double& { return s.heartbeat_timeout_s; }},
+    {"supervisor.heartbeat_end_s", Range::kNonNegative, [](Scenario& s) -> double& { return s.supervisor_heartbeat_end_s; }},
     {"ladrc.bandwidth_rad_s", Range::kPositive, [](Scenario& s) -> double& { return s.tuning.ladrc_bandwidth_rad_s; }},
 };
 
@@ -216,6 +218,13 @@ bool checkSimulatorLimits(const Scenario& s, Violation& v) {
   if (s.duration_s / step > kMaxPlantSteps)
     return bad("duration_s", "plant_step_s",
                "duration_s / plant_step_s exceeds " + num(kMaxPlantSteps) + " plant steps");
+  // The heartbeat timeout: at least two of the supervisor's heartbeat periods (one lost
+  // heartbeat never trips it), at most the longest run, in whole microseconds.
+  const double hb = s.heartbeat_timeout_s;
+  if (!(hb >= kHeartbeatTimeoutMinS && hb <= kHeartbeatTimeoutMaxS) || !wholeMicroseconds(hb))
+    return bad("controller.heartbeat_timeout_s", "controller.heartbeat_timeout_s",
+               "controller.heartbeat_timeout_s = " + num(hb) + ": must be a whole number of microseconds in [" +
+                   num(kHeartbeatTimeoutMinS) + ", " + num(kHeartbeatTimeoutMaxS) + "] s");
   // The freshness parameters must agree with each other (firmware/app freshness.hpp).
   switch (app::validate(app::freshnessOf(taskConfigFromScenario<double>(s, LawKind::kNtsm)))) {
     case app::FreshnessError::kOk:
@@ -278,6 +287,11 @@ bool parseScenario(const std::string& text, const std::string& source, Scenario&
     if (key == "controller.observe_applied_thrust" || key == "controller.reject_frozen_data") {
       if (!inRange(Range::kBool, v)) return fail("'" + key + "' = " + val + ": " + rangeText(Range::kBool));
       (key == "controller.observe_applied_thrust" ? s.observe_applied_thrust : s.reject_frozen_data) = v != 0;
+      continue;
+    }
+    if (key == "controller.heartbeat_failsafe" || key == "supervisor.arm") {
+      if (!inRange(Range::kBool, v)) return fail("'" + key + "' = " + val + ": " + rangeText(Range::kBool));
+      (key == "supervisor.arm" ? s.supervisor_arm : s.heartbeat_failsafe) = v != 0;
       continue;
     }
     if (key == "ladrc.feed_rate" || key == "ladrc.feed_accel") {

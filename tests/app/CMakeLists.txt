@@ -15,3 +15,10 @@ auv_add_cpputest(NAME test_app_status_bits
 
 # Gap-closing suite of the mutation campaign: the bus <-> scalar conversions at their edges.
 auv_add_cpputest(NAME test_app_scalar_io SOURCES test_scalar_io.cpp LIBS auv_app LABELS app)
+
+# Arming and supervision (docs/supervision.md): every transition of the state machine, and the
+# task armed, disarmed, stopped and held through SupCmd frames.
+auv_add_cpputest(NAME test_app_supervision
+  SOURCES test_supervision.cpp
+  LIBS auv_app auv_hal_memory
+  LABELS app)

@@ -63,7 +63,9 @@ inline proto::NavSampleRaw sampleAt(std::uint16_t k) {
 /// monitor. Time is whatever the test passes (sample k at k * 50 ms).
 struct Rig {
   hal::MemoryCanBus<2, 64> bus;
-  app::TaskConfig<double> cfg = app::defaultTaskConfig<double>(LawKind::kNtsm);
+  /// Without a supervisor: these suites test the frame path and the freshness rules of an armed
+  /// task (test_supervision.cpp arms one through SupCmd frames).
+  app::TaskConfig<double> cfg = app::withoutSupervisor(app::defaultTaskConfig<double>(LawKind::kNtsm));
   app::ControlTask<double> task{bus.endpoint(1), cfg};
   NavSender nav;
   proto::ThrusterCommandAssembler esc{static_cast<std::uint8_t>(kNumThrusters)};

@@ -26,7 +26,8 @@ constexpr std::size_t kMaxLog = 512;
 constexpr std::int32_t kRefX = 10000, kRefY = -20000, kRefZ = 30000;  // 1 m, -2 m, 3 m
 
 app::TaskConfig<double> pointConfig(double max_force_n = app::AppDefaults::kDefaultMaxForceN) {
-  app::TaskConfig<double> c = app::defaultTaskConfig<double>(LawKind::kNtsm, max_force_n);
+  // The status bits are those of a task without a supervisor (test_supervision.cpp arms one).
+  app::TaskConfig<double> c = app::withoutSupervisor(app::defaultTaskConfig<double>(LawKind::kNtsm, max_force_n));
   c.reference = HelixParams<double>{1.0, -2.0, 0.0, 0.0, 3.0, 0.0, 0.0, 0.0, 0.0};
   return c;
 }
@@ -207,7 +208,7 @@ TEST(StatusBits, TxOverflowIsSetWhenTheBusRefusesAFrame) {
 }
 
 TEST(StatusBits, SensorTimeoutIsSetAtTheDesigned150MsAndClearedByTheNextSample) {
-  Rig r(app::defaultTaskConfig<double>(LawKind::kNtsm));
+  Rig r(app::withoutSupervisor(app::defaultTaskConfig<double>(LawKind::kNtsm)));
   CHECK(r.task.start(0));
   r.send(at(0), 0);
   r.tick(149999);

@@ -12,6 +12,8 @@
 #include "auv/hal/memory_can.hpp"
 #include "heap_probe.hpp"
 
+#include "auv/core/protocol_sup.hpp"
+
 #include <CppUTest/TestHarness.h>
 
 using namespace auv;
@@ -26,6 +28,7 @@ std::uint32_t runWithoutHeap(LawKind law) {
   app::TaskConfig<T> cfg = app::defaultTaskConfig<T>(law);
   app::ControlTask<T> task(bus.endpoint(1), cfg);
   proto::NavEncoder nav;
+  proto::SupCmdEncoder sup;  // the supervisor arms with sample 0 and sends its heartbeat
   AUV_NO_HEAP_SCOPE(no_heap);
   CHECK(task.start(0));
   std::uint64_t now_us = 0;
@@ -45,6 +48,8 @@ std::uint32_t runWithoutHeap(LawKind law) {
       nav.encode(s, in);
       for (const CanFrame& g : in) (void)bus.endpoint(0).push(now_us + kPeriodUs, g);
     }
+    sup.encode(proto::SupervisorCommand{proto::SupCommand::Arm, 1}, f);
+    (void)bus.endpoint(0).push(now_us + kPeriodUs, f);
     while (bus.endpoint(1).pop(f) == hal::PopResult::Received) (void)task.onFrame(f, now_us);
     task.onTick(now_us);
     while (bus.endpoint(0).pop(f) == hal::PopResult::Received) {

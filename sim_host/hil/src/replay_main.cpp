@@ -87,7 +87,8 @@ bool isThrCmd(const CanFrame& f) {
 /// Frames the controller sends: never fed back to it.
 bool fromController(const CanFrame& f) {
   return isThrCmd(f) || (isStandardDataFrame(f) && (f.id == proto::info(proto::Message::CtrlStatus).can_id ||
-                                                    f.id == proto::info(proto::Message::CtrlErrors).can_id));
+                                                    f.id == proto::info(proto::Message::CtrlErrors).can_id ||
+                                                    f.id == proto::info(proto::Message::CtrlArm).can_id));
 }
 
 /// "ID#DATA" of a frame, as candump writes it.
@@ -144,9 +145,11 @@ int run(const Options& o, const sim::Scenario& sc, const std::vector<host::Candu
     for (std::size_t k = 0; k < periods.size(); ++k) {
       const std::uint64_t now_us = k * cfg.period_us;
       nav.clear();
-      std::vector<CanFrame> own;
-      for (const CanFrame& f : periods[k]) (sim::inFaultDirection(sim::FaultDirection::kNav, f) ? own : nav).push_back(f);
+      std::vector<CanFrame> own, others;
+      for (const CanFrame& f : periods[k]) (sim::inFaultDirection(sim::FaultDirection::kNav, f) ? own : others).push_back(f);
       faults.apply(sim::FaultDirection::kNav, now_us, own.data(), own.size(), nav);
+      // The supervisor's frames after the period's navigation frames, as auv-sim sends them.
+      nav.insert(nav.end(), others.begin(), others.end());
       for (const CanFrame& f : nav) pushLogged(f);
       CanFrame f;
       while (ctl_port.pop(f) == hal::PopResult::Received) (void)task.onFrame(f, now_us);

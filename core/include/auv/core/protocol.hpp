@@ -15,9 +15,13 @@
 //                    sample age uint8 7
 //   0x181 CtrlErrors CTRL->all  saturating uint8 counters: crc, counter, length, range,
 //                    mismatch, incomplete (bytes 2..7)
+//   0x0C0 SupCmd     SUP->CTRL  command byte 2 bits 0..3, command sequence uint8 3 (the frame
+//                    itself is the supervisor's heartbeat); codec in protocol_sup.hpp
+//   0x182 CtrlArm    CTRL->SUP  arming state byte 2 bits 0..3, command answered bits 4..7,
+//                    refusal reason 3, sequence answered 4, heartbeat age 5, check flags 6
 //
-// The NAV and ThrCmd messages are sent once per control period (20 Hz or 100 Hz), CtrlStatus
-// every 100 ms, CtrlErrors every 500 ms.
+// The NAV and ThrCmd messages are sent once per control period (20 Hz or 100 Hz), CtrlStatus,
+// CtrlArm and SupCmd every 100 ms, CtrlErrors every 500 ms.
 //
 // Physical values are converted by templates on the scalar T (float on the target, double on
 // the host); the raw integer structs are exact. Resolution note for T = float (24-bit mantissa):
@@ -49,8 +53,10 @@ enum class Message : std::uint8_t {
   ThrCmd67,
   CtrlStatus,
   CtrlErrors,
+  SupCmd,   ///< supervisor command and heartbeat (protocol_sup.hpp)
+  CtrlArm,  ///< controller arming state and answer (protocol_sup.hpp)
 };
-inline constexpr std::size_t kMessageCount = 10;
+inline constexpr std::size_t kMessageCount = 12;
 
 struct MessageInfo {
   Message message;
@@ -72,6 +78,8 @@ inline constexpr MessageInfo kMessages[kMessageCount] = {
     {Message::ThrCmd67, 0x123U, 0xA123U, 50U, true, "ThrCmd67"},
     {Message::CtrlStatus, 0x180U, 0xA180U, 100U, false, "CtrlStatus"},
     {Message::CtrlErrors, 0x181U, 0xA181U, 500U, false, "CtrlErrors"},
+    {Message::SupCmd, 0x0C0U, 0xA0C0U, 100U, false, "SupCmd"},
+    {Message::CtrlArm, 0x182U, 0xA182U, 100U, false, "CtrlArm"},
 };
 
 constexpr const MessageInfo& info(Message m) { return kMessages[static_cast<std::size_t>(m)]; }

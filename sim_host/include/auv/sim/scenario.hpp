@@ -59,6 +59,14 @@ struct Scenario {
   bool reject_frozen_data = true;
   /// 1: the observers see the thrust really applied (the design); 0: the unsaturated demand.
   bool observe_applied_thrust = true;
+  /// Supervision (docs/supervision.md): the controller's heartbeat timeout, s, and its action
+  /// (false: hold position at the last reference, true: failsafe); defaults from
+  /// app::AppDefaults. The simulated supervisor arms at the start (supervisor_arm) and sends
+  /// its heartbeat until supervisor_heartbeat_end_s (by default never stops).
+  double heartbeat_timeout_s = 2.0;
+  bool heartbeat_failsafe = false;
+  bool supervisor_arm = true;
+  double supervisor_heartbeat_end_s = 1e9;
 
   PaperFigures paper_ntsm, paper_ladrc;
 

@@ -33,6 +33,10 @@ inline constexpr double kDurationMaxS = 86400.0;
 /// Work bounds of one case: control steps and plant steps (memory: one CSV row per step).
 inline constexpr double kMaxControlSteps = 1e7;
 inline constexpr double kMaxPlantSteps = 1e9;
+/// Supervisor heartbeat timeout: at least two SupCmd periods (2 x 100 ms: one lost heartbeat
+/// never trips it), at most one hour (the task counts it in 32-bit microseconds).
+inline constexpr double kHeartbeatTimeoutMinS = 0.2;
+inline constexpr double kHeartbeatTimeoutMaxS = 3600.0;
 /// Largest scenario file read (a scenario is a few kB; this bounds a wrong or endless input).
 inline constexpr long kMaxScenarioBytes = 1L << 20;
 

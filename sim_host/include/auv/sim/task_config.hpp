@@ -39,7 +39,10 @@ app::TaskConfig<T> taskConfigFromScenario(const Scenario& sc, LawKind law) {
   cfg.restart_confirm_samples = static_cast<std::uint16_t>(sc.restart_confirm_samples);
   cfg.coast_max_periods = static_cast<std::uint16_t>(sc.coast_max_periods);
   cfg.reject_frozen_data = sc.reject_frozen_data;
+  cfg.supervision.heartbeat_timeout_us = static_cast<std::uint32_t>(std::llround(sc.heartbeat_timeout_s * 1e6));
+  cfg.supervision.heartbeat_action = sc.heartbeat_failsafe ? app::HeartbeatAction::kFailsafe : app::HeartbeatAction::kHold;
   return cfg;
 }
+
 
 }  // namespace auv::sim

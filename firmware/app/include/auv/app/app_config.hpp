@@ -35,6 +35,20 @@ struct AppDefaults {
   /// (their peak demand per thruster is about 1.8 kN), so they give the paper's figures. The
   /// int16 command spans +-limit, so this also sets the command resolution (0.49 N per LSB).
   static constexpr double kDefaultMaxForceN = 4000.0;
+  /// Supervisor heartbeat (SupCmd, sent every 100 ms; docs/supervision.md): no valid SupCmd
+  /// frame for 2 s is a fault. Twenty lost heartbeats in a row: no single lost frame, burst of
+  /// bus errors or supervisor task hiccup trips it, while at the paper's 0.3 m/s the vehicle
+  /// covers 0.6 m meanwhile, and with the Hold action below it does not drift at all. It is
+  /// also longer than the navigation outages (up to 1 s) the fault catalogue replays over vcan
+  /// in lockstep, where the controller's clock stands still while no navigation frame comes
+  /// (docs/supervision.md, Lockstep). PX4 (COM_DL_LOSS_T) and ArduSub (FS_GCS_TIMEOUT) use
+  /// seconds for the same purpose over slower links.
+  static constexpr std::uint32_t kHeartbeatTimeoutUs = 2000000;
+  /// What a heartbeat timeout does while armed: hold position at the last reference (true),
+  /// or failsafe with zero thrust (false). Hold: an AUV that loses its mission computer keeps
+  /// station where it is, powered and controllable, instead of drifting with the current
+  /// with zero thrust; a supervisor that comes back finds it where it left it.
+  static constexpr bool kHeartbeatHold = true;
 };
 
 }  // namespace auv::app

@@ -28,6 +28,18 @@
 // rate with their disturbance estimates kept (TrackingController::resume): no thrust kick from
 // stale estimates. A CtrlStatus frame goes out at once on every mode change.
 //
+// Supervision (supervisor.hpp, docs/supervision.md): the task drives the thrusters only while
+// armed by the supervisor (SupCmd frames, which are also its heartbeat). Until then complete
+// samples are only kept: an Arm accepted while the newest one is fresh (at most one period old)
+// and not yet acted on runs that sample's step at once, as the first step of the trajectory
+// (in lockstep the arm command comes in the same instant as sample 0, so the first command
+// still answers sample 0 at t = 0). Disarm, Stop and a heartbeat failsafe send a zero set in
+// the same call and every period after (never a held command); Hold flies on the last
+// reference with zero rates. Every answer and change goes out at once in CtrlArm, and every
+// 100 ms. Mode in CtrlStatus: Init while disarmed, Running / Failsafe (navigation) while armed
+// or holding, Stopped for a commanded stop (or a configuration rejected at start), Failsafe for
+// a supervisor failsafe.
+//
 // Time: every call takes now_us from the caller's clock (the task reads none). In lockstep
 // simulation the caller passes the sample's own time, which makes a run deterministic.
 // No heap, no exceptions; every call is bounded.
@@ -38,8 +50,10 @@
 #include "auv/app/app_config.hpp"
 #include "auv/app/freshness.hpp"
 #include "auv/app/scalar_io.hpp"
+#include "auv/app/supervisor.hpp"
 #include "auv/core/paper_params.hpp"
 #include "auv/core/protocol.hpp"
+#include "auv/core/protocol_sup.hpp"
 #include "auv/core/tracking_controller.hpp"
 #include "auv/core/trajectory.hpp"
 #include "auv/core/vehicle.hpp"
@@ -71,6 +85,8 @@ struct TaskConfig {
   /// the design) or the controller's own unsaturated demand (false: the observers then wind
   /// up under saturation; kept to show the difference, see README "Thrust saturation").
   bool observe_applied_thrust;
+  /// Arming and heartbeat supervision (supervisor.hpp).
+  SupervisorConfig supervision;
 };
 
 /// The paper's controller and helix, the default vehicle with limits max_force_n.
@@ -93,6 +109,18 @@ TaskConfig<T> defaultTaskConfig(LawKind law, T max_force_n = sc<T>(AppDefaults::
   c.status_period_us = AppDefaults::kStatusPeriodUs;
   c.errors_period_us = AppDefaults::kErrorsPeriodUs;
   c.observe_applied_thrust = true;
+  c.supervision.require_arming = true;
+  c.supervision.heartbeat_timeout_us = AppDefaults::kHeartbeatTimeoutUs;
+  c.supervision.heartbeat_action = AppDefaults::kHeartbeatHold ? HeartbeatAction::kHold : HeartbeatAction::kFailsafe;
+  return c;
+}
+
+/// c for a bus without a supervisor: the task starts armed, ignores SupCmd commands and checks
+/// no heartbeat. For benches and self-tests that replay navigation-only recordings; never on a
+/// vehicle.
+template <class T>
+TaskConfig<T> withoutSupervisor(TaskConfig<T> c) {
+  c.supervision.require_arming = false;
   return c;
 }
 
@@ -130,6 +158,7 @@ struct StepInfo {
   std::uint32_t gap_periods = 0;      ///< steps since the step before (1 when none was lost)
   std::uint16_t latency_periods = 0;  ///< how late the sample was on the controller's clock
   ControlOutput<T> output{};
+  Vec5<T> reference = Vec5<T>::Zero();  ///< r of the step (the held one in Hold)
   Vec5<T> tau_applied = Vec5<T>::Zero();
   proto::ThrusterCommandRaw commands{};
 };
@@ -145,36 +174,48 @@ class ControlTask {
         ctl_(cfg.controller),
         traj_(cfg.reference, cfg.reference_period_s),
         fresh_(freshnessOf(cfg)),
-        assembler_(maxCounterStep(freshnessOf(cfg))) {}
+        assembler_(maxCounterStep(freshnessOf(cfg))),
+        sup_(cfg.supervision) {
+    last_ref_ = traj_.sampleStep(0);
+  }
 
   ControlTask(const ControlTask&) = delete;
   ControlTask& operator=(const ControlTask&) = delete;
 
-  /// Configures the allocator and the bus filters. False if the vehicle description is bad
-  /// (the task then stays Stopped and sends zero commands) or the filters cannot be set.
+  /// Configures the allocator and the bus filters. False if the vehicle description, the
+  /// freshness or the supervision parameters are bad (the task then stays Stopped, sends zero
+  /// commands and refuses to arm with ConfigInvalid) or the filters cannot be set.
   [[nodiscard]] bool start(std::uint64_t now_us) {
     last_status_us_ = now_us;
     last_errors_us_ = now_us;
+    last_arm_us_ = now_us;
     mode_ = proto::Mode::Stopped;
+    config_valid_ = false;
+    sup_.reset(now_us);
     if (validate(freshnessOf(cfg_)) != FreshnessError::kOk) return false;
+    if (!validSupervisor(cfg_.supervision)) return false;
     if (alloc_.configure(cfg_.thrusters) != AllocStatus::kOk) return false;
     for (std::size_t i = 0; i < kNumThrusters; ++i) {
       const T f = cfg_.thrusters[i].max_force_n;
       to_raw_[i] = T(8192) / f;
       from_raw_[i] = f / T(8192);
     }
-    const hal::CanFilter nav{proto::info(proto::Message::NavPosX).can_id, 0x7FCU, false};
-    if (bus_.setFilters(&nav, 1) != hal::FilterResult::Ok) return false;
+    const hal::CanFilter filters[2] = {{proto::info(proto::Message::NavPosX).can_id, 0x7FCU, false},
+                                       {proto::info(proto::Message::SupCmd).can_id, 0x7FFU, false}};
+    if (bus_.setFilters(filters, 2) != hal::FilterResult::Ok) return false;
     mode_ = proto::Mode::Init;
+    config_valid_ = true;
     return true;
   }
 
-  /// Feeds one received frame. Returns true if it completed a fresh sample and a step ran.
+  /// Feeds one received frame. Returns true if a step ran: the frame completed a fresh sample
+  /// while armed, or it was an accepted Arm that ran the newest sample's step at once.
   bool onFrame(const CanFrame& frame, std::uint64_t now_us) {
-    if (mode_ == proto::Mode::Stopped) return false;
+    if (frame.id == proto::info(proto::Message::SupCmd).can_id) return onSupervisorFrame(frame, now_us);
+    if (!config_valid_) return false;
     std::uint16_t base = 0;
     std::uint16_t ahead = 0;
-    if (fresh_.indexWindow(now_us, base, ahead)) {
+    if (sup_.flying() && fresh_.indexWindow(now_us, base, ahead)) {
       assembler_.setIndexWindow(base, ahead);
     } else {
       assembler_.clearIndexWindow();
@@ -186,6 +227,13 @@ class ControlTask {
     }
     proto::NavSampleRaw s;
     if (!assembler_.popSample(s)) return false;
+    if (!sup_.flying()) {
+      // Kept for the pre-arm check and for the first step at arming.
+      pending_ = s;
+      pending_us_ = now_us;
+      have_pending_ = true;
+      return false;
+    }
     const SampleDecision d = fresh_.classify(s.sample_index, now_us);
     if (cfg_.reject_frozen_data && !d.first && sameValues(s, last_raw_) &&
         (d.verdict == SampleVerdict::kFresh || d.verdict == SampleVerdict::kLate)) {
@@ -215,24 +263,13 @@ class ControlTask {
   /// Housekeeping; call at least once per period. Detects the sensor timeout, keeps sending
   /// zero commands in failsafe, and sends the status frames when due.
   void onTick(std::uint64_t now_us) {
+    const Transition t = sup_.update(now_us);
+    if (t != Transition::kNone) afterTransition(t, now_us);
     if (mode_ == proto::Mode::Running && fresh_.timedOut(now_us)) enterFailsafe(now_us);
-    if ((mode_ == proto::Mode::Failsafe || mode_ == proto::Mode::Stopped) &&
+    if ((mode_ == proto::Mode::Failsafe || mode_ == proto::Mode::Stopped ||
+         (mode_ == proto::Mode::Init && armed_once_ && !sup_.flying())) &&
         now_us - last_zero_us_ >= cfg_.period_us) {
-      last_zero_us_ = now_us;
-      proto::ThrusterCommandRaw zero{};
-      // Numbered as the sample the navigation is at now on our clock (the last one acted on
-      // plus the periods since), so that a lockstep plant sees its sample answered; strictly
-      // after the last set sent, so that a receiver (which drops a set under an index it has
-      // already completed) takes every one. runStep() keeps real sets after these.
-      const auto now_index =
-          static_cast<std::uint16_t>(fresh_.lastIndex() + fresh_.periodsSinceLast(now_us));
-      zero.sample_index = static_cast<std::int16_t>(static_cast<std::uint16_t>(now_index - last_sent_index_)) > 0
-                              ? now_index
-                              : static_cast<std::uint16_t>(last_sent_index_ + 1U);
-      last_sent_index_ = zero.sample_index;
-      zero.count = static_cast<std::uint8_t>(kNumThrusters);
-      if (mode_ == proto::Mode::Failsafe) saturatingAdd(health_.failsafe_periods, 1U);
-      sendCommands(zero, now_us);
+      sendZero(now_us);
     }
     if (now_us - last_status_us_ >= cfg_.status_period_us) sendStatus(now_us);
     if (now_us - last_errors_us_ >= cfg_.errors_period_us) {
@@ -241,9 +278,23 @@ class ControlTask {
       status_enc_.encodeErrors(assembler_.counters(), f);
       push(f, now_us);
     }
+    if (cfg_.supervision.require_arming && now_us - last_arm_us_ >= cfg_.status_period_us) sendArm(now_us);
   }
 
   proto::Mode mode() const { return mode_; }
+  const Supervisor& supervisor() const { return sup_; }
+  /// The pre-arm checks as they stand at now_us.
+  PreArmChecks preArmChecks(std::uint64_t now_us) const {
+    PreArmChecks c;
+    c.nav_fresh = have_pending_ && now_us - pending_us_ <= cfg_.period_us;
+    c.config_valid = config_valid_;
+    c.mission_valid = missionValid();
+    return c;
+  }
+  /// The mission hook of the pre-arm checks: true while the task flies its configured
+  /// trajectory (the helix of TaskConfig::reference, valid by construction). A mission
+  /// uploaded over the bus will answer here whether it passed its validation.
+  bool missionValid() const { return true; }
   std::uint16_t faults() const { return faults_ | errorFaults(); }
   const proto::ErrorCounters& counters() const { return assembler_.counters(); }
   const StepInfo<T>& lastStep() const { return last_; }
@@ -254,10 +305,77 @@ class ControlTask {
   const TrackingController<T>& controller() const { return ctl_; }
 
  private:
+  /// A SupCmd frame: the heartbeat, and a new command acted on and answered in CtrlArm.
+  bool onSupervisorFrame(const CanFrame& frame, std::uint64_t now_us) {
+    if (sup_rx_.push(frame) != proto::FrameStatus::Accepted) return false;
+    proto::SupervisorCommand c;
+    (void)sup_rx_.pop(c);
+    const std::uint32_t answered = sup_.commandsAnswered();
+    const Transition t = sup_.onFrame(c, preArmChecks(now_us), now_us);
+    const bool stepped = afterTransition(t, now_us);
+    if (sup_.commandsAnswered() != answered && t == Transition::kNone) sendArm(now_us);
+    return stepped;
+  }
+
+  /// Carries out a transition of the supervisor: the mode, the outputs, the answer. Returns true
+  /// if a step ran (arming on a fresh sample).
+  bool afterTransition(Transition t, std::uint64_t now_us) {
+    if (t == Transition::kNone) return false;
+    bool stepped = false;
+    const proto::Mode before = mode_;
+    switch (sup_.state()) {
+      case proto::ArmState::Armed:
+        if (t == Transition::kArm) stepped = arm(now_us);
+        break;
+      case proto::ArmState::Hold:
+        hold_ref_.r = last_ref_.r;
+        hold_ref_.rd = Vec5<T>::Zero();
+        hold_ref_.rdd = Vec5<T>::Zero();
+        break;
+      case proto::ArmState::Disarmed:
+      case proto::ArmState::Stopped:
+      case proto::ArmState::Failsafe:
+        if (config_valid_) {
+          mode_ = sup_.state() == proto::ArmState::Disarmed
+                      ? proto::Mode::Init
+                      : (sup_.state() == proto::ArmState::Stopped ? proto::Mode::Stopped : proto::Mode::Failsafe);
+        }
+        faults_ &= static_cast<std::uint16_t>(~proto::fault::kSensorTimeout);
+        // Zero thrust within this call, and every period after (onTick); never armed: the
+        // thrusters have had no command to hold.
+        if (armed_once_) sendZero(now_us);
+        break;
+    }
+    sendArm(now_us);
+    if (mode_ != before && !stepped) sendStatus(now_us);
+    return stepped;
+  }
+
+  /// Accepted Arm: the trajectory starts again from its beginning on the newest sample (run at
+  /// once when it is fresh and not yet acted on), the observers from a reset.
+  bool arm(std::uint64_t now_us) {
+    armed_once_ = true;
+    fresh_.reset();
+    assembler_.clearIndexWindow();
+    faults_ &= static_cast<std::uint16_t>(~proto::fault::kSensorTimeout);
+    mode_ = proto::Mode::Init;
+    if (!preArmChecks(now_us).nav_fresh) return false;
+    have_pending_ = false;
+    const SampleDecision d = fresh_.classify(pending_.sample_index, pending_us_);
+    runStep(pending_, d, now_us, pending_us_);
+    return true;
+  }
+
   void runStep(const proto::NavSampleRaw& s, const SampleDecision& d, std::uint64_t now_us) {
+    runStep(s, d, now_us, now_us);
+  }
+
+  /// acted_us: the time the sample came (now_us, or earlier for the sample an Arm acts on).
+  void runStep(const proto::NavSampleRaw& s, const SampleDecision& d, std::uint64_t now_us,
+               std::uint64_t acted_us) {
     using Io = ScalarIo<T>;
     const proto::Mode before = mode_;
-    fresh_.accept(s.sample_index, d, now_us);
+    fresh_.accept(s.sample_index, d, acted_us);
     if (d.verdict == SampleVerdict::kRestarted) saturatingAdd(health_.restarts, 1U);
     if (!d.first && d.gap_periods > 1U && before == proto::Mode::Running) {
       saturatingAdd(health_.lost_samples, d.gap_periods - 1U);
@@ -266,7 +384,10 @@ class ControlTask {
     const Measurement<T> m{Io::fromTenThousandths(s.x), Io::fromTenThousandths(s.y),
                            Io::fromTenThousandths(s.z), Io::fromTenThousandths(s.theta),
                            Io::fromTenThousandths(s.psi)};
-    const ReferenceSample<T> ref = traj_.sampleStep(static_cast<std::int32_t>(d.ref_step));
+    const ReferenceSample<T> ref = sup_.state() == proto::ArmState::Hold
+                                       ? hold_ref_
+                                       : traj_.sampleStep(static_cast<std::int32_t>(d.ref_step));
+    last_ref_ = ref;
     ControlOutput<T> out;
     if (d.first) {
       ctl_.reset();
@@ -292,9 +413,10 @@ class ControlTask {
     proto::ThrusterCommandRaw cmd{};
     // The sample it answers; right after a failsafe whose last zero set already carried that
     // index (a recovery sample up to max_latency_periods late), the next index, so that the set
-    // supersedes the zero set at every receiver instead of being dropped as already completed.
+    // supersedes the zero set at every receiver instead of being dropped as already completed;
+    // the same for the first step after a re-arm (the disarmed zero sets went on numbering).
     cmd.sample_index = s.sample_index;
-    if (before != proto::Mode::Running && !d.first &&
+    if (before != proto::Mode::Running && (!d.first || steps_run_ > 0U) &&
         static_cast<std::int16_t>(static_cast<std::uint16_t>(s.sample_index - last_sent_index_)) <= 0) {
       cmd.sample_index = static_cast<std::uint16_t>(last_sent_index_ + 1U);
     }
@@ -324,6 +446,7 @@ class ControlTask {
     last_.gap_periods = d.gap_periods;
     last_.latency_periods = d.latency_periods;
     last_.output = out;
+    last_.reference = ref.r;
     last_.tau_applied = tau_applied;
     last_.commands = cmd;
     ++steps_run_;
@@ -361,6 +484,44 @@ class ControlTask {
 
   static void saturatingAdd(std::uint32_t& c, std::uint32_t n) {
     c = c > 0xFFFFFFFFU - n ? 0xFFFFFFFFU : c + n;
+  }
+
+  /// One zero set (the numbering rule of onTick).
+  void sendZero(std::uint64_t now_us) {
+    last_zero_us_ = now_us;
+    proto::ThrusterCommandRaw zero{};
+    // Numbered as the sample the navigation is at now on our clock (the last one acted on
+    // plus the periods since), so that a lockstep plant sees its sample answered; strictly
+    // after the last set sent, so that a receiver (which drops a set under an index it has
+    // already completed) takes every one. runStep() keeps real sets after these.
+    const auto now_index = static_cast<std::uint16_t>(fresh_.lastIndex() + fresh_.periodsSinceLast(now_us));
+    zero.sample_index = static_cast<std::int16_t>(static_cast<std::uint16_t>(now_index - last_sent_index_)) > 0
+                            ? now_index
+                            : static_cast<std::uint16_t>(last_sent_index_ + 1U);
+    last_sent_index_ = zero.sample_index;
+    zero.count = static_cast<std::uint8_t>(kNumThrusters);
+    if (mode_ == proto::Mode::Failsafe) saturatingAdd(health_.failsafe_periods, 1U);
+    sendCommands(zero, now_us);
+  }
+
+  void sendArm(std::uint64_t now_us) {
+    if (!cfg_.supervision.require_arming) return;
+    last_arm_us_ = now_us;
+    proto::ArmReport r;
+    r.state = sup_.state();
+    r.answered = sup_.answered();
+    r.refusal = sup_.refusal();
+    r.sequence = sup_.sequence();
+    const std::uint64_t age = sup_.heartbeatAgeUs(now_us) / cfg_.period_us;
+    r.heartbeat_age = static_cast<std::uint8_t>(age > 255U ? 255U : age);
+    const PreArmChecks c = preArmChecks(now_us);
+    r.flags = static_cast<std::uint8_t>((sup_.heartbeatLost() ? proto::armflag::kHeartbeatLost : 0U) |
+                                        (c.nav_fresh ? proto::armflag::kNavFresh : 0U) |
+                                        (c.config_valid ? proto::armflag::kConfigValid : 0U) |
+                                        (c.mission_valid ? proto::armflag::kMissionValid : 0U));
+    CanFrame f;
+    arm_enc_.encode(r, f);
+    (void)push(f, now_us);
   }
 
   void sendCommands(const proto::ThrusterCommandRaw& cmd, std::uint64_t now_us) {
@@ -436,6 +597,17 @@ class ControlTask {
   std::uint64_t last_errors_us_ = 0;
   std::uint32_t steps_run_ = 0;
   std::uint32_t tx_failures_ = 0;
+  Supervisor sup_;
+  proto::SupCmdReceiver sup_rx_;
+  proto::CtrlArmEncoder arm_enc_;
+  proto::NavSampleRaw pending_{};     ///< newest complete sample while not flying
+  std::uint64_t pending_us_ = 0;
+  bool have_pending_ = false;         ///< pending_ is there and not acted on
+  bool config_valid_ = false;         ///< start() accepted the configuration
+  bool armed_once_ = false;           ///< zero sets are due when not flying (the ESCs hold)
+  ReferenceSample<T> last_ref_{};     ///< reference of the last step
+  ReferenceSample<T> hold_ref_{};     ///< the held reference in Hold
+  std::uint64_t last_arm_us_ = 0;
 };
 
 }  // namespace auv::app

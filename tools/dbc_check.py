@@ -307,6 +307,30 @@ def check_decoder(db, vectors):
         fid, data = fb.build("CtrlErrors", raw)
         want = {s: v for s, v in phys_of("CtrlErrors", data).items() if s not in ("Crc", "AliveCounter")}
         feed(fid, data, "Accepted", "CtrlErrors", want)
+    # Supervisor command and the controller's arming answer.
+    for k in range(5):
+        raw = {"Command": k, "CommandSeq": rng.randint(0, 255)}
+        fid, data = fb.build("SupCmd", raw)
+        want = {s: v for s, v in phys_of("SupCmd", data).items() if s not in ("Crc", "AliveCounter")}
+        feed(fid, data, "Accepted", "SupCmd", want)
+    fid, data = fb.build("SupCmd", {"Command": 1, "CommandSeq": 3})
+    feed(fid, data, "Accepted", "SupCmd", {"Command": 1, "CommandSeq": 3})
+    feed(fid, data, "Repeated")
+    fid, data = fb.build("SupCmd", {"Command": 9})
+    feed(fid, data, "OutOfRange")
+    fid, data = fb.build("SupCmd", {"Command": 2}, corrupt_crc=True)
+    feed(fid, data, "BadCrc")
+    flags = ["HeartbeatLost", "NavFresh", "ConfigValid", "MissionValid"]
+    for k in range(7):
+        raw = {"ArmState": k % 5, "AnsweredCommand": (k + 2) % 5, "Refusal": k,
+               "AnsweredSeq": rng.randint(0, 255), "HeartbeatAge": rng.randint(0, 255)}
+        raw.update({f: rng.randint(0, 1) for f in flags})
+        fid, data = fb.build("CtrlArm", raw)
+        want = {s: v for s, v in phys_of("CtrlArm", data).items() if s not in ("Crc", "AliveCounter")}
+        feed(fid, data, "Accepted", "CtrlArm", want)
+    for bad in ({"ArmState": 5}, {"AnsweredCommand": 5}, {"Refusal": 7}):
+        fid, data = fb.build("CtrlArm", bad)
+        feed(fid, data, "OutOfRange")
     feed(0x7FF, bytes(8), "NotHandled")
 
     stdin = "".join(f"{fid:03X} {data.hex().upper()}\n" for fid, data in lines)

@@ -61,7 +61,7 @@ template <class T>
 class Harness {
  public:
   Harness(LawKind law, const char* scalar)
-      : cfg_(app::defaultTaskConfig<T>(law)), task_(bus_.endpoint(1), cfg_), scalar_(scalar) {}
+      : cfg_(app::withoutSupervisor(app::defaultTaskConfig<T>(law))), task_(bus_.endpoint(1), cfg_), scalar_(scalar) {}
 
   void run(Input& in) {
     AUV_FUZZ_CHECK(task_.start(now_), "start", "%s: start() refused the default configuration", scalar_);

@@ -18,6 +18,7 @@
 
 #include "auv/core/config.hpp"
 #include "auv/core/protocol.hpp"
+#include "auv/core/protocol_sup.hpp"
 
 namespace auv {
 void auvAssertFailed(const char* file, int line, const char* expr) noexcept {
@@ -83,6 +84,18 @@ std::string errorValues(const proto::ErrorCounters& c) {
   return kv("CrcErrors", c.crc) + kv("CounterErrors", c.counter) + kv("LengthErrors", c.length) +
          kv("RangeErrors", c.range) + kv("MismatchErrors", c.mismatch) +
          kv("IncompleteSamples", c.incomplete);
+}
+
+std::string supValues(const proto::SupervisorCommand& c) {
+  return kv("Command", static_cast<unsigned>(c.command)) + kv("CommandSeq", c.sequence);
+}
+
+std::string armValues(const proto::ArmReport& r) {
+  return kv("ArmState", static_cast<unsigned>(r.state)) + kv("AnsweredCommand", static_cast<unsigned>(r.answered)) +
+         kv("Refusal", static_cast<unsigned>(r.refusal)) + kv("AnsweredSeq", r.sequence) +
+         kv("HeartbeatAge", r.heartbeat_age) + kv("HeartbeatLost", (r.flags >> 0U) & 1U) +
+         kv("NavFresh", (r.flags >> 1U) & 1U) + kv("ConfigValid", (r.flags >> 2U) & 1U) +
+         kv("MissionValid", (r.flags >> 3U) & 1U);
 }
 
 int encodeAll() {
@@ -166,6 +179,27 @@ int encodeAll() {
     st.encodeErrors(c, f);
     printFrame(f, errorValues(c));
   }
+
+  proto::SupCmdEncoder sup;
+  for (unsigned c = 0; c <= proto::kSupCommandMax; ++c) {
+    const proto::SupervisorCommand cmd{static_cast<proto::SupCommand>(c), static_cast<std::uint8_t>(250U + c)};
+    auv::CanFrame f;
+    sup.encode(cmd, f);
+    printFrame(f, supValues(cmd));
+  }
+  proto::CtrlArmEncoder arm;
+  for (unsigned k = 0; k <= proto::kArmRefusalMax; ++k) {
+    proto::ArmReport r;
+    r.state = static_cast<proto::ArmState>(k % (proto::kArmStateMax + 1U));
+    r.answered = static_cast<proto::SupCommand>((k + 1U) % (proto::kSupCommandMax + 1U));
+    r.refusal = static_cast<proto::ArmRefusal>(k);
+    r.sequence = static_cast<std::uint8_t>(37U * k + 200U);
+    r.heartbeat_age = static_cast<std::uint8_t>(k == 0 ? 255U : 42U * k);
+    r.flags = static_cast<std::uint8_t>((0x9U << k) & proto::armflag::kDefinedMask);
+    auv::CanFrame f;
+    arm.encode(r, f);
+    printFrame(f, armValues(r));
+  }
   return 0;
 }
 
@@ -190,6 +224,8 @@ int decodeAll() {
   proto::SensorSampleAssembler nav;
   proto::ThrusterCommandAssembler thr(8);
   proto::StatusReceiver status;
+  proto::SupCmdReceiver sup;
+  proto::CtrlArmReceiver arm;
   char line[256];
   while (std::fgets(line, sizeof line, stdin) != nullptr) {
     auv::CanFrame f;
@@ -200,6 +236,8 @@ int decodeAll() {
     proto::FrameStatus s = nav.push(f);
     if (s == proto::FrameStatus::NotHandled) s = thr.push(f);
     if (s == proto::FrameStatus::NotHandled) s = status.push(f);
+    if (s == proto::FrameStatus::NotHandled) s = sup.push(f);
+    if (s == proto::FrameStatus::NotHandled) s = arm.push(f);
     std::printf("status %s\n", statusName(s));
     proto::NavSampleRaw raw;
     if (nav.popSample(raw)) {
@@ -222,6 +260,10 @@ int decodeAll() {
     if (status.popStatus(cs)) std::printf("CtrlStatus%s\n", statusValues(cs).c_str());
     proto::ErrorCounters ec;
     if (status.popErrors(ec)) std::printf("CtrlErrors%s\n", errorValues(ec).c_str());
+    proto::SupervisorCommand sc;
+    if (sup.pop(sc)) std::printf("SupCmd%s\n", supValues(sc).c_str());
+    proto::ArmReport ar;
+    if (arm.pop(ar)) std::printf("CtrlArm%s\n", armValues(ar).c_str());
   }
   return 0;
 }

@@ -31,7 +31,7 @@ class Replay {
   using Bus = hal::MemoryCanBus<2, 8>;
   static constexpr std::uint64_t kPeriodUs = app::AppDefaults::kPeriodUs;
 
-  Replay() : cfg_(app::defaultTaskConfig<T>(LawKind::kNtsm)), task_(bus_.endpoint(1), cfg_), thr_(6) {}
+  Replay() : cfg_(app::withoutSupervisor(app::defaultTaskConfig<T>(LawKind::kNtsm))), task_(bus_.endpoint(1), cfg_), thr_(6) {}
   Replay(const Replay&) = delete;
   Replay& operator=(const Replay&) = delete;
 

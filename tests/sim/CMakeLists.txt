@@ -7,6 +7,7 @@ auv_add_cpputest(
     test_scenario.cpp
     test_metrics.cpp
     test_scenario_limits.cpp
+    test_supervision_sim.cpp
   LIBS auv_sim auv_core
   LABELS sim)
 target_compile_definitions(test_sim PRIVATE

@@ -41,8 +41,9 @@ struct AppDefaults {
   /// covers 0.6 m meanwhile, and with the Hold action below it does not drift at all. It is
   /// also longer than the navigation outages (up to 1 s) the fault catalogue replays over vcan
   /// in lockstep, where the controller's clock stands still while no navigation frame comes
-  /// (docs/supervision.md, Lockstep). PX4 (COM_DL_LOSS_T) and ArduSub (FS_GCS_TIMEOUT) use
-  /// seconds for the same purpose over slower links.
+  /// (docs/supervision.md, Lockstep). The same order as ArduSub's GCS heartbeat failsafe
+  /// (2.5 s) and below PX4's data-link loss timeout (COM_DL_LOSS_T, 10 s by default), which
+  /// both serve slower links.
   static constexpr std::uint32_t kHeartbeatTimeoutUs = 2000000;
   /// What a heartbeat timeout does while armed: hold position at the last reference (true),
   /// or failsafe with zero thrust (false). Hold: an AUV that loses its mission computer keeps

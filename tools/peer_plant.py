@@ -15,6 +15,8 @@ for the thruster commands answering k). Checks:
   - the direction: surge pair (Thr0, Thr1) positive and equal, sway, heave pairs zero;
   - a sample whose NavPosX frame has a wrong CRC is not answered, the next complete one is,
     and CtrlErrors then counts the CRC error; CtrlStatus reports Running;
+  - it is also the supervisor (docs/supervision.md): SupCmd Arm with sample 0, then a heartbeat
+    every 100 ms of lockstep time; CtrlArm answers the Arm as accepted and reports Armed;
   - auv-ctl stops cleanly (exit 0) on SIGTERM.
 Exit 0 pass, 1 fail, 77 skip (no python-can/canmatrix, or no CAN interface), 2 usage.
 """
@@ -104,6 +106,8 @@ class Peer:
     def __init__(self, dbc, bus):
         self.dbc, self.bus = dbc, bus
         self.nav_counter = {n: 0 for n in NAV}
+        self.sup_counter = 0
+        self.arm = []
         self.thr_counter = {}
         self.status, self.errors = [], []
         self.frame_problems = 0
@@ -118,6 +122,10 @@ class Peer:
             if name == corrupt:
                 msg.data[0] ^= 0x5A
             self.bus.send(msg)
+        if k % 2 == 0:  # the supervisor's 100 ms at 20 Hz, after the sample (the Arm finds it fresh)
+            cmd = {"Command": 1 if k == 0 else 0, "CommandSeq": 1}
+            self.bus.send(self.dbc.encode("SupCmd", cmd, self.sup_counter))
+            self.sup_counter = (self.sup_counter + 1) % 15
 
     def receive(self, k, timeout_s):
         """ThrCmd values answering sample k, or None if none came within timeout_s."""
@@ -136,6 +144,8 @@ class Peer:
                 self.status.append(sig)
             elif fr.name == "CtrlErrors":
                 self.errors.append(sig)
+            elif fr.name == "CtrlArm":
+                self.arm.append(sig)
             elif fr.name in THR:
                 if int(sig["SampleIndex"]) != k:
                     self.frame_problems += 1
@@ -173,7 +183,8 @@ def main():
     try:
         bus = can.Bus(interface="socketcan", channel=args.iface,
                       can_filters=[{"can_id": 0x120, "can_mask": 0x7FC, "extended": False},
-                                   {"can_id": 0x180, "can_mask": 0x7FE, "extended": False}])
+                                   {"can_id": 0x180, "can_mask": 0x7FE, "extended": False},
+                                   {"can_id": 0x182, "can_mask": 0x7FF, "extended": False}])
     except (OSError, can.CanError) as exc:
         print(f"SKIP: cannot open {args.iface}: {exc}")
         return 77
@@ -229,6 +240,11 @@ def main():
         modes = [int(s["Mode"]) for s in peer.status]
         check(bool(modes) and modes[-1] == 1, f"CtrlStatus reports Running (mode 1; seen {sorted(set(modes))})")
         check(any(int(s["CrcErrorSeen"]) == 1 for s in peer.status), "CtrlStatus flags CrcErrorSeen")
+        answers = [(int(a["ArmState"]), int(a["AnsweredCommand"]), int(a["Refusal"]), int(a["AnsweredSeq"]))
+                   for a in peer.arm]
+        check(bool(answers) and answers[-1] == (1, 1, 0, 1),
+              f"CtrlArm: Armed, the Arm (sequence 1) accepted (last (state, command, refusal, seq): "
+              f"{answers[-1] if answers else None})")
         check(peer.frame_problems == 0, f"{peer.frame_problems} bad frames from the controller")
     finally:
         if ctl.poll() is None:

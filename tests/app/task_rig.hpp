@@ -10,6 +10,7 @@
 #include "auv/app/control_task.hpp"
 #include "auv/core/e2e.hpp"
 #include "auv/core/protocol.hpp"
+#include "auv/core/protocol_sup.hpp"
 #include "auv/hal/memory_can.hpp"
 
 #include <CppUTest/TestHarness.h>
@@ -62,10 +63,13 @@ inline proto::NavSampleRaw sampleAt(std::uint16_t k) {
 /// The task on one end of an in-memory bus; on the other end the test's NAV node, an ESC and a
 /// monitor. Time is whatever the test passes (sample k at k * 50 ms).
 struct Rig {
+  /// By default without a supervisor: these suites test the frame path and the freshness rules
+  /// of an armed task (test_supervision.cpp passes a supervised configuration and arms it).
+  explicit Rig(const app::TaskConfig<double>& c = app::withoutSupervisor(app::defaultTaskConfig<double>(LawKind::kNtsm)))
+      : cfg(c) {}
+
   hal::MemoryCanBus<2, 64> bus;
-  /// Without a supervisor: these suites test the frame path and the freshness rules of an armed
-  /// task (test_supervision.cpp arms one through SupCmd frames).
-  app::TaskConfig<double> cfg = app::withoutSupervisor(app::defaultTaskConfig<double>(LawKind::kNtsm));
+  app::TaskConfig<double> cfg;
   app::ControlTask<double> task{bus.endpoint(1), cfg};
   NavSender nav;
   proto::ThrusterCommandAssembler esc{static_cast<std::uint8_t>(kNumThrusters)};
@@ -76,13 +80,18 @@ struct Rig {
   std::size_t n_statuses = 0;
   proto::ErrorCounters errors{};
   std::size_t n_errors = 0;
+  proto::CtrlArmReceiver arm_rx{proto::kSupMaxDeltaCounter};
+  proto::ArmReport report{};  ///< the last CtrlArm frame
+  std::size_t n_reports = 0;
+  bool stepped = false;       ///< a step ran during the last feed()
 
   bool start() { return task.start(0); }
 
   void feed(const CanFrame& f, std::uint64_t now_us) {
     CHECK(hal::PushResult::Accepted == bus.endpoint(0).push(~0ULL, f));
     CanFrame got;
-    while (bus.endpoint(1).pop(got) == hal::PopResult::Received) (void)task.onFrame(got, now_us);
+    stepped = false;
+    while (bus.endpoint(1).pop(got) == hal::PopResult::Received) stepped = task.onFrame(got, now_us) || stepped;
     collect();
   }
   void sendSample(const proto::NavSampleRaw& s, std::uint64_t now_us) {
@@ -110,6 +119,11 @@ struct Rig {
       if (monitor.popErrors(e)) {
         errors = e;
         ++n_errors;
+      }
+      proto::ArmReport r;
+      if (arm_rx.push(f) == proto::FrameStatus::Accepted && arm_rx.pop(r)) {
+        report = r;
+        ++n_reports;
       }
     }
   }

@@ -141,6 +141,16 @@ TEST(SupervisorMachine, ArmWhileFlyingAndDisarmWhileDisarmedAreNoOps) {
   CHECK(ArmRefusal::None == m.sup.refusal());
 }
 
+TEST(SupervisorMachine, OnlyASequenceAheadOfTheLastAnsweredIsActedOn) {
+  Machine m;
+  CHECK(Transition::kArm == m.sup.onFrame({SupCommand::Arm, 250}, allPass(), 0));  // first: any
+  CHECK(Transition::kNone == m.sup.onFrame({SupCommand::Disarm, 249}, allPass(), 0));  // behind
+  CHECK(Transition::kNone == m.sup.onFrame({SupCommand::Disarm, 123}, allPass(), 0));  // 129 ahead
+  CHECK(ArmState::Armed == m.sup.state());
+  CHECK(Transition::kDisarm == m.sup.onFrame({SupCommand::Disarm, 121}, allPass(), 0));  // 127 ahead
+  CHECK(Transition::kArm == m.sup.onFrame({SupCommand::Arm, 122}, allPass(), 0));  // +1
+}
+
 TEST(SupervisorMachine, ACommandIsActedOnOncePerSequenceNumber) {
   Machine m;
   CHECK(Transition::kArm == m.sup.onFrame({SupCommand::Arm, 7}, allPass(), 0));
@@ -230,10 +240,9 @@ struct SupSender {
   e2e::ProtectState st{};
 };
 
-/// Rig with a supervised task (the rig's own is unsupervised by design).
-struct Supervised {
-  explicit Supervised(HeartbeatAction a = HeartbeatAction::kHold, bool valid = true)
-      : cfg(config(a, valid)), task(bus.endpoint(1), cfg) {}
+/// The rig with a supervised task, and a supervisor.
+struct Supervised : Rig {
+  explicit Supervised(HeartbeatAction a = HeartbeatAction::kHold, bool valid = true) : Rig(config(a, valid)) {}
   static app::TaskConfig<double> config(HeartbeatAction a, bool valid) {
     app::TaskConfig<double> c = app::defaultTaskConfig<double>(LawKind::kNtsm);
     c.supervision.heartbeat_timeout_us = kTimeoutUs;
@@ -242,58 +251,17 @@ struct Supervised {
     return c;
   }
 
-  hal::MemoryCanBus<2, 64> bus;
-  app::TaskConfig<double> cfg;
-  app::ControlTask<double> task;
-  NavSender nav;
   SupSender sup;
-  proto::ThrusterCommandAssembler esc{static_cast<std::uint8_t>(kNumThrusters)};
-  proto::CtrlArmReceiver arm_rx{proto::kSupMaxDeltaCounter};
-  proto::StatusReceiver monitor;
-  proto::ThrusterCommandRaw last_cmd{};
-  std::size_t n_commands = 0;
-  proto::ArmReport report{};
-  std::size_t n_reports = 0;
   std::uint8_t seq = 0;
-  bool stepped = false;
 
-  void feed(const CanFrame& f, std::uint64_t now_us) {
-    CHECK(hal::PushResult::Accepted == bus.endpoint(0).push(~0ULL, f));
-    CanFrame got;
-    stepped = false;
-    while (bus.endpoint(1).pop(got) == hal::PopResult::Received) stepped = task.onFrame(got, now_us) || stepped;
-    collect();
-  }
-  void sample(std::uint16_t k) {
-    for (std::size_t i = 0; i < kNav; ++i) feed(nav.frame(i, sampleAt(k)), k * kPeriodUs);
-  }
+  void sample(std::uint16_t k) { sendSample(sampleAt(k), k * kPeriodUs); }
   void command(SupCommand c, std::uint64_t now_us) { feed(sup.frame(c, ++seq), now_us); }
   void heartbeat(std::uint64_t now_us) { feed(sup.frame(SupCommand::None, seq), now_us); }
-  void tick(std::uint64_t now_us) {
-    task.onTick(now_us);
-    collect();
-  }
-  void collect() {
-    CanFrame f;
-    while (bus.endpoint(0).pop(f) == hal::PopResult::Received) {
-      (void)esc.push(f);
-      (void)arm_rx.push(f);
-      (void)monitor.push(f);
-      proto::ThrusterCommandRaw c;
-      if (esc.popCommand(c)) {
-        last_cmd = c;
-        ++n_commands;
-      }
-      proto::ArmReport r;
-      if (arm_rx.pop(r)) {
-        report = r;
-        ++n_reports;
-      }
-    }
-  }
+  const proto::ThrusterCommandRaw& lastCmd() const { return commands[n_commands - 1]; }
   bool lastSetIsZero() const {
+    CHECK(n_commands > 0U);
     for (std::size_t i = 0; i < kNumThrusters; ++i)
-      if (last_cmd.cmd[i] != 0) return false;
+      if (lastCmd().cmd[i] != 0) return false;
     return true;
   }
   /// Samples 0..n-1 with a heartbeat in each period, armed with sample 0.
@@ -341,7 +309,7 @@ TEST(SupervisedTask, ArmInTheSampleInstantRunsThatStepAtOnce) {
   CHECK(s.stepped);
   UNSIGNED_LONGS_EQUAL(1, s.task.stepsRun());
   UNSIGNED_LONGS_EQUAL(1, s.n_commands);
-  UNSIGNED_LONGS_EQUAL(0, s.last_cmd.sample_index);
+  UNSIGNED_LONGS_EQUAL(0, s.lastCmd().sample_index);
   UNSIGNED_LONGS_EQUAL(0, s.task.lastStep().step);
   CHECK(proto::Mode::Running == s.task.mode());
   CHECK(ArmState::Armed == s.report.state);
@@ -504,4 +472,26 @@ TEST(SupervisedTask, BadSupCmdFramesAreNeverActedOn) {
   CHECK_FALSE(s.stepped);
   CHECK(ArmState::Disarmed == s.task.supervisor().state());
   UNSIGNED_LONGS_EQUAL(0, s.n_commands);
+}
+
+TEST(SupervisedTask, TheFirstSupCmdAfterLostOnesIsTakenAndAReplayedOneIsNotActedOn) {
+  Supervised s;
+  CHECK(s.task.start(0));
+  s.sample(0);
+  s.command(SupCommand::None, 0);
+  for (int lost = 0; lost < 13; ++lost) (void)s.sup.frame(SupCommand::None, s.seq);  // never sent
+  s.command(SupCommand::Arm, 0);  // alive counter 14 ahead of the last frame taken
+  CHECK(s.stepped);
+  CHECK(ArmState::Armed == s.report.state);
+  // A Disarm, then replayed after a newer Arm: any forward alive-counter step passes E2E, but its
+  // sequence is behind the last one answered, so it is not acted on again.
+  const CanFrame disarm = s.sup.frame(SupCommand::Disarm, ++s.seq);
+  s.feed(disarm, 0);
+  CHECK(ArmState::Disarmed == s.task.supervisor().state());
+  s.sample(1);
+  s.command(SupCommand::Arm, kPeriodUs);
+  CHECK(ArmState::Armed == s.task.supervisor().state());
+  s.feed(disarm, kPeriodUs);
+  UNSIGNED_LONGS_EQUAL(3, s.task.supervisor().commandsAnswered());
+  CHECK(ArmState::Armed == s.task.supervisor().state());
 }

@@ -14,8 +14,9 @@
 //                  bit 0 heartbeat lost, bit 1 navigation fresh, bit 2 configuration valid,
 //                  bit 3 mission valid (bits 4..7 reserved); byte 7 reserved.
 //
-// A command is acted on once per new sequence number: a supervisor may repeat a frame (the same
-// command and sequence) against losses; command None with any sequence is a heartbeat only.
+// A command is acted on once, when its sequence is 1..127 ahead (modulo 256) of the last one
+// answered: a supervisor may repeat a frame against losses, and an old frame replayed changes
+// nothing; command None with any sequence is a heartbeat only.
 // Both messages carry the E2E header of every message (byte 0 CRC, byte 1 alive counter).
 // A value outside its range is OutOfRange: dropped, counted, never acted on.
 // No heap, no exceptions, no clock; all calls O(1).

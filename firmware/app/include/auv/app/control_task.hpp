@@ -200,8 +200,9 @@ class ControlTask {
       to_raw_[i] = T(8192) / f;
       from_raw_[i] = f / T(8192);
     }
-    const hal::CanFilter filters[2] = {{proto::info(proto::Message::NavPosX).can_id, 0x7FCU, false},
-                                       {proto::info(proto::Message::SupCmd).can_id, 0x7FFU, false}};
+    const hal::CanFilter nav{proto::info(proto::Message::NavPosX).can_id, 0x7FCU, false};
+    const hal::CanFilter sup{proto::info(proto::Message::SupCmd).can_id, 0x7FFU, false};
+    const hal::CanFilter filters[2] = {nav, sup};
     if (bus_.setFilters(filters, 2) != hal::FilterResult::Ok) return false;
     mode_ = proto::Mode::Init;
     config_valid_ = true;
@@ -266,10 +267,12 @@ class ControlTask {
     const Transition t = sup_.update(now_us);
     if (t != Transition::kNone) afterTransition(t, now_us);
     if (mode_ == proto::Mode::Running && fresh_.timedOut(now_us)) enterFailsafe(now_us);
-    if ((mode_ == proto::Mode::Failsafe || mode_ == proto::Mode::Stopped ||
-         (mode_ == proto::Mode::Init && armed_once_ && !sup_.flying())) &&
+    if ((mode_ == proto::Mode::Failsafe || mode_ == proto::Mode::Stopped) &&
         now_us - last_zero_us_ >= cfg_.period_us) {
       sendZero(now_us);
+    } else if (mode_ == proto::Mode::Init && armed_once_ && !sup_.flying() &&
+               now_us >= last_zero_us_ + cfg_.period_us) {
+      sendZero(now_us);  // disarmed after flying: the thrusters would hold the last command
     }
     if (now_us - last_status_us_ >= cfg_.status_period_us) sendStatus(now_us);
     if (now_us - last_errors_us_ >= cfg_.errors_period_us) {
@@ -340,7 +343,7 @@ class ControlTask {
                       ? proto::Mode::Init
                       : (sup_.state() == proto::ArmState::Stopped ? proto::Mode::Stopped : proto::Mode::Failsafe);
         }
-        faults_ &= static_cast<std::uint16_t>(~proto::fault::kSensorTimeout);
+        faults_ = static_cast<std::uint16_t>(faults_ & ~proto::fault::kSensorTimeout);
         // Zero thrust within this call, and every period after (onTick); never armed: the
         // thrusters have had no command to hold.
         if (armed_once_) sendZero(now_us);
@@ -357,7 +360,7 @@ class ControlTask {
     armed_once_ = true;
     fresh_.reset();
     assembler_.clearIndexWindow();
-    faults_ &= static_cast<std::uint16_t>(~proto::fault::kSensorTimeout);
+    faults_ = static_cast<std::uint16_t>(faults_ & ~proto::fault::kSensorTimeout);
     mode_ = proto::Mode::Init;
     if (!preArmChecks(now_us).nav_fresh) return false;
     have_pending_ = false;
@@ -496,8 +499,8 @@ class ControlTask {
     // already completed) takes every one. runStep() keeps real sets after these.
     const auto now_index = static_cast<std::uint16_t>(fresh_.lastIndex() + fresh_.periodsSinceLast(now_us));
     zero.sample_index = static_cast<std::int16_t>(static_cast<std::uint16_t>(now_index - last_sent_index_)) > 0
-                            ? now_index
-                            : static_cast<std::uint16_t>(last_sent_index_ + 1U);
+                              ? now_index
+                              : static_cast<std::uint16_t>(last_sent_index_ + 1U);
     last_sent_index_ = zero.sample_index;
     zero.count = static_cast<std::uint8_t>(kNumThrusters);
     if (mode_ == proto::Mode::Failsafe) saturatingAdd(health_.failsafe_periods, 1U);
@@ -512,8 +515,8 @@ class ControlTask {
     r.answered = sup_.answered();
     r.refusal = sup_.refusal();
     r.sequence = sup_.sequence();
-    const std::uint64_t age = sup_.heartbeatAgeUs(now_us) / cfg_.period_us;
-    r.heartbeat_age = static_cast<std::uint8_t>(age > 255U ? 255U : age);
+    const std::uint64_t hb_age = sup_.heartbeatAgeUs(now_us) / cfg_.period_us;
+    r.heartbeat_age = hb_age > 255U ? std::uint8_t{255} : static_cast<std::uint8_t>(hb_age);
     const PreArmChecks c = preArmChecks(now_us);
     r.flags = static_cast<std::uint8_t>((sup_.heartbeatLost() ? proto::armflag::kHeartbeatLost : 0U) |
                                         (c.nav_fresh ? proto::armflag::kNavFresh : 0U) |

@@ -97,14 +97,23 @@ class Supervisor {
     heartbeat_lost_ = false;
   }
 
-  /// A valid SupCmd frame at now_us: the heartbeat, and its command if its sequence is new
-  /// (the first frame's always is). Returns the transition taken (kNone for a repeat, a
+  /// How far ahead of the last sequence answered a new command's sequence may be (modulo 256).
+  static constexpr std::uint8_t kMaxSequenceAhead = 127;
+
+  /// A valid SupCmd frame at now_us: the heartbeat, and its command if its sequence is ahead of
+  /// the last one answered by 1..kMaxSequenceAhead (the first command's always is; a supervisor
+  /// that restarts continues from CtrlArm.AnsweredSeq). Returns the transition taken (kNone for a repeat, a
   /// heartbeat only, or a no-op command).
   Transition onFrame(const proto::SupervisorCommand& f, const PreArmChecks& checks, std::uint64_t now_us) {
     last_heartbeat_us_ = now_us;
     heartbeat_lost_ = false;
     if (!c_.require_arming || f.command == Command::None) return Transition::kNone;
-    if (have_sequence_ && f.sequence == sequence_) return Transition::kNone;
+    if (have_sequence_) {
+      // Only a sequence ahead of the last one answered (1..127 modulo 256): a repeat, or an old
+      // frame replayed (whose alive counter any forward step would pass), changes nothing.
+      const auto ahead = static_cast<std::uint8_t>(f.sequence - sequence_);
+      if (ahead == 0U || ahead > kMaxSequenceAhead) return Transition::kNone;
+    }
     have_sequence_ = true;
     ++commands_answered_;
     sequence_ = f.sequence;

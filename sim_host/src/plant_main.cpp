@@ -152,7 +152,10 @@ bool makeDir(const std::string& d) {
 
 hal::PushResult sendSample(hal::SocketCanBus& bus, const std::vector<CanFrame>& frames, std::uint64_t now_us) {
   for (const CanFrame& f : frames) {
-    const hal::PushResult r = hal::pushUntil(bus, now_us + kMaxWaitUs, f);
+    // Each frame gets its own wait from when it is pushed, not from when the sample began: a
+    // process (or VM) descheduled between two frames of a sample must not fail the run.
+    const std::uint64_t t = std::max(now_us, hal::posixMonotonicNowUs());
+    const hal::PushResult r = hal::pushUntil(bus, t + kMaxWaitUs, f);
     if (r != hal::PushResult::Accepted) return r;
   }
   return hal::PushResult::Accepted;

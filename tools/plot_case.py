@@ -27,10 +27,10 @@ import sys
 # index -> what it is. Thr6 and Thr7 of the bus are unused by this vehicle.
 THRUSTER_NAMES = ["0: surge, stern port", "1: surge, stern starboard", "2: sway, bow",
                   "3: sway, stern", "4: heave, bow", "5: heave, stern"]
-COLOURS = {"NTSM-ADRDC": "tab:red", "LADRC": "tab:blue"}
+COLOURS = {"NTSM-ADRDC": "tab:red", "LADRC": "tab:blue", "PID": "tab:green"}
 # Drawing order: the baseline first, NTSM-ADRDC last (on top); its millimetre errors would
 # otherwise disappear under LADRC's decimetre ones.
-ZORDER = {"LADRC": 2, "NTSM-ADRDC": 3}
+ZORDER = {"LADRC": 2, "PID": 2, "NTSM-ADRDC": 3}
 
 
 def load(path):
@@ -45,7 +45,7 @@ def label_of(path):
     base = os.path.basename(path)[:-4]
     parts = base.split("_")
     ctrl = parts[-2] if len(parts) >= 3 else base
-    return {"ntsm": "NTSM-ADRDC", "ladrc": "LADRC"}.get(ctrl, ctrl)
+    return {"ntsm": "NTSM-ADRDC", "ladrc": "LADRC", "pid": "PID"}.get(ctrl, ctrl)
 
 
 def style(lab, lw=1.0):

@@ -35,7 +35,7 @@ paper-undisturbed and paper-disturbed), prints the paper's Table 2/3 beside ours
 per-case CSV time series and PNG figures into the output folder.
 
 options:
-  --controller ntsm|ladrc   run only this controller (default: both)
+  --controller ntsm|ladrc|pid  run only this controller (default: ntsm and ladrc, the paper's two)
   --scalar double|float|fixed  scalar of the controller (default: double; fixed =
                             Q16.16); the plant is always double
   --out DIR                 output folder for CSV and PNG (default: out)
@@ -214,7 +214,8 @@ int main(int argc, char** argv) {
       const Scenario* s = nullptr;
       for (const auto& sc : scenarios)
         if (sc.name == r.scenario) s = &sc;
-      const PaperFigures& p = r.law == LawKind::kNtsm ? s->paper_ntsm : s->paper_ladrc;
+      static const PaperFigures kNone{};  // the paper has no PID row
+      const PaperFigures& p = r.law == LawKind::kNtsm ? s->paper_ntsm : (r.law == LawKind::kLadrc ? s->paper_ladrc : kNone);
       if (r.status != RunStatus::kOk) {
         std::printf("%-20s %-6s %-6s | %s\n", r.scenario.c_str(), lawName(r.law),
                     scalarName(r.scalar), runStatusName(r.status));

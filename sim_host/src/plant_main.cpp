@@ -60,7 +60,7 @@ the plant, and writes the same CSV (and --json line) as auv-sim. The scenario's 
 options:
   --can IFACE              SocketCAN interface; required
   --scenario FILE          scenario (default: the built-in defaults, the paper's undisturbed case)
-  --controller ntsm|ladrc  the law the controller runs (names the case; default ntsm)
+  --controller ntsm|ladrc|pid  the law the controller runs (names the case; default ntsm)
   --scalar double|float|fixed  the controller's scalar (names the case; default double)
   --mode lockstep|realtime lockstep (default) or paced by the monotonic clock
   --rate-hz N              control rate, overrides the scenario's period

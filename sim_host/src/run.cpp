@@ -34,7 +34,14 @@ const char* runStatusName(RunStatus s) {
   return "?";
 }
 
-const char* lawName(LawKind l) { return l == LawKind::kNtsm ? "ntsm" : "ladrc"; }
+const char* lawName(LawKind l) {
+  switch (l) {
+    case LawKind::kNtsm: return "ntsm";
+    case LawKind::kLadrc: return "ladrc";
+    case LawKind::kPid: return "pid";
+  }
+  return "?";
+}
 
 bool parseScalar(const std::string& s, ScalarKind& out) {
   if (s == "double") out = ScalarKind::kDouble;
@@ -47,6 +54,7 @@ bool parseScalar(const std::string& s, ScalarKind& out) {
 bool parseLaw(const std::string& s, LawKind& out) {
   if (s == "ntsm") out = LawKind::kNtsm;
   else if (s == "ladrc") out = LawKind::kLadrc;
+  else if (s == "pid") out = LawKind::kPid;
   else return false;
   return true;
 }

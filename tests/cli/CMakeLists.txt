@@ -35,3 +35,8 @@ add_test(NAME auv_log_cli
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_auv_log.py
           ${PROJECT_SOURCE_DIR}/tools/auv-log $<TARGET_FILE:auv-sim> ${CMAKE_CURRENT_BINARY_DIR}/auv_log)
 set_tests_properties(auv_log_cli PROPERTIES LABELS "cli" TIMEOUT 300)
+# The PID baseline flies the paper's cases in every scalar (core/include/auv/core/pid_law.hpp).
+add_test(NAME pid_baseline
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_pid_baseline.py
+          $<TARGET_FILE:auv-sim> ${PROJECT_SOURCE_DIR}/sim_host/scenarios ${CMAKE_CURRENT_BINARY_DIR}/pid_baseline)
+set_tests_properties(pid_baseline PROPERTIES LABELS "cli;closed_loop" TIMEOUT 600)

@@ -80,7 +80,9 @@ def main(argv):
     check(ack is not None and ack.name == "ParamAck", "ParamAck at 0x186")
     if FAILS:
         return 1
-    check(len(db.frames) == 12, f"the merged DBC keeps the existing messages: {len(db.frames)} frames")
+    base = canmatrix.formats.loadp_flat(str(auv_dbc))
+    check(len(db.frames) == len(base.frames) + 2,
+          f"the merged DBC keeps the {len(base.frames)} existing messages: {len(db.frames)} frames")
     header = hpp.read_text()
     for frame, sig, enum in ((req, "Op", "ParamOp"), (ack, "Reason", "ParamReason")):
         names = enum_names(header, enum)

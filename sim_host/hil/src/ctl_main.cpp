@@ -49,7 +49,7 @@ commands and the status frames.
 options:
   --can IFACE              SocketCAN interface (vcan0, can0, ...); required
   --scalar double|float|fixed  controller scalar (default double; fixed = Q16.16)
-  --controller ntsm|ladrc  control law (default ntsm)
+  --controller ntsm|ladrc|pid  control law (default ntsm)
   --scenario FILE          controller side of a scenario: reference, tuning, period, limits
                            (default: the built-in defaults, the paper's undisturbed case)
   --rate-hz N              control rate, overrides the scenario's period

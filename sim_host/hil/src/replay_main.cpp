@@ -52,7 +52,7 @@ a log of `auv-sim --log` with the same scenario then replays bit for bit. Withou
 options:
   --log FILE               candump -L log (a regular file, lines up to 256 bytes); required
   --scalar double|float|fixed  controller scalar (default double; fixed = Q16.16)
-  --controller ntsm|ladrc  control law (default ntsm)
+  --controller ntsm|ladrc|pid  control law (default ntsm)
   --scenario FILE          the scenario the controller ran with (default: built-in defaults)
   --rate-hz N              control rate, overrides the scenario's period
   --iface NAME             use only the log's lines of this interface (default: all)

@@ -42,7 +42,7 @@ struct ArgCursor {
   LawKind law(const char* flag = "--controller") const {
     const std::string v = value(flag);
     LawKind l{};
-    if (!parseLaw(v, l)) fail(std::string(flag) + " must be ntsm or ladrc, not '" + v + "'");
+    if (!parseLaw(v, l)) fail(std::string(flag) + " must be ntsm, ladrc or pid, not '" + v + "'");
     return l;
   }
 

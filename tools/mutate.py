@@ -542,14 +542,18 @@ def previous_killers(report_dir):
 
 
 def resumed(report, selected, skip):
-    """{id: result} of a report's final verdicts (report: its mutation.json) for the selected
-    mutants (not in skip) whose file has the content it had when the verdict was taken."""
+    """{id: result} of a report's killed and equivalent verdicts (report: its mutation.json) for
+    the selected mutants (not in skip) whose file has the content it had when the verdict was
+    taken."""
     try:
         data = json.loads(Path(report).read_text())
     except (OSError, ValueError):
         return {}
     last = {r["id"]: r for r in data.get("mutants", [])}
-    final = (KILLED, SURVIVED, EQUIVALENT, NO_BUILD)
+    # A survivor is always run again: the tests may have changed since (a new test is how a
+    # survivor gets killed), and survivors are few. A did-not-build verdict too (its line may
+    # have been rewritten).
+    final = (KILLED, EQUIVALENT)
     out = {}
     for m in selected:
         r = last.get(m["id"])
@@ -558,8 +562,9 @@ def resumed(report, selected, skip):
         if r.get("expect") != m["expect"]:
             continue
         text = (ROOT / m["file"]).read_text(encoding="utf-8")
-        if hashlib.sha1(text.encode()).hexdigest() == r["file_sha1"]:
-            out[m["id"]] = {k: v for k, v in r.items() if k not in ("id", "file", "expect", "why")}
+        same_mutant = (r.get("pattern"), r.get("replacement")) in ((None, None), (m["pattern"], m["replacement"]))
+        if same_mutant and hashlib.sha1(text.encode()).hexdigest() == r["file_sha1"]:
+            out[m["id"]] = {k: v for k, v in r.items() if k not in ("id", "file", "expect", "why", "pattern", "replacement")}
             if m["expect"] == "equivalent" and out[m["id"]]["outcome"] == SURVIVED:
                 out[m["id"]]["outcome"] = EQUIVALENT
             out[m["id"]]["resumed"] = True
@@ -586,7 +591,7 @@ def write_report(mutants, results, summary, elapsed_s, args, report_dir):
     data = {"elapsed_s": round(elapsed_s, 1), "jobs": args.jobs, "counts": counts,
             "kill_rate_percent": round(rate, 1), "killed": killed, "survived": survived,
             "equivalent_killed": wrong_eq,
-            "mutants": [dict({k: m[k] for k in ("id", "file", "expect", "why")}, **results[m["id"]])
+            "mutants": [dict({k: m[k] for k in ("id", "file", "expect", "why", "pattern", "replacement")}, **results[m["id"]])
                         for m in mutants]}
     (report_dir / "mutation.json").write_text(json.dumps(data, indent=1) + "\n")
     lines = [f"Mutants: {len(mutants)}; killed {counts[KILLED]}, survived {counts[SURVIVED]}, "
@@ -632,6 +637,9 @@ def parse_args(argv):
     p.add_argument("--resume-from", default="", metavar="JSON,...",
                    help="also keep the verdicts of these reports (runs split over time or "
                    "machines; a later file wins); implies --resume")
+    p.add_argument("--report-only", action="store_true",
+                   help="with --resume/--resume-from: write the table of the kept verdicts (the "
+                   "others 'not run yet') and run nothing")
     p.add_argument("--first", default="",
                    help="comma-separated mutant ids to run before the others")
     p.add_argument("--catalogue", default=str(CATALOGUE_DIR), help="catalogue directory")
@@ -703,6 +711,11 @@ def main(argv):
         log(f"mutate.py: --resume keeps {len(kept)} verdicts of {', '.join(map(str, sources))}")
         results.update(kept)
     runnable = [m for m in selected if m["id"] not in results]
+    if args.report_only:
+        partial = {m["id"]: results.get(m["id"], {"outcome": NOT_RUN}) for m in selected}
+        print(write_report(selected, partial, summarise(selected, partial), 0.0, args, report_dir))
+        print(f"report: {report_dir / 'mutation.md'}, {report_dir / 'mutation.json'}")
+        return 0
     if not runnable:
         log("mutate.py: nothing left to run")
     jobs = max(1, min(args.jobs, len(runnable)))

@@ -8,7 +8,6 @@ namespace auv::mission {
 namespace {
 
 constexpr std::uint8_t kKindShift = 4U;
-constexpr std::uint8_t kCounterMask = 0x0FU;
 constexpr std::uint8_t kUnusedRecordBytes = 0U;
 
 /// Bytes of a record each kind uses (the rest must be 0).

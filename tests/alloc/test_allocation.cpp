@@ -125,3 +125,23 @@ TEST(ThrustAllocation, FloatAllocatorAgreesWithDouble) {
   const auto rf = af.allocate(tau.cast<float>());
   for (Eigen::Index i = 0; i < 6; ++i) DOUBLES_EQUAL(rd.force_n(i), double(rf.force_n(i)), 1e-4);
 }
+
+TEST(ThrustAllocation, TheUnitLengthAndRankChecksAtTheirTolerances) {
+  ThrusterSpec<double> spec[kNumThrusters];
+  Alloc a;
+  // A direction of squared length 1.0005 is unit within 1e-3; 1.002 is not.
+  defaultThrusterLayout(spec, 100.0);
+  spec[0].dir_x = std::sqrt(1.0005);
+  CHECK_TRUE(a.configure(spec) == AllocStatus::kOk);
+  spec[0].dir_x = std::sqrt(1.002);
+  CHECK_TRUE(a.configure(spec) == AllocStatus::kBadSpec);
+  // A pitch moment from a 10 um arm only: T T^T's pivot is 5e-11 of its largest diagonal,
+  // below the 1e-6 rank tolerance: not full rank, although no pivot is exactly 0.
+  defaultThrusterLayout(spec, 100.0);
+  spec[4].pos_x_m = 0;
+  spec[5].pos_x_m = 1e-5;
+  CHECK_TRUE(a.configure(spec) == AllocStatus::kNotFullRank);
+  // A 10 cm arm is a real layout.
+  spec[5].pos_x_m = 0.1;
+  CHECK_TRUE(a.configure(spec) == AllocStatus::kOk);
+}

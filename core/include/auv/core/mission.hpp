@@ -278,7 +278,7 @@ struct Bounds {
 /// lo <= x <= hi; NaN fails.
 template <class T>
 bool within(T x, T lo, T hi) {
-  return !(x < lo) && !(hi < x) && x == x;
+  return !(x < lo) && !(hi < x) && Math<T>::isFinite(x);
 }
 
 template <class T>

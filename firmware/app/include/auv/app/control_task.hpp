@@ -267,12 +267,13 @@ class ControlTask {
     const Transition t = sup_.update(now_us);
     if (t != Transition::kNone) afterTransition(t, now_us);
     if (mode_ == proto::Mode::Running && fresh_.timedOut(now_us)) enterFailsafe(now_us);
-    if ((mode_ == proto::Mode::Failsafe || mode_ == proto::Mode::Stopped) &&
-        now_us - last_zero_us_ >= cfg_.period_us) {
+    // Zero sets every period in failsafe and stop, and once disarmed after flying (the
+    // thrusters would otherwise hold the last command).
+    const bool zeroing = mode_ == proto::Mode::Failsafe || mode_ == proto::Mode::Stopped;
+    const bool disarmed_after_flying = mode_ == proto::Mode::Init && armed_once_ && !sup_.flying();
+    if ((zeroing && now_us - last_zero_us_ >= cfg_.period_us) ||
+        (disarmed_after_flying && now_us >= last_zero_us_ + cfg_.period_us)) {
       sendZero(now_us);
-    } else if (mode_ == proto::Mode::Init && armed_once_ && !sup_.flying() &&
-               now_us >= last_zero_us_ + cfg_.period_us) {
-      sendZero(now_us);  // disarmed after flying: the thrusters would hold the last command
     }
     if (now_us - last_status_us_ >= cfg_.status_period_us) sendStatus(now_us);
     if (now_us - last_errors_us_ >= cfg_.errors_period_us) {

@@ -108,3 +108,11 @@ if(TARGET auv-ctl AND TARGET auv-plant AND TARGET auv-replay)
             --out ${CMAKE_CURRENT_BINARY_DIR}/replay_inprocess_logs.out ${_hil_scenarios})
   set_tests_properties(replay_inprocess_logs PROPERTIES LABELS "replay" TIMEOUT 120)
 endif()
+
+# A python-can supervisor written from the DBC alone arms, disarms and stops the controller over
+# vcan (tools/auv-supervise; docs/supervision.md).
+if(TARGET auv-ctl AND TARGET auv-plant)
+  auv_add_can_test(NAME hil_supervise
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_supervise.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+    TIMEOUT 300)
+endif()

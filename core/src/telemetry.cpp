@@ -5,25 +5,6 @@ namespace auv::proto::tlm {
 
 namespace {
 
-void putI32(CanFrame& f, std::size_t at, std::int32_t v) {
-  const auto u = static_cast<std::uint32_t>(v);
-  for (std::size_t i = 0; i < 4U; ++i) f.data[at + i] = static_cast<std::uint8_t>(u >> (8U * i));
-}
-void putI16(CanFrame& f, std::size_t at, std::int16_t v) {
-  const auto u = static_cast<std::uint16_t>(v);
-  f.data[at] = static_cast<std::uint8_t>(u);
-  f.data[at + 1U] = static_cast<std::uint8_t>(u >> 8U);
-}
-std::int32_t getI32(const CanFrame& f, std::size_t at) {
-  std::uint32_t u = 0;
-  for (std::size_t i = 0; i < 4U; ++i) u |= std::uint32_t{f.data[at + i]} << (8U * i);
-  return static_cast<std::int32_t>(u);
-}
-std::uint16_t getU16(const CanFrame& f, std::size_t at) {
-  return static_cast<std::uint16_t>(f.data[at] | (f.data[at + 1U] << 8U));
-}
-std::int16_t getI16(const CanFrame& f, std::size_t at) { return static_cast<std::int16_t>(getU16(f, at)); }
-
 // The reserved minimum values stay free for "not available" (and for a future meaning in Ref).
 std::int32_t wide(std::int32_t v) { return v < -kPositionRawMax ? -kPositionRawMax : v; }
 std::int16_t narrow(std::int16_t v) { return v < -kSmallRawMax ? static_cast<std::int16_t>(-kSmallRawMax) : v; }
@@ -44,18 +25,18 @@ void TelemetryEncoder::encode(const SetRaw& set, CanFrame (&frames)[kFrameCount]
       f.len = static_cast<std::uint8_t>(e2e::kProtectedLen);
       switch (static_cast<Part>(p)) {
         case Part::A:
-          putI32(f, 2U, wide(ch.ref));
-          putI16(f, 6U, narrow(ch.z2));
+          le::storeI32(&f.data[2], wide(ch.ref));
+          le::storeI16(&f.data[6], narrow(ch.z2));
           break;
         case Part::B:
-          putI32(f, 2U, wide(ch.z1));
-          putI16(f, 6U, narrow(ch.z3));
+          le::storeI32(&f.data[2], wide(ch.z1));
+          le::storeI16(&f.data[6], narrow(ch.z3));
           break;
         case Part::C:
           // kSigmaNone is a value of its own here, not a clamped number.
-          putI16(f, 2U, ch.sigma == kSigmaNone ? kSigmaNone : narrow(ch.sigma));
-          putI16(f, 4U, narrow(ch.u));
-          putI16(f, 6U, static_cast<std::int16_t>(set.sample_index));
+          le::storeI16(&f.data[2], ch.sigma == kSigmaNone ? kSigmaNone : narrow(ch.sigma));
+          le::storeI16(&f.data[4], narrow(ch.u));
+          le::storeU16(&f.data[6], set.sample_index);
           break;
       }
       e2e::protect(e2e::Config{dataIdOf(f.id), 1U}, state_[slot], f);
@@ -86,7 +67,7 @@ TelemetryReceiver::Result TelemetryReceiver::onFrame(const CanFrame& f) noexcept
     have_index_ = false;
   }
   if (part == Part::C) {
-    const std::uint16_t index = getU16(f, 6U);
+    const std::uint16_t index = le::loadU16(&f.data[6]);
     if (have_index_ && index != partial_.sample_index) {
       ++rejected_;
       return Result::Rejected;
@@ -98,16 +79,16 @@ TelemetryReceiver::Result TelemetryReceiver::onFrame(const CanFrame& f) noexcept
   ChannelRaw& ch = partial_.ch[c];
   switch (part) {
     case Part::A:
-      ch.ref = getI32(f, 2U);
-      ch.z2 = getI16(f, 6U);
+      ch.ref = le::loadI32(&f.data[2]);
+      ch.z2 = le::loadI16(&f.data[6]);
       break;
     case Part::B:
-      ch.z1 = getI32(f, 2U);
-      ch.z3 = getI16(f, 6U);
+      ch.z1 = le::loadI32(&f.data[2]);
+      ch.z3 = le::loadI16(&f.data[6]);
       break;
     case Part::C:
-      ch.sigma = getI16(f, 2U);
-      ch.u = getI16(f, 4U);
+      ch.sigma = le::loadI16(&f.data[2]);
+      ch.u = le::loadI16(&f.data[4]);
       break;
   }
   mask_ = static_cast<std::uint16_t>(mask_ | (1U << slot));

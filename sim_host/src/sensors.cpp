@@ -66,7 +66,9 @@ double SensorModel::Gaussian::normal() {
 SensorModel::SensorModel(const SensorSpec& spec)
     : spec_(spec),
       // One stream per group, from the seed: adding noise to one group leaves the others'.
-      rng_{Gaussian(spec.seed * 3U + 0U), Gaussian(spec.seed * 3U + 1U), Gaussian(spec.seed * 3U + 2U)} {}
+      rng_{Gaussian(spec.seed * 3U + 0U), Gaussian(spec.seed * 3U + 1U), Gaussian(spec.seed * 3U + 2U)} {
+  for (const SensorGroupSpec& g : spec_.group) max_latency_s_ = std::fmax(max_latency_s_, g.latency_s);
+}
 
 std::array<double, 5> SensorModel::trueAt(double t) const {
   if (t <= history_.front().t) return history_.front().eta;
@@ -111,10 +113,8 @@ void SensorModel::update(std::size_t g, double t_update, std::array<double, 5>& 
 
 std::array<double, 5> SensorModel::measure(double t_s, const std::array<double, 5>& eta) {
   history_.push_back({t_s, eta});
-  double keep_s = 0.0;
-  for (const SensorGroupSpec& g : spec_.group) keep_s = std::fmax(keep_s, g.latency_s);
   // Keep one state at or before the oldest time a latency can ask for.
-  while (history_.size() > 2 && history_[1].t <= t_s - keep_s) history_.pop_front();
+  while (history_.size() > 2 && history_[1].t <= t_s - max_latency_s_) history_.pop_front();
   for (std::size_t g = 0; g < kSensorGroups; ++g) {
     const double rate = spec_.group[g].rate_hz;
     if (rate == 0.0) {

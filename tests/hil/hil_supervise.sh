@@ -8,8 +8,12 @@
 B=$1/sim_host
 S=$2
 out=$AUV_VM_OUT
-printf 'name = sup\nduration_s = 60\nsupervisor.arm = 0\nsupervisor.heartbeat_end_s = 0\n' > "$out/sup.scn"
-"$B/hil/auv-ctl" --can "$AUV_VM_IFACE" --mode realtime --duration 62 --quiet &
+# The test is about arming, not freshness. The disarmed vehicle rests in a noise-free plant, so
+# consecutive samples can be identical to the last bit, which the stuck-source rule takes for a
+# frozen sensor (docs/protocol.md, Freshness): off here, as in peer-north.scn. A 1 s sensor
+# timeout and a 0.5 s latency bound let a VM that a loaded host pauses keep flying.
+printf 'name = sup\nduration_s = 60\nsupervisor.arm = 0\nsupervisor.heartbeat_end_s = 0\ncontroller.reject_frozen_data = 0\ncontroller.sensor_timeout_periods = 20\ncontroller.max_latency_periods = 10\n' > "$out/sup.scn"
+"$B/hil/auv-ctl" --can "$AUV_VM_IFACE" --mode realtime --scenario "$out/sup.scn" --duration 62 --quiet &
 ctl=$!
 "$B/auv-plant" --can "$AUV_VM_IFACE" --mode realtime --scenario "$out/sup.scn" --out "$out" > "$out/plant.txt" 2>&1 &
 plant=$!

@@ -47,7 +47,10 @@ class PidLaw {
   /// period_s: the control period h (> 0), a precise coefficient as in ControllerConfig. Gains
   /// must satisfy valid(); otherwise a contract violation is reported and the law outputs 0.
   PidLaw(const PidGains<T>& g, Coef period_s)
-      : ok_(g.valid() && period_s > Coef(0)), g_(g), ki_h_(Math<T>::mulCoef(g.ki_vel, period_s)) {
+      : ok_(g.valid() && period_s > Coef(0)),
+        g_(g),
+        ki_h_(Math<T>::mulCoef(g.ki_vel, period_s)),
+        margin_(Math<T>::fromDouble(kLimitedMargin)) {
     AUV_ASSERT(ok_);
   }
 
@@ -67,8 +70,7 @@ class PidLaw {
     // The applied control comes back through the allocation (B^-1 then B): equal to the output
     // only to rounding, so "limited" needs a margin above it.
     const T excess = last_out_ - u_applied;  // > 0: limited from above
-    const T margin = Math<T>::fromDouble(kLimitedMargin);
-    const bool winding = (excess > margin && ev > T(0)) || (excess < -margin && ev < T(0));
+    const bool winding = (excess > margin_ && ev > T(0)) || (excess < -margin_ && ev < T(0));
     if (!winding) integrator_ = clamp(integrator_ + ki_h_ * ev, -g_.imax, g_.imax);
     last_out_ = ref.rdd + g_.kp_vel * ev + integrator_;
     return last_out_;
@@ -82,6 +84,7 @@ class PidLaw {
   bool ok_;
   PidGains<T> g_;
   T ki_h_;
+  T margin_;  ///< kLimitedMargin in T, converted once (a run-time double conversion is soft float on the M3)
   T integrator_{0};
   T last_out_{0};
 };

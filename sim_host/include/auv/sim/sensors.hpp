@@ -99,6 +99,7 @@ class SensorModel {
   void update(std::size_t g, double t_update, std::array<double, 5>& held);
 
   SensorSpec spec_;
+  double max_latency_s_ = 0.0;  ///< the largest group latency: how much history to keep
   std::array<Gaussian, kSensorGroups> rng_;
   std::array<GroupState, kSensorGroups> st_{};
   std::array<double, 5> walk_{};

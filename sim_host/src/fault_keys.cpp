@@ -137,7 +137,9 @@ bool parseFaultKey(const std::string& key, const std::string& value, int line, F
         m = i.message;
         found = true;
       }
-    if (!found || value == "CtrlStatus" || value == "CtrlErrors")
+    // Only the navigation and thruster messages cross a fault direction (the catalogue also
+    // holds the status, supervisor, mission, parameter and telemetry messages).
+    if (!found || (value != "all" && static_cast<std::size_t>(m) > static_cast<std::size_t>(proto::Message::ThrCmd67)))
       return bad("must be all, NavPosX, NavPosY, NavDepth, NavAtt, ThrCmd01, ThrCmd23, ThrCmd45 or ThrCmd67");
     f.can_id = value == "all" ? 0U : proto::info(m).can_id;
   } else if (p == "start_s" || p == "end_s") {

@@ -19,17 +19,9 @@ if(TARGET auv-param)
   set_tests_properties(auv_param_cli PROPERTIES LABELS "cli;params" TIMEOUT 120)
 endif()
 
-# The DBC lines of the parameter messages (docs/params-dbc.txt, merged into a copy of auv.dbc)
-# against frames of our codec, with canmatrix (Debian's python3-canmatrix; 77: missing, skipped).
-add_executable(param-vectors param_vectors.cpp)
-target_link_libraries(param-vectors PRIVATE auv_core)
-auv_host_flags(param-vectors)
-add_test(NAME params_dbc_check
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_params_dbc.py
-          ${PROJECT_SOURCE_DIR}/firmware/protocol/auv.dbc ${PROJECT_SOURCE_DIR}/docs/params-dbc.txt
-          ${PROJECT_SOURCE_DIR}/core/include/auv/core/param_protocol.hpp $<TARGET_FILE:param-vectors>
-          ${CMAKE_CURRENT_BINARY_DIR}/params_dbc)
-set_tests_properties(params_dbc_check PROPERTIES LABELS "unit;protocol;params" SKIP_RETURN_CODE 77)
+# The parameter messages' layout in firmware/protocol/auv.dbc (ParamReq, ParamAck: value tables
+# against ParamOp / ParamReason, binary32 values bit for bit, both directions) is checked by
+# dbc_check (tests/protocol) with every other message.
 
 # auv-param over a real vcan (label hil: natively or in tools/can-run.sh's VM) against
 # param-node, the firmware's ParamServer on SocketCAN.

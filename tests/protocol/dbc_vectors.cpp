@@ -8,7 +8,16 @@
 //   auv-dbc-vectors decode   reads "<id hex> <8 data bytes hex>" lines from stdin, feeds each
 //                            to our receivers and prints "status <FrameStatus>" per line, then
 //                            "<Group> <Signal>=<physical> ..." when a sample, command set,
-//                            status or error frame is complete.
+//                            status or error frame is complete (a mission received, a start
+//                            command, an ack, a parameter request or answer, a telemetry set).
+//                            The mission receiver's statuses are Accepted (taken), Duplicate,
+//                            Dropped; the telemetry receiver's Accepted and Rejected.
+//   auv-dbc-vectors catalogue  prints proto::kMessages, one message a line:
+//                            <name> <id hex> <data id hex> <cycle ms> <ControlRate|Fixed>
+//
+// Every message of the DBC has a codec here: mission transfer (mission_transfer.hpp), parameters
+// (param_protocol.hpp) and telemetry (telemetry.hpp) beside the navigation, thruster, status and
+// supervisor messages (protocol.hpp, protocol_sup.hpp).
 #include <cinttypes>
 #include <cstdio>
 #include <cstdlib>
@@ -17,8 +26,11 @@
 #include <vector>
 
 #include "auv/core/config.hpp"
+#include "auv/core/mission_transfer.hpp"
+#include "auv/core/param_protocol.hpp"
 #include "auv/core/protocol.hpp"
 #include "auv/core/protocol_sup.hpp"
+#include "auv/core/telemetry.hpp"
 
 namespace auv {
 void auvAssertFailed(const char* file, int line, const char* expr) noexcept {
@@ -28,6 +40,30 @@ void auvAssertFailed(const char* file, int line, const char* expr) noexcept {
 }  // namespace auv
 
 namespace proto = auv::proto;
+namespace mis = auv::mission;
+namespace tlm = auv::proto::tlm;
+
+// The codecs keep their own id constants; the catalogue (which dbc_check compares with the DBC)
+// must name the same ones.
+static_assert(proto::info(proto::Message::MisData).can_id == mis::kMisDataCanId, "MisData id");
+static_assert(proto::info(proto::Message::MisData).data_id == mis::kMisDataE2eId, "MisData data id");
+static_assert(proto::info(proto::Message::MisAck).can_id == mis::kMisAckCanId, "MisAck id");
+static_assert(proto::info(proto::Message::MisAck).data_id == mis::kMisAckE2eId, "MisAck data id");
+static_assert(proto::info(proto::Message::ParamReq).can_id == proto::kParamReqCanId, "ParamReq id");
+static_assert(proto::info(proto::Message::ParamReq).data_id == proto::kParamReqDataId, "ParamReq data id");
+static_assert(proto::info(proto::Message::ParamAck).can_id == proto::kParamAckCanId, "ParamAck id");
+static_assert(proto::info(proto::Message::ParamAck).data_id == proto::kParamAckDataId, "ParamAck data id");
+constexpr bool telemetryIdsMatch() {
+  for (std::size_t c = 0; c < tlm::kChannels; ++c) {
+    for (std::size_t p = 0; p < tlm::kPartsPerChannel; ++p) {
+      const auto& m = proto::kMessages[static_cast<std::size_t>(proto::Message::TlmXA) + c * tlm::kPartsPerChannel + p];
+      const std::uint32_t id = tlm::idOf(c, static_cast<tlm::Part>(p));
+      if (m.can_id != id || m.data_id != tlm::dataIdOf(id)) return false;
+    }
+  }
+  return true;
+}
+static_assert(telemetryIdsMatch(), "telemetry ids");
 
 namespace {
 
@@ -97,6 +133,10 @@ std::string armValues(const proto::ArmReport& r) {
          kv("NavFresh", (r.flags >> 1U) & 1U) + kv("ConfigValid", (r.flags >> 2U) & 1U) +
          kv("MissionValid", (r.flags >> 3U) & 1U);
 }
+
+void encodeMission();
+void encodeParams();
+void encodeTelemetry();
 
 int encodeAll() {
   struct NavIn {
@@ -200,6 +240,245 @@ int encodeAll() {
     arm.encode(r, f);
     printFrame(f, armValues(r));
   }
+  encodeMission();
+  encodeParams();
+  encodeTelemetry();
+  return 0;
+}
+
+std::string u(const char* name, unsigned long long v) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, " %s=%llu", name, v);
+  return buf;
+}
+
+/// The 40-bit little-endian number of a data frame's five payload bytes (DBC DataPayload).
+unsigned long long payloadOf(const auv::CanFrame& f) {
+  unsigned long long v = 0;
+  for (int i = 4; i >= 0; --i) v = (v << 8U) | f.data[3 + i];
+  return v;
+}
+
+std::string misDataValues(const auv::CanFrame& f) {
+  const unsigned kind = f.data[1] >> 4U;
+  std::string v = u("FrameKind", kind);
+  switch (kind) {
+    case 0:
+      return v + u("HeaderMissionId", f.data[2]) + u("HeaderSegmentCount", f.data[3]) +
+             u("HeaderPayloadCrc32", auv::le::loadU32(f.data + 4));
+    case 1: return v + u("DataFrameIndex", f.data[2]) + u("DataPayload", payloadOf(f));
+    default:
+      return v + u("StartMissionId", f.data[2]) + u("StartStep", auv::le::loadU32(f.data + 3)) +
+             u("StartReserved", f.data[7]);
+  }
+}
+
+std::string ackValues(const mis::MissionAck& a) {
+  return u("MissionId", a.mission_id) + u("Status", static_cast<unsigned>(a.status)) + u("Code", a.code) +
+         u("Frame", a.frame);
+}
+
+/// The wire segments of a hold, a line and a helix, and of a mission that uses every field's
+/// extremes (not valid to fly, but carried as it is).
+mis::MissionRaw vectorMission(int which) {
+  mis::MissionRaw m;
+  if (which == 0) {
+    m.count = 3;
+    m.seg[0].kind = 0;
+    m.seg[0].x = -100000;
+    m.seg[0].y = 150000;
+    m.seg[0].z = -16623;
+    m.seg[0].theta = 300;
+    m.seg[0].psi = 2006;
+    m.seg[0].duration_ms = 5000;
+    m.seg[1].kind = 1;
+    m.seg[1].x = 50000;
+    m.seg[1].y = 150000;
+    m.seg[1].z = 50000;
+    m.seg[1].theta = 300;
+    m.seg[1].psi = 3000;
+    m.seg[1].max_speed = 10000;
+    m.seg[1].max_accel = 2000;
+    m.seg[1].end_speed = 3041;
+    m.seg[2].kind = 2;
+    m.seg[2].cx = 50000;
+    m.seg[2].cy = 50000;
+    m.seg[2].radius = 100000;
+    m.seg[2].pitch = 300;
+    m.seg[2].yaw0 = 3000;
+    m.seg[2].duration_ms = 60000;
+    m.seg[2].z0 = 50000;
+    m.seg[2].rate = 30000000;
+    m.seg[2].descent = 50000000;
+    m.seg[2].yaw_rate = 30000000;
+  } else {
+    m.count = 2;
+    m.seg[0].kind = 2;
+    m.seg[0].cx = INT32_MIN;
+    m.seg[0].cy = INT32_MAX;
+    m.seg[0].radius = -1;
+    m.seg[0].pitch = INT16_MIN;
+    m.seg[0].yaw0 = INT32_MAX;
+    m.seg[0].duration_ms = UINT32_MAX;
+    m.seg[0].z0 = INT32_MIN;
+    m.seg[0].rate = -1;
+    m.seg[0].descent = INT32_MAX;
+    m.seg[0].yaw_rate = INT32_MIN;
+    m.seg[1].kind = 1;
+    m.seg[1].x = INT32_MAX;
+    m.seg[1].y = INT32_MIN;
+    m.seg[1].z = -1;
+    m.seg[1].theta = INT16_MAX;
+    m.seg[1].psi = INT32_MIN;
+    m.seg[1].max_speed = UINT16_MAX;
+    m.seg[1].max_accel = 1;
+    m.seg[1].start_speed = 0x8000;
+    m.seg[1].end_speed = UINT16_MAX;
+  }
+  return m;
+}
+
+void encodeMission() {
+  mis::MissionSender tx;
+  for (int which = 0; which < 2; ++which) {
+    if (!tx.begin(static_cast<std::uint8_t>(which == 0 ? 7 : 255), vectorMission(which))) std::abort();
+    auv::CanFrame f;
+    while (tx.next(f)) printFrame(f, misDataValues(f));
+    tx.encodeStart({static_cast<std::uint8_t>(which == 0 ? 7 : 255), which == 0 ? 40U : UINT32_MAX}, f);
+    printFrame(f, misDataValues(f));
+  }
+  mis::MisAckEncoder ack;
+  const mis::MissionAck acks[] = {{7, mis::AckStatus::Accepted, 0, 0},   {7, mis::AckStatus::Rejected, 15, 2},
+                                  {9, mis::AckStatus::Resend, 0, 127},   {255, mis::AckStatus::Started, 0, 0},
+                                  {0, mis::AckStatus::Rejected, 67, 0},  {1, mis::AckStatus::Rejected, 66, 65535}};
+  for (const auto& a : acks) {
+    auv::CanFrame f;
+    ack.encode(a, f);
+    printFrame(f, ackValues(a) + u("Reserved", 0));
+  }
+}
+
+std::string paramValue(std::uint32_t bits) { return kv("Value", static_cast<double>(proto::wireFloat(bits))); }
+
+void encodeParams() {
+  const std::uint32_t values[] = {0U,          0x80000000U, 0x00000001U, 0x3A83126FU, 0x3F800000U, 0x447A0000U,
+                                  0xBF800000U, 0x7F7FFFFFU, 0xFF7FFFFFU, 0x3F93B13BU, 0x467A0000U};
+  const std::uint16_t keys[] = {0x0000U, 0x0100U, 0x0143U, 0xFFFFU};
+  proto::ParamRequestEncoder req;
+  proto::ParamAckEncoder ack;
+  unsigned n = 0;
+  for (unsigned op = 0; op <= 15U; ++op) {  // 5..15: no op, answered BadRequest, carried all the same
+    const std::uint16_t key = keys[n % 4U];
+    const std::uint32_t v = values[n++ % (sizeof values / sizeof values[0])];
+    auv::CanFrame f;
+    req.encode({static_cast<std::uint8_t>(op), key, v}, f);
+    if (op > proto::kParamOpMax) continue;  // outside the DBC's range of Op: decode side only
+    printFrame(f, u("Op", op) + u("Key", key) + paramValue(v));
+  }
+  for (unsigned r = 0; r <= proto::kParamReasonMax; ++r) {
+    for (int k = 0; k < 2; ++k) {
+      const std::uint16_t key = keys[n % 4U];
+      const std::uint32_t v = values[n++ % (sizeof values / sizeof values[0])];
+      auv::CanFrame f;
+      ack.encode({static_cast<proto::ParamReason>(r), key, v}, f);
+      printFrame(f, u("Reason", r) + u("Key", key) + paramValue(v));
+    }
+  }
+}
+
+const char* const kTlmChannels[tlm::kChannels] = {"X", "Y", "Z", "Theta", "Psi"};
+
+void encodeTelemetry() {
+  tlm::TelemetryEncoder enc;
+  for (int s = 0; s < 17; ++s) {  // 17 sets: the shared counter wraps
+    tlm::SetRaw set;
+    set.sample_index = static_cast<std::uint16_t>(65530 + s);
+    for (std::size_t c = 0; c < tlm::kChannels; ++c) {
+      tlm::ChannelRaw& ch = set.ch[c];
+      const std::int32_t k = static_cast<std::int32_t>(s * 5 + static_cast<int>(c));
+      ch.ref = s == 1 ? tlm::kPositionRawMax : s == 2 ? -tlm::kPositionRawMax : k * 123457 - 1000000;
+      ch.z1 = s == 1 ? -tlm::kPositionRawMax : ch.ref + k * 7 - 30;
+      ch.z2 = static_cast<std::int16_t>(s == 1 ? tlm::kSmallRawMax : s == 2 ? -tlm::kSmallRawMax : k * 311 - 9000);
+      ch.z3 = static_cast<std::int16_t>(s == 1 ? -tlm::kSmallRawMax : k * -217 + 5000);
+      ch.sigma = static_cast<std::int16_t>(s % 3 == 0 ? tlm::kSigmaNone : k * 97 - 3000);
+      ch.u = static_cast<std::int16_t>(s == 2 ? tlm::kSmallRawMax : k * 13 - 400);
+    }
+    auv::CanFrame f[tlm::kFrameCount];
+    enc.encode(set, f);
+    for (std::size_t c = 0; c < tlm::kChannels; ++c) {
+      const tlm::ChannelRaw& ch = set.ch[c];
+      printFrame(f[3 * c], kv("Ref", ch.ref * tlm::kPositionLsb) + kv("Z2", ch.z2 * tlm::kRateLsb));
+      printFrame(f[3 * c + 1], kv("Z1", ch.z1 * tlm::kPositionLsb) + kv("Z3", ch.z3 * tlm::kAccelerationLsb));
+      printFrame(f[3 * c + 2], kv("Sigma", ch.sigma * tlm::kSigmaLsb) + kv("U", ch.u * tlm::kAccelerationLsb) +
+                                   kv("SampleIndex", set.sample_index));
+    }
+  }
+}
+
+const char* missionStatus(mis::MissionReceiver::Result r) {
+  switch (r) {
+    case mis::MissionReceiver::Result::Taken: return "Accepted";
+    case mis::MissionReceiver::Result::Duplicate: return "Duplicate";
+    case mis::MissionReceiver::Result::Dropped: return "Dropped";
+    case mis::MissionReceiver::Result::NotHandled: break;
+  }
+  return nullptr;
+}
+
+const char* ackStatus(mis::MisAckReceiver::Result r) {
+  switch (r) {
+    case mis::MisAckReceiver::Result::Taken: return "Accepted";
+    case mis::MisAckReceiver::Result::Dropped: return "Dropped";
+    case mis::MisAckReceiver::Result::NotHandled: break;
+  }
+  return nullptr;
+}
+
+/// The mission received: id, count, the payload re-packed (hex), and every record's fields.
+std::string missionValues(std::uint8_t id, const mis::MissionRaw& m) {
+  std::string v = u("MissionId", id) + u("SegmentCount", m.count) + " Payload=";
+  for (std::uint8_t i = 0; i < m.count; ++i) {
+    std::uint8_t rec[mis::kRecordBytes];
+    mis::packRecord(m.seg[i], rec);
+    for (std::uint8_t b : rec) {
+      char h[3];
+      std::snprintf(h, sizeof h, "%02X", b);
+      v += h;
+    }
+  }
+  for (std::uint8_t i = 0; i < m.count; ++i) {
+    const mis::SegmentRaw& s = m.seg[i];
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  " S%u=kind:%u,x:%" PRId32 ",y:%" PRId32 ",z:%" PRId32 ",theta:%d,psi:%" PRId32
+                  ",duration_ms:%" PRIu32 ",max_speed:%u,max_accel:%u,start_speed:%u,end_speed:%u,cx:%" PRId32
+                  ",cy:%" PRId32 ",radius:%" PRId32 ",z0:%" PRId32 ",yaw0:%" PRId32 ",pitch:%d,rate:%" PRId32
+                  ",descent:%" PRId32 ",yaw_rate:%" PRId32,
+                  static_cast<unsigned>(i), static_cast<unsigned>(s.kind), s.x, s.y, s.z, s.theta, s.psi,
+                  s.duration_ms, s.max_speed, s.max_accel, s.start_speed, s.end_speed, s.cx, s.cy, s.radius, s.z0,
+                  s.yaw0, s.pitch, s.rate, s.descent, s.yaw_rate);
+    v += buf;
+  }
+  return v;
+}
+
+std::string telemetryValues(const tlm::SetRaw& set) {
+  std::string v;
+  for (std::size_t c = 0; c < tlm::kChannels; ++c) {
+    const tlm::ChannelRaw& ch = set.ch[c];
+    const std::string p = std::string("Tlm") + kTlmChannels[c];
+    v += kv((p + "A.Ref").c_str(), ch.ref * tlm::kPositionLsb) + kv((p + "A.Z2").c_str(), ch.z2 * tlm::kRateLsb) +
+         kv((p + "B.Z1").c_str(), ch.z1 * tlm::kPositionLsb) + kv((p + "B.Z3").c_str(), ch.z3 * tlm::kAccelerationLsb) +
+         kv((p + "C.Sigma").c_str(), ch.sigma * tlm::kSigmaLsb) + kv((p + "C.U").c_str(), ch.u * tlm::kAccelerationLsb) +
+         kv((p + "C.SampleIndex").c_str(), set.sample_index);
+  }
+  return v;
+}
+
+int printCatalogue() {
+  for (const proto::MessageInfo& m : proto::kMessages)
+    std::printf("%s %03" PRIX32 " %04X %u %s\n", m.name, m.can_id, static_cast<unsigned>(m.data_id),
+                static_cast<unsigned>(m.cycle_ms), m.control_rate ? "ControlRate" : "Fixed");
   return 0;
 }
 
@@ -226,6 +505,12 @@ int decodeAll() {
   proto::StatusReceiver status;
   proto::SupCmdReceiver sup;
   proto::CtrlArmReceiver arm;
+  mis::MissionReceiver mission;
+  mis::MisAckReceiver mis_ack;
+  proto::ParamRequestDecoder param_req;
+  proto::ParamAckDecoder param_ack;
+  tlm::TelemetryReceiver telemetry;
+  std::uint64_t now_us = 1000000U;  // each line 1 ms after the one before: no receiver timeout
   char line[256];
   while (std::fgets(line, sizeof line, stdin) != nullptr) {
     auv::CanFrame f;
@@ -238,7 +523,46 @@ int decodeAll() {
     if (s == proto::FrameStatus::NotHandled) s = status.push(f);
     if (s == proto::FrameStatus::NotHandled) s = sup.push(f);
     if (s == proto::FrameStatus::NotHandled) s = arm.push(f);
-    std::printf("status %s\n", statusName(s));
+    now_us += 1000U;
+    proto::ParamRequest preq;
+    proto::ParamAck pack;
+    bool preq_new = false, pack_new = false;
+    if (s == proto::FrameStatus::NotHandled) {
+      s = param_req.push(f, preq);
+      preq_new = s == proto::FrameStatus::Accepted;
+    }
+    if (s == proto::FrameStatus::NotHandled) {
+      s = param_ack.push(f, pack);
+      pack_new = s == proto::FrameStatus::Accepted;
+    }
+    const char* other = nullptr;  // the status of a receiver without FrameStatus
+    if (s == proto::FrameStatus::NotHandled) other = missionStatus(mission.push(f, now_us));
+    if (other == nullptr) other = ackStatus(mis_ack.push(f));
+    tlm::TelemetryReceiver::Result tr = tlm::TelemetryReceiver::Result::NotTelemetry;
+    if (other == nullptr) {
+      tr = telemetry.onFrame(f);
+      if (tr == tlm::TelemetryReceiver::Result::Rejected) other = "Rejected";
+      if (tr == tlm::TelemetryReceiver::Result::Added || tr == tlm::TelemetryReceiver::Result::Completed)
+        other = "Accepted";
+    }
+    std::printf("status %s\n", other != nullptr ? other : statusName(s));
+    mis::MissionRaw mr;
+    std::uint8_t mid = 0;
+    if (mission.popMission(mr, mid)) std::printf("Mission%s\n", missionValues(mid, mr).c_str());
+    mis::StartCommand sc_start;
+    if (mission.popStart(sc_start))
+      std::printf("MisStart%s%s\n", u("StartMissionId", sc_start.mission_id).c_str(),
+                  u("StartStep", sc_start.start_step).c_str());
+    mis::MissionAck ma;
+    if (mission.popAck(ma)) std::printf("MisAnswer%s\n", ackValues(ma).c_str());
+    if (mis_ack.popAck(ma)) std::printf("MisAck%s\n", ackValues(ma).c_str());
+    if (preq_new)
+      std::printf("ParamReq%s%s%s\n", u("Op", preq.op).c_str(), u("Key", preq.key).c_str(),
+                  paramValue(preq.value_bits).c_str());
+    if (pack_new)
+      std::printf("ParamAck%s%s%s\n", u("Reason", static_cast<unsigned>(pack.reason)).c_str(),
+                  u("Key", pack.key).c_str(), paramValue(pack.value_bits).c_str());
+    if (tr == tlm::TelemetryReceiver::Result::Completed) std::printf("TlmSet%s\n", telemetryValues(telemetry.set()).c_str());
     proto::NavSampleRaw raw;
     if (nav.popSample(raw)) {
       const auto p = proto::toPhysical<double>(raw);
@@ -273,6 +597,11 @@ int decodeAll() {
 int main(int argc, char** argv) {
   if (argc == 2 && std::strcmp(argv[1], "encode") == 0) return encodeAll();
   if (argc == 2 && std::strcmp(argv[1], "decode") == 0) return decodeAll();
-  std::fprintf(stderr, "usage: %s encode|decode\n", argv[0]);
+  if (argc == 2 && std::strcmp(argv[1], "catalogue") == 0) return printCatalogue();
+  if (argc == 2 && std::strcmp(argv[1], "--help") == 0) {
+    std::printf("usage: %s encode|decode|catalogue\nTest vectors for tools/dbc_check.py (see the source's head comment).\n", argv[0]);
+    return 0;
+  }
+  std::fprintf(stderr, "usage: %s encode|decode|catalogue\n", argv[0]);
   return 2;
 }

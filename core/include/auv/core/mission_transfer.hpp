@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Mission transfer over the bus: the supervisor (SUP) sends a mission as a sequence of MisData
 // frames (CAN 0x0D0), the controller (CTRL) answers on MisAck (CAN 0x184). Frame layouts, the
-// protocol and its timing: docs/missions.md; the DBC text of both messages: docs/missions-dbc.txt.
+// protocol and its timing: docs/missions.md; both messages for tools: firmware/protocol/auv.dbc.
 //
 // Every frame is 8 bytes, E2E protected (auv/core/e2e.hpp: byte 0 CRC-8 with data id
 // 0xA000 | can id, byte 1 bits 0..3 alive counter). MisData uses byte 1 bits 4..7 for its

@@ -4,7 +4,7 @@
 //
 // Two messages, classic CAN 2.0A, 8 bytes, little endian, E2E protected as every other message
 // (auv/core/e2e.hpp: byte 0 CRC-8 over the data id 0xA000 | can id, byte 1 bits 0..3 alive
-// counter). docs/params-dbc.txt has the same layout for tools, docs/parameters.md the protocol.
+// counter). firmware/protocol/auv.dbc has the same layout for tools, docs/parameters.md the protocol.
 //
 //   0x0D8 ParamReq  SUP->CTRL  byte 1 bits 4..7 op (ParamOp), bytes 2..3 uint16 "key",
 //                              bytes 4..7 IEEE-754 binary32 value (Set; 0 otherwise)
@@ -43,7 +43,8 @@
 
 namespace auv::proto {
 
-// The message catalogue entries (to be merged into protocol.hpp's kMessages by the lead).
+// The ids of protocol.hpp's kMessages entries ParamReq and ParamAck (checked equal at compile time
+// by tests/protocol/dbc_vectors.cpp).
 inline constexpr std::uint32_t kParamReqCanId = 0x0D8U;
 inline constexpr std::uint16_t kParamReqDataId = 0xA0D8U;
 inline constexpr std::uint32_t kParamAckCanId = 0x186U;

@@ -19,9 +19,20 @@
 //                    itself is the supervisor's heartbeat); codec in protocol_sup.hpp
 //   0x182 CtrlArm    CTRL->SUP  arming state byte 2 bits 0..3, command answered bits 4..7,
 //                    refusal reason 3, sequence answered 4, heartbeat age 5, check flags 6
+//   0x0D0 MisData    SUP->CTRL  mission transfer, multiplexed by byte 1 bits 4..7 (Header, Data,
+//                    Start); codec in mission_transfer.hpp
+//   0x184 MisAck     CTRL->SUP  mission transfer answer; codec in mission_transfer.hpp
+//   0x0D8 ParamReq   SUP->CTRL  parameter request (op byte 1 bits 4..7, key, binary32 value)
+//   0x186 ParamAck   CTRL->SUP  its answer (reason byte 1 bits 4..7); codec in param_protocol.hpp
+//   0x1A0..0x1AE Tlm<X|Y|Z|Theta|Psi><A|B|C>  CTRL->SUP  controller telemetry, three frames per
+//                    channel; codec in telemetry.hpp
 //
 // The NAV and ThrCmd messages are sent once per control period (20 Hz or 100 Hz), CtrlStatus,
-// CtrlArm and SupCmd every 100 ms, CtrlErrors every 500 ms.
+// CtrlArm and SupCmd every 100 ms, CtrlErrors every 500 ms, a telemetry set every telemetry
+// period (200 ms); MisData, MisAck, ParamReq and ParamAck are event messages (cycle_ms 0, DBC
+// GenMsgSendType Event), sent only during a transfer or a request. The codec of each message
+// keeps its own id constants; tests/protocol/dbc_vectors.cpp checks them against this table at
+// compile time and tools/dbc_check.py this table against the DBC.
 //
 // Physical values are converted by templates on the scalar T (float on the target, double on
 // the host); the raw integer structs are exact. Resolution note for T = float (24-bit mantissa):
@@ -55,14 +66,34 @@ enum class Message : std::uint8_t {
   CtrlErrors,
   SupCmd,   ///< supervisor command and heartbeat (protocol_sup.hpp)
   CtrlArm,  ///< controller arming state and answer (protocol_sup.hpp)
+  MisData,  ///< mission transfer (mission_transfer.hpp)
+  ParamReq, ///< parameter request (param_protocol.hpp)
+  MisAck,   ///< mission transfer answer (mission_transfer.hpp)
+  ParamAck, ///< parameter answer (param_protocol.hpp)
+  TlmXA,    ///< telemetry, channel x, parts A, B, C (telemetry.hpp), then y, z, theta, psi
+  TlmXB,
+  TlmXC,
+  TlmYA,
+  TlmYB,
+  TlmYC,
+  TlmZA,
+  TlmZB,
+  TlmZC,
+  TlmThetaA,
+  TlmThetaB,
+  TlmThetaC,
+  TlmPsiA,
+  TlmPsiB,
+  TlmPsiC,
 };
-inline constexpr std::size_t kMessageCount = 12;
+inline constexpr std::size_t kMessageCount = 31;
 
 struct MessageInfo {
   Message message;
   std::uint32_t can_id;    ///< 11-bit standard id
   std::uint16_t data_id;   ///< E2E data id (DBC attribute E2EDataID); 0xA000 | can_id
-  std::uint16_t cycle_ms;  ///< DBC GenMsgCycleTime (at 20 Hz for control-rate messages)
+  std::uint16_t cycle_ms;  ///< DBC GenMsgCycleTime (at 20 Hz for control-rate messages); 0 for
+                           ///< an event message (DBC GenMsgSendType Event)
   bool control_rate;       ///< sent once per control period (DBC AuvRateGroup = ControlRate)
   const char* name;        ///< DBC message name
 };
@@ -80,6 +111,25 @@ inline constexpr MessageInfo kMessages[kMessageCount] = {
     {Message::CtrlErrors, 0x181U, 0xA181U, 500U, false, "CtrlErrors"},
     {Message::SupCmd, 0x0C0U, 0xA0C0U, 100U, false, "SupCmd"},
     {Message::CtrlArm, 0x182U, 0xA182U, 100U, false, "CtrlArm"},
+    {Message::MisData, 0x0D0U, 0xA0D0U, 0U, false, "MisData"},
+    {Message::ParamReq, 0x0D8U, 0xA0D8U, 0U, false, "ParamReq"},
+    {Message::MisAck, 0x184U, 0xA184U, 0U, false, "MisAck"},
+    {Message::ParamAck, 0x186U, 0xA186U, 0U, false, "ParamAck"},
+    {Message::TlmXA, 0x1A0U, 0xA1A0U, 200U, false, "TlmXA"},
+    {Message::TlmXB, 0x1A1U, 0xA1A1U, 200U, false, "TlmXB"},
+    {Message::TlmXC, 0x1A2U, 0xA1A2U, 200U, false, "TlmXC"},
+    {Message::TlmYA, 0x1A3U, 0xA1A3U, 200U, false, "TlmYA"},
+    {Message::TlmYB, 0x1A4U, 0xA1A4U, 200U, false, "TlmYB"},
+    {Message::TlmYC, 0x1A5U, 0xA1A5U, 200U, false, "TlmYC"},
+    {Message::TlmZA, 0x1A6U, 0xA1A6U, 200U, false, "TlmZA"},
+    {Message::TlmZB, 0x1A7U, 0xA1A7U, 200U, false, "TlmZB"},
+    {Message::TlmZC, 0x1A8U, 0xA1A8U, 200U, false, "TlmZC"},
+    {Message::TlmThetaA, 0x1A9U, 0xA1A9U, 200U, false, "TlmThetaA"},
+    {Message::TlmThetaB, 0x1AAU, 0xA1AAU, 200U, false, "TlmThetaB"},
+    {Message::TlmThetaC, 0x1ABU, 0xA1ABU, 200U, false, "TlmThetaC"},
+    {Message::TlmPsiA, 0x1ACU, 0xA1ACU, 200U, false, "TlmPsiA"},
+    {Message::TlmPsiB, 0x1ADU, 0xA1ADU, 200U, false, "TlmPsiB"},
+    {Message::TlmPsiC, 0x1AEU, 0xA1AEU, 200U, false, "TlmPsiC"},
 };
 
 constexpr const MessageInfo& info(Message m) { return kMessages[static_cast<std::size_t>(m)]; }

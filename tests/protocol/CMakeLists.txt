@@ -25,6 +25,13 @@ add_test(NAME dbc_check
           --dbc ${_auv_dbc} --vectors $<TARGET_FILE:auv-dbc-vectors>)
 # 77: canmatrix missing, reported with the reason; any other non-zero exit is a failure.
 set_tests_properties(dbc_check PROPERTIES LABELS "unit;protocol" SKIP_RETURN_CODE 77)
+# tools/auv-log decodes every message of the DBC (mission, parameters, telemetry included) from a
+# log of our encoders' frames, in physical units, and draws the telemetry figure.
+add_test(NAME auv_log_messages
+  COMMAND ${AUV_SYSTEM_PYTHON3} ${CMAKE_CURRENT_LIST_DIR}/check_auv_log_messages.py
+          ${CMAKE_CURRENT_LIST_DIR}/../../tools/auv-log $<TARGET_FILE:auv-dbc-vectors> ${_auv_dbc}
+          ${CMAKE_CURRENT_BINARY_DIR}/auv_log_messages)
+set_tests_properties(auv_log_messages PROPERTIES LABELS "unit;protocol;cli" SKIP_RETURN_CODE 77 TIMEOUT 120)
 add_test(NAME busload
   COMMAND ${AUV_SYSTEM_PYTHON3} ${CMAKE_CURRENT_LIST_DIR}/../../tools/busload.py --dbc ${_auv_dbc}
           --check-max-load 0.5)

@@ -32,6 +32,14 @@ add_test(NAME auv_log_messages
           ${CMAKE_CURRENT_LIST_DIR}/../../tools/auv-log $<TARGET_FILE:auv-dbc-vectors> ${_auv_dbc}
           ${CMAKE_CURRENT_BINARY_DIR}/auv_log_messages)
 set_tests_properties(auv_log_messages PROPERTIES LABELS "unit;protocol;cli" SKIP_RETURN_CODE 77 TIMEOUT 120)
+# tools/auv-supervise's mission upload against our MissionReceiver (the frames, the record
+# fields, CRC-32, the controller's verdict; Resend and Rejected over python-can's virtual bus;
+# bad mission files). The vcan flight with auv-ctl is hil_supervise (tests/hil, -C supervise).
+add_test(NAME supervise_mission
+  COMMAND ${AUV_SYSTEM_PYTHON3} ${CMAKE_CURRENT_LIST_DIR}/check_supervise_mission.py
+          ${CMAKE_CURRENT_LIST_DIR}/../../tools/auv-supervise $<TARGET_FILE:auv-dbc-vectors> ${_auv_dbc}
+          ${CMAKE_CURRENT_LIST_DIR}/mission-three-segments.txt ${CMAKE_CURRENT_BINARY_DIR}/supervise_mission)
+set_tests_properties(supervise_mission PROPERTIES LABELS "unit;protocol;cli" SKIP_RETURN_CODE 77 TIMEOUT 120)
 add_test(NAME busload
   COMMAND ${AUV_SYSTEM_PYTHON3} ${CMAKE_CURRENT_LIST_DIR}/../../tools/busload.py --dbc ${_auv_dbc}
           --check-max-load 0.5)

@@ -11,7 +11,11 @@
 //                            status or error frame is complete (a mission received, a start
 //                            command, an ack, a parameter request or answer, a telemetry set).
 //                            The mission receiver's statuses are Accepted (taken), Duplicate,
-//                            Dropped; the telemetry receiver's Accepted and Rejected.
+//                            Dropped; the telemetry receiver's Accepted and Rejected. A mission
+//                            received is printed with its records and the controller's verdict
+//                            (answerMission<double>: Verdict = MisAck Status, Rule, Segment).
+//                            With --mark, a line "." ends the output of each input line (for a
+//                            test that drives the receivers frame by frame).
 //   auv-dbc-vectors catalogue  prints proto::kMessages, one message a line:
 //                            <name> <id hex> <data id hex> <cycle ms> <ControlRate|Fixed>
 //
@@ -499,7 +503,7 @@ bool parseLine(const char* line, auv::CanFrame& f) {
   return true;
 }
 
-int decodeAll() {
+int decodeAll(bool mark) {
   proto::SensorSampleAssembler nav;
   proto::ThrusterCommandAssembler thr(8);
   proto::StatusReceiver status;
@@ -548,7 +552,15 @@ int decodeAll() {
     std::printf("status %s\n", other != nullptr ? other : statusName(s));
     mis::MissionRaw mr;
     std::uint8_t mid = 0;
-    if (mission.popMission(mr, mid)) std::printf("Mission%s\n", missionValues(mid, mr).c_str());
+    if (mission.popMission(mr, mid)) {
+      // What the controller's answer would be (converted, validated: answerMission<double>).
+      static mis::MissionTrajectory<double> traj;
+      static mis::Mission<double> scratch;
+      const mis::MissionAck verdict = mis::answerMission(mr, mid, traj, scratch);
+      std::printf("Mission%s%s%s%s\n", missionValues(mid, mr).c_str(),
+                  u("Verdict", static_cast<unsigned>(verdict.status)).c_str(), u("Rule", verdict.code).c_str(),
+                  u("Segment", verdict.frame).c_str());
+    }
     mis::StartCommand sc_start;
     if (mission.popStart(sc_start))
       std::printf("MisStart%s%s\n", u("StartMissionId", sc_start.mission_id).c_str(),
@@ -588,6 +600,8 @@ int decodeAll() {
     if (sup.pop(sc)) std::printf("SupCmd%s\n", supValues(sc).c_str());
     proto::ArmReport ar;
     if (arm.pop(ar)) std::printf("CtrlArm%s\n", armValues(ar).c_str());
+    if (mark) std::printf(".\n");
+    std::fflush(stdout);  // line by line: a test may drive it as a controller, frame by frame
   }
   return 0;
 }
@@ -596,10 +610,11 @@ int decodeAll() {
 
 int main(int argc, char** argv) {
   if (argc == 2 && std::strcmp(argv[1], "encode") == 0) return encodeAll();
-  if (argc == 2 && std::strcmp(argv[1], "decode") == 0) return decodeAll();
+  if (argc == 2 && std::strcmp(argv[1], "decode") == 0) return decodeAll(false);
+  if (argc == 3 && std::strcmp(argv[1], "decode") == 0 && std::strcmp(argv[2], "--mark") == 0) return decodeAll(true);
   if (argc == 2 && std::strcmp(argv[1], "catalogue") == 0) return printCatalogue();
   if (argc == 2 && std::strcmp(argv[1], "--help") == 0) {
-    std::printf("usage: %s encode|decode|catalogue\nTest vectors for tools/dbc_check.py (see the source's head comment).\n", argv[0]);
+    std::printf("usage: %s encode|decode [--mark]|catalogue\nTest vectors for tools/dbc_check.py (see the source's head comment).\n", argv[0]);
     return 0;
   }
   std::fprintf(stderr, "usage: %s encode|decode|catalogue\n", argv[0]);

@@ -2,8 +2,10 @@
 # SPDX-License-Identifier: Apache-2.0
 # A supervisor written from the DBC alone (tools/auv-supervise, python-can + canmatrix) over a
 # real vcan: auv-ctl and auv-plant in realtime, the plant not supervising (supervisor.arm = 0,
-# no SupCmd at all). Checks: no thruster frame before the arm; thrust while armed; disarm
-# answered and zero commands after it; stop latched, a later arm refused with reason Stopped.
+# no SupCmd at all). Checks: an arm before any mission refused (MissionInvalid); the mission
+# tests/hil/supervise-mission.txt uploaded (MisData from the DBC, MisAck Accepted) and started;
+# no thruster frame before the arm; thrust while armed; disarm answered and zero commands after
+# it; stop latched, a later arm refused with reason Stopped.
 # Runs inside tools/can-run.sh: AUV_VM_IFACE, AUV_VM_OUT. Usage: hil_supervise.sh BUILD_DIR SRC_DIR
 B=$1/sim_host
 S=$2
@@ -19,7 +21,8 @@ ctl=$!
 plant=$!
 sleep 1
 /usr/bin/python3 "$S/tools/auv-supervise" --iface "$AUV_VM_IFACE" --answer-timeout 5 --json \
-  wait:1 arm wait:2 disarm wait:1 stop wait:1 arm > "$out/sup.txt" 2> "$out/sup.err"
+  wait:1 arm "mission:$S/tests/hil/supervise-mission.txt" arm wait:2 disarm wait:1 stop wait:1 arm \
+  > "$out/sup.txt" 2> "$out/sup.err"
 kill $ctl $plant 2>/dev/null
 wait 2>/dev/null
 cat "$out/sup.txt" "$out/sup.err"
@@ -27,6 +30,8 @@ cat "$out/sup.txt" "$out/sup.err"
 import json, sys
 steps = [json.loads(l) for l in open(sys.argv[1]) if l.strip()]
 want = [("wait", lambda s: s["frames"] == 0),
+        ("arm", lambda s: not s["accepted"] and s["refusal"] == "MissionInvalid"),
+        ("mission", lambda s: s["accepted"] and s["status"] == "Started"),
         ("arm", lambda s: s["accepted"] and s["state"] == "Armed"),
         ("wait", lambda s: s["frames"] > 0 and s["thrust_max_pct"] > 1.0),
         ("disarm", lambda s: s["accepted"] and s["state"] == "Disarmed"),

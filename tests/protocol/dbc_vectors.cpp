@@ -282,62 +282,61 @@ std::string ackValues(const mis::MissionAck& a) {
          u("Frame", a.frame);
 }
 
+/// Wire segments: the pose fields (hold point, line end), a line's speeds; a helix's fields
+/// {cx, cy, radius, yaw0, z0, rate, descent, yaw_rate}.
+mis::SegmentRaw poseSegment(std::uint8_t kind, std::int32_t x, std::int32_t y, std::int32_t z, std::int16_t theta,
+                            std::int32_t psi) {
+  mis::SegmentRaw s;
+  s.kind = kind;
+  s.x = x;
+  s.y = y;
+  s.z = z;
+  s.theta = theta;
+  s.psi = psi;
+  return s;
+}
+
+mis::SegmentRaw lineSegment(mis::SegmentRaw s, std::uint16_t max_speed, std::uint16_t max_accel,
+                            std::uint16_t start_speed, std::uint16_t end_speed) {
+  s.max_speed = max_speed;
+  s.max_accel = max_accel;
+  s.start_speed = start_speed;
+  s.end_speed = end_speed;
+  return s;
+}
+
+mis::SegmentRaw helixSegment(const std::int32_t (&v)[8], std::int16_t pitch, std::uint32_t duration_ms) {
+  mis::SegmentRaw s;
+  s.kind = 2;
+  s.cx = v[0];
+  s.cy = v[1];
+  s.radius = v[2];
+  s.yaw0 = v[3];
+  s.z0 = v[4];
+  s.rate = v[5];
+  s.descent = v[6];
+  s.yaw_rate = v[7];
+  s.pitch = pitch;
+  s.duration_ms = duration_ms;
+  return s;
+}
+
 /// The wire segments of a hold, a line and a helix, and of a mission that uses every field's
 /// extremes (not valid to fly, but carried as it is).
 mis::MissionRaw vectorMission(int which) {
   mis::MissionRaw m;
   if (which == 0) {
     m.count = 3;
-    m.seg[0].kind = 0;
-    m.seg[0].x = -100000;
-    m.seg[0].y = 150000;
-    m.seg[0].z = -16623;
-    m.seg[0].theta = 300;
-    m.seg[0].psi = 2006;
+    m.seg[0] = poseSegment(0, -100000, 150000, -16623, 300, 2006);
     m.seg[0].duration_ms = 5000;
-    m.seg[1].kind = 1;
-    m.seg[1].x = 50000;
-    m.seg[1].y = 150000;
-    m.seg[1].z = 50000;
-    m.seg[1].theta = 300;
-    m.seg[1].psi = 3000;
-    m.seg[1].max_speed = 10000;
-    m.seg[1].max_accel = 2000;
-    m.seg[1].end_speed = 3041;
-    m.seg[2].kind = 2;
-    m.seg[2].cx = 50000;
-    m.seg[2].cy = 50000;
-    m.seg[2].radius = 100000;
-    m.seg[2].pitch = 300;
-    m.seg[2].yaw0 = 3000;
-    m.seg[2].duration_ms = 60000;
-    m.seg[2].z0 = 50000;
-    m.seg[2].rate = 30000000;
-    m.seg[2].descent = 50000000;
-    m.seg[2].yaw_rate = 30000000;
+    m.seg[1] = lineSegment(poseSegment(1, 50000, 150000, 50000, 300, 3000), 10000, 2000, 0, 3041);
+    m.seg[2] = helixSegment({50000, 50000, 100000, 3000, 50000, 30000000, 50000000, 30000000}, 300, 60000);
   } else {
     m.count = 2;
-    m.seg[0].kind = 2;
-    m.seg[0].cx = INT32_MIN;
-    m.seg[0].cy = INT32_MAX;
-    m.seg[0].radius = -1;
-    m.seg[0].pitch = INT16_MIN;
-    m.seg[0].yaw0 = INT32_MAX;
-    m.seg[0].duration_ms = UINT32_MAX;
-    m.seg[0].z0 = INT32_MIN;
-    m.seg[0].rate = -1;
-    m.seg[0].descent = INT32_MAX;
-    m.seg[0].yaw_rate = INT32_MIN;
-    m.seg[1].kind = 1;
-    m.seg[1].x = INT32_MAX;
-    m.seg[1].y = INT32_MIN;
-    m.seg[1].z = -1;
-    m.seg[1].theta = INT16_MAX;
-    m.seg[1].psi = INT32_MIN;
-    m.seg[1].max_speed = UINT16_MAX;
-    m.seg[1].max_accel = 1;
-    m.seg[1].start_speed = 0x8000;
-    m.seg[1].end_speed = UINT16_MAX;
+    m.seg[0] = helixSegment({INT32_MIN, INT32_MAX, -1, INT32_MAX, INT32_MIN, -1, INT32_MAX, INT32_MIN}, INT16_MIN,
+                            UINT32_MAX);
+    m.seg[1] = lineSegment(poseSegment(1, INT32_MAX, INT32_MIN, -1, INT16_MAX, INT32_MIN), UINT16_MAX, 1, 0x8000,
+                           UINT16_MAX);
   }
   return m;
 }

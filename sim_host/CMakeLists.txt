@@ -3,7 +3,7 @@
 # host programs around the firmware's control task (auv-ctl, auv-replay).
 add_compile_definitions(${AUV_FIRMWARE_EIGEN_DEFINITIONS})  # the firmware's own Eigen settings
 add_subdirectory(hil)
-add_library(auv_sim STATIC src/plant.cpp src/scenario.cpp src/metrics.cpp src/run.cpp src/plant_node.cpp
+add_library(auv_sim STATIC src/plant.cpp src/scenario.cpp src/mission_plan.cpp src/metrics.cpp src/run.cpp src/plant_node.cpp
                            src/report.cpp src/fault.cpp src/fault_keys.cpp src/fault_metrics.cpp
                            src/input_file.cpp)
 target_include_directories(auv_sim PUBLIC include)

@@ -212,6 +212,10 @@ SensorSampleAssembler::SensorSampleAssembler(std::uint8_t max_delta_counter) noe
   }
 }
 
+void SensorSampleAssembler::setMaxDeltaCounter(std::uint8_t max_delta_counter) noexcept {
+  for (auto& c : config_) c.max_delta_counter = max_delta_counter;
+}
+
 FrameStatus SensorSampleAssembler::push(const CanFrame& f) noexcept {
   std::size_t slot = 0;
   if (!slotFor(f, kNavFirst, kNavFrameCount, slot)) return FrameStatus::NotHandled;

@@ -18,12 +18,12 @@
 #include <vector>
 
 #include "auv/app/control_task.hpp"
-#include "auv/app/param_server.hpp"
 #include "auv/core/fixed_eigen.hpp"
 #include "auv/core/fixed_math.hpp"
 #include "auv/core/param_protocol.hpp"
 #include "auv/hal/memory_can.hpp"
 #include "auv/host/scenario_cli.hpp"
+#include "auv/sim/supervisor_node.hpp"
 #include "auv/sim/task_config.hpp"
 #if defined(AUV_PARAM_SOCKETCAN)
 #include "auv/hal/posix_clock.hpp"
@@ -197,16 +197,28 @@ class Link {
   virtual bool exchange(const proto::ParamRequest& req, proto::ParamAck& ack, std::string& error) = 0;
 };
 
-/// The controller in-process: the firmware's ControlTask and ParamServer on the in-memory bus.
-/// Endpoint 0 is this tool, 1 the control task, 2 the parameter server of the same node (the
-/// task's own receive filter takes only navigation frames until the lead wires the server in).
-/// Each period: the frames received, then applyPending() between two steps, then the task's tick;
-/// a commit that changed the configuration restarts the task from it (no navigation flows in
-/// --sim, so nothing of a flight is lost).
+/// The controller in-process: the firmware's ControlTask, whose parameter server answers, on the
+/// in-memory bus (endpoint 0 this tool and the scenario's supervisor, 1 the task). Each period:
+/// with --armed, a navigation sample and the supervisor's frames (the scenario's mission, its
+/// start and the Arm in the first period, then the heartbeat), so that the armed rules apply as
+/// on a vehicle in flight; then the frames to the task and its tick, which applies a commit.
 template <class T>
 class SimLink final : public Link {
  public:
-  SimLink(const app::TaskConfig<T>& cfg, bool armed) : cfg_(cfg), armed_(armed) { restart(); }
+  SimLink(const auv::sim::Scenario& sc, const app::TaskConfig<T>& cfg, bool armed)
+      : cfg_(cfg), armed_(armed), supervisor_(planOf(sc, armed)), task_(bus_.endpoint(1), cfg_) {
+    if (!task_.start(now_us_)) {
+      std::fprintf(stderr, "auv-param: error: the simulated control task did not start\n");
+      std::exit(kExitBadInput);
+    }
+    if (armed_) {
+      for (int k = 0; k < kSimArmPeriods && !supervisor_.armAccepted(); ++k) period();
+      if (!supervisor_.armAccepted()) {
+        std::fprintf(stderr, "auv-param: error: the simulated control task refused to arm\n");
+        std::exit(kExitBadInput);
+      }
+    }
+  }
 
   bool exchange(const proto::ParamRequest& req, proto::ParamAck& ack, std::string& error) override {
     CanFrame f;
@@ -217,8 +229,7 @@ class SimLink final : public Link {
     }
     for (int k = 0; k < kSimPeriodsPerRequest; ++k) {
       period();
-      CanFrame got;
-      while (bus_.endpoint(0).pop(got) == auv::hal::PopResult::Received) {
+      for (const CanFrame& got : received_) {
         if (dec_.push(got, ack) == proto::FrameStatus::Accepted) return true;
       }
     }
@@ -227,36 +238,52 @@ class SimLink final : public Link {
   }
 
  private:
-  void restart() {
-    task_.reset();
-    task_ = std::make_unique<app::ControlTask<T>>(bus_.endpoint(1), cfg_);
-    if (!task_->start(now_us_)) {
-      std::fprintf(stderr, "auv-param: error: the simulated control task did not start\n");
-      std::exit(kExitBadInput);
-    }
-  }
-  void period() {
-    now_us_ += cfg_.period_us;
-    CanFrame f;
-    CanFrame ack;
-    while (bus_.endpoint(2).pop(f) == auv::hal::PopResult::Received) {
-      if (server_.onFrame(f, cfg_, armed_, now_us_, ack)) (void)bus_.endpoint(2).push(~0ULL, ack);
-    }
-    while (bus_.endpoint(1).pop(f) == auv::hal::PopResult::Received) (void)task_->onFrame(f, now_us_);
-    const app::ParamApplyResult r = server_.applyPending(cfg_, armed_, ack);
-    if (r.ack) (void)bus_.endpoint(2).push(~0ULL, ack);
-    if (r.changed != 0U) restart();
-    task_->onTick(now_us_);
+  /// A few periods for the mission, the start and the arm to be answered.
+  static constexpr int kSimArmPeriods = 4;
+
+  static auv::sim::SupervisorPlan planOf(const auv::sim::Scenario& sc, bool armed) {
+    auv::sim::SupervisorPlan p = auv::sim::supervisorPlanOf(sc);
+    p.arm = armed;
+    if (!armed) p.heartbeat_end_us = 0;  // no supervisor on the bus
+    return p;
   }
 
-  auv::hal::MemoryCanBus<3, 64> bus_;
+  void period() {
+    CanFrame f;
+    if (armed_) {
+      // A vehicle creeping 0.1 mm per period: fresh, never a stuck source.
+      proto::NavSampleRaw s;
+      s.sample_index = index_;
+      s.x = static_cast<std::int32_t>(index_);
+      ++index_;
+      CanFrame nav[proto::kNavFrameCount];
+      nav_.encode(s, nav);
+      for (const CanFrame& g : nav) (void)bus_.endpoint(0).push(~0ULL, g);
+    }
+    std::vector<CanFrame> sup;
+    supervisor_.frames(now_us_, sup);
+    for (const CanFrame& g : sup) (void)bus_.endpoint(0).push(~0ULL, g);
+    while (bus_.endpoint(1).pop(f) == auv::hal::PopResult::Received) (void)task_.onFrame(f, now_us_);
+    task_.onTick(now_us_);
+    received_.clear();
+    while (bus_.endpoint(0).pop(f) == auv::hal::PopResult::Received) {
+      supervisor_.onFrame(f);
+      received_.push_back(f);
+    }
+    now_us_ += cfg_.period_us;
+  }
+
+  auv::hal::MemoryCanBus<2, 256> bus_;
   app::TaskConfig<T> cfg_;
   bool armed_;
-  std::unique_ptr<app::ControlTask<T>> task_;
-  app::ParamServer<T> server_;
+  auv::sim::SupervisorNode supervisor_;
+  app::ControlTask<T> task_;
+  proto::NavEncoder nav_;
   proto::ParamRequestEncoder enc_;
   proto::ParamAckDecoder dec_;
+  std::vector<CanFrame> received_;
   std::uint64_t now_us_ = 0;
+  std::uint16_t index_ = 0;
 };
 
 #if defined(AUV_PARAM_SOCKETCAN)
@@ -427,7 +454,7 @@ float parseValue(const std::string& text, const std::string& arg) {
 
 template <class T>
 std::unique_ptr<Link> makeSim(const auv::sim::Scenario& sc, bool armed) {
-  return std::make_unique<SimLink<T>>(auv::sim::taskConfigFromScenario<T>(sc, auv::LawKind::kNtsm), armed);
+  return std::make_unique<SimLink<T>>(sc, auv::sim::taskConfigFromScenario<T>(sc, auv::LawKind::kNtsm), armed);
 }
 
 }  // namespace

@@ -83,7 +83,9 @@ class TappedBus final : public ForwardingCanBus {
 // task exchange the vehicle's CAN frames over the in-memory bus, in lockstep.
 template <class T>
 CaseResult runTyped(const Scenario& sc, LawKind law, ScalarKind scalar, IFrameTap* tap) {
-  hal::MemoryCanBus<2, 64> bus;
+  // Deep enough for the first instant: a whole mission of kMaxSegments (8 frames each), its
+  // start, the arm and a navigation sample.
+  hal::MemoryCanBus<2, 256> bus;
   std::uint64_t now_us = 0;
   // The tap sees what each node sent, before any fault: the plant's frames as it sends them
   // (below), the controller's through its port. Replaying such a log with the same scenario

@@ -17,6 +17,7 @@
 #include "auv/sim/task_config.hpp"
 #include "auv/core/paper_params.hpp"
 #include "auv/sim/input_file.hpp"
+#include "auv/sim/mission_plan.hpp"
 #include "auv/sim/scenario_limits.hpp"
 
 namespace auv::sim {
@@ -251,6 +252,7 @@ bool parseScenario(const std::string& text, const std::string& source, Scenario&
   Scenario s;
   s.source = source;
   std::map<std::string, int> seen;  // key -> line it was set on
+  MissionKeys mission_keys;
   std::istringstream in(text);
   std::string line;
   int lineno = 0;
@@ -274,6 +276,11 @@ bool parseScenario(const std::string& text, const std::string& source, Scenario&
       if (val.empty() || val.find_first_of(" /\\\t\"'") != std::string::npos)
         return fail("name must be non-empty without spaces, slashes or quotes");
       s.name = val;
+      continue;
+    }
+    if (isMissionKey(key)) {  // mission.<n>.*: sim_host/src/mission_plan.cpp
+      std::string why;
+      if (!parseMissionKey(key, val, lineno, mission_keys, why)) return fail(why);
       continue;
     }
     if (isFaultKey(key)) {  // fault.* and expect.*: sim_host/src/fault_keys.cpp
@@ -313,6 +320,10 @@ bool parseScenario(const std::string& text, const std::string& source, Scenario&
     return false;
   };
   if (std::string why; !finishFaultPlan(s.faults, why, lineno)) return fail(why);
+  if (std::string why; !finishMission(mission_keys, s.mission, why, lineno)) {
+    return lineno > 0 ? fail(why) : (error = source + ": " + why, false);
+  }
+
   Violation v;
   if (!checkSimulatorLimits(s, v)) return failKeys(v.key_a, v.key_b, v.what);
   out = s;
@@ -452,12 +463,24 @@ bool validateForFixed(const Scenario& s, std::string& error) {
 }
 
 bool validateForScalar(const Scenario& s, ScalarKind scalar, std::string& error) {
+  bool ok = false;
   switch (scalar) {
-    case ScalarKind::kDouble: return validateForDouble(s, error);
-    case ScalarKind::kFloat: return validateForFloat(s, error);
-    case ScalarKind::kFixed: break;
+    case ScalarKind::kDouble: ok = validateForDouble(s, error); break;
+    case ScalarKind::kFloat: ok = validateForFloat(s, error); break;
+    case ScalarKind::kFixed: ok = validateForFixed(s, error); break;
   }
-  return validateForFixed(s, error);
+  return ok && validateMission(s, error);
+}
+
+bool validateMission(const Scenario& s, std::string& error) {
+  const mission::Verdict v = verdictOnTheWire(missionOf(s));
+  if (v.ok()) return true;
+  error = s.source + ": " +
+          (s.mission.empty() ? std::string("the reference.* helix")
+                             : "mission segment " + std::to_string(v.segment + 1)) +
+          " is not a mission the controller accepts: rule " + missionCodeName(static_cast<std::uint8_t>(v.error)) +
+          " (docs/missions.md)";
+  return false;
 }
 
 }  // namespace limits

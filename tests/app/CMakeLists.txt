@@ -25,3 +25,10 @@ auv_add_cpputest(NAME test_app_supervision
   SOURCES test_supervision.cpp
   LIBS auv_app auv_hal_memory
   LABELS app)
+
+# The command side through the bus: a mission uploaded, started and flown, what is refused while
+# flying, a parameter set applied whole between two steps, telemetry at its rate.
+auv_add_cpputest(NAME test_app_command_side
+  SOURCES test_command_side.cpp
+  LIBS auv_app auv_hal_memory
+  LABELS app)

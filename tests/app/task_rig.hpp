@@ -9,6 +9,7 @@
 
 #include "auv/app/control_task.hpp"
 #include "auv/core/e2e.hpp"
+#include "auv/core/mission_transfer.hpp"
 #include "auv/core/protocol.hpp"
 #include "auv/core/protocol_sup.hpp"
 #include "auv/hal/memory_can.hpp"
@@ -60,6 +61,32 @@ inline proto::NavSampleRaw sampleAt(std::uint16_t k) {
   return s;
 }
 
+/// A supervisor written from the catalogue: SupCmd byte by byte, its own alive counter.
+struct SupSender {
+  CanFrame frame(proto::SupCommand c, std::uint8_t seq) {
+    CanFrame f;
+    f.id = proto::info(proto::Message::SupCmd).can_id;
+    f.len = 8;
+    f.data[2] = static_cast<std::uint8_t>(c);
+    f.data[3] = seq;
+    e2e::protect(e2e::Config{proto::info(proto::Message::SupCmd).data_id, 1}, st, f);
+    return f;
+  }
+  e2e::ProtectState st{};
+};
+
+/// The helix h as a one-segment mission of 600 s (it flies on after its end anyway; an hour at
+/// the default 0.03 rad/s would turn the heading past the mission's 100 rad).
+inline mission::Mission<double> helixMission(const HelixParams<double>& h) {
+  mission::Segment<double> s;
+  s.kind = mission::SegmentKind::Helix;
+  s.helix = h;
+  s.duration_s = 600.0;
+  mission::Mission<double> m;
+  CHECK(m.push(s));
+  return m;
+}
+
 /// The task on one end of an in-memory bus; on the other end the test's NAV node, an ESC and a
 /// monitor. Time is whatever the test passes (sample k at k * 50 ms).
 struct Rig {
@@ -84,6 +111,28 @@ struct Rig {
   proto::ArmReport report{};  ///< the last CtrlArm frame
   std::size_t n_reports = 0;
   bool stepped = false;       ///< a step ran during the last feed()
+  CanFrame seen[kMaxLog]{};   ///< every frame the task sent, until a test empties it (n_seen = 0)
+  std::size_t n_seen = 0;
+  mission::MissionSender mission_tx;
+  mission::MisAckReceiver mission_rx;
+  mission::MissionAck mission_ack{};  ///< the last MisAck frame
+  std::size_t n_mission_acks = 0;
+
+  /// Sends m as mission id in one go (every frame at now_us), then, if start, the start command
+  /// for start_step. Returns the last MisAck (the start's, or the mission's answer).
+  mission::MissionAck upload(const mission::Mission<double>& m, std::uint8_t id, std::uint64_t now_us,
+                             bool start = true, std::uint32_t start_step = 0) {
+    mission::MissionRaw raw;
+    CHECK(mission::toRaw(m, raw));
+    CHECK(mission_tx.begin(id, raw));
+    CanFrame f;
+    while (mission_tx.next(f)) feed(f, now_us);
+    if (start) {
+      mission_tx.encodeStart(mission::StartCommand{id, start_step}, f);
+      feed(f, now_us);
+    }
+    return mission_ack;
+  }
 
   bool start() { return task.start(0); }
 
@@ -109,6 +158,7 @@ struct Rig {
   void collect() {
     CanFrame f;
     while (bus.endpoint(0).pop(f) == hal::PopResult::Received) {
+      if (n_seen < kMaxLog) seen[n_seen++] = f;
       (void)esc.push(f);
       (void)monitor.push(f);
       proto::ThrusterCommandRaw c;
@@ -119,6 +169,11 @@ struct Rig {
       if (monitor.popErrors(e)) {
         errors = e;
         ++n_errors;
+      }
+      mission::MissionAck a;
+      if (mission_rx.push(f) == mission::MisAckReceiver::Result::Taken && mission_rx.popAck(a)) {
+        mission_ack = a;
+        ++n_mission_acks;
       }
       proto::ArmReport r;
       if (arm_rx.push(f) == proto::FrameStatus::Accepted && arm_rx.pop(r)) {

@@ -226,23 +226,16 @@ TEST(SupervisorMachine, ZeroTimeoutIsAnInvalidConfiguration) {
 
 namespace {
 
-/// A supervisor written from the catalogue: SupCmd byte by byte, its own alive counter.
-struct SupSender {
-  CanFrame frame(SupCommand c, std::uint8_t seq) {
-    CanFrame f;
-    f.id = proto::info(proto::Message::SupCmd).can_id;
-    f.len = 8;
-    f.data[2] = static_cast<std::uint8_t>(c);
-    f.data[3] = seq;
-    e2e::protect(e2e::Config{proto::info(proto::Message::SupCmd).data_id, 1}, st, f);
-    return f;
-  }
-  e2e::ProtectState st{};
-};
-
 /// The rig with a supervised task, and a supervisor.
 struct Supervised : Rig {
-  explicit Supervised(HeartbeatAction a = HeartbeatAction::kHold, bool valid = true) : Rig(config(a, valid)) {}
+  /// with_mission: the supervisor uploads and starts the configured helix as mission 1 first.
+  explicit Supervised(HeartbeatAction a = HeartbeatAction::kHold, bool valid = true, bool with_mission = true)
+      : Rig(config(a, valid)) {
+    if (with_mission) {
+      const mission::MissionAck ack = upload(helixMission(cfg.reference), 1, 0);
+      CHECK(mission::AckStatus::Started == ack.status);
+    }
+  }
   static app::TaskConfig<double> config(HeartbeatAction a, bool valid) {
     app::TaskConfig<double> c = app::defaultTaskConfig<double>(LawKind::kNtsm);
     c.supervision.heartbeat_timeout_us = kTimeoutUs;
@@ -349,7 +342,7 @@ TEST(SupervisedTask, ArmWithARejectedConfigurationIsRefusedAsConfigInvalid) {
   CHECK((s.report.flags & proto::armflag::kConfigValid) == 0U);
 }
 
-TEST(SupervisedTask, MissionHookIsValidForTheConfiguredTrajectory) {
+TEST(SupervisedTask, MissionIsValidOnceUploadedAndStarted) {
   Supervised s;
   CHECK(s.task.start(0));
   CHECK(s.task.missionValid());

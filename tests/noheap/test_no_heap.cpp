@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "auv/app/control_task.hpp"
+#include "auv/core/mission_transfer.hpp"
 #include "auv/core/fixed_eigen.hpp"
 #include "auv/core/fixed_math.hpp"
 #include "auv/core/protocol.hpp"
@@ -29,11 +30,26 @@ std::uint32_t runWithoutHeap(LawKind law) {
   app::ControlTask<T> task(bus.endpoint(1), cfg);
   proto::NavEncoder nav;
   proto::SupCmdEncoder sup;  // the supervisor arms with sample 0 and sends its heartbeat
+  // The supervisor's mission: the configured helix, converted on the host before the scope.
+  mission::Segment<double> seg;
+  seg.kind = mission::SegmentKind::Helix;
+  seg.helix = app::defaultTaskConfig<double>(law).reference;
+  seg.duration_s = 100.0;
+  mission::Mission<double> m;
+  CHECK(m.push(seg));
+  mission::MissionRaw raw;
+  CHECK(mission::toRaw(m, raw));
+  mission::MissionSender tx;
   AUV_NO_HEAP_SCOPE(no_heap);
   CHECK(task.start(0));
   std::uint64_t now_us = 0;
   CanFrame in[proto::kNavFrameCount];
   CanFrame f;
+  // Received, validated, loaded and started without the heap too.
+  CHECK(tx.begin(1, raw));
+  while (tx.next(f)) (void)bus.endpoint(0).push(kPeriodUs, f);
+  tx.encodeStart(mission::StartCommand{1, 0}, f);
+  (void)bus.endpoint(0).push(kPeriodUs, f);
   for (std::uint16_t k = 0; k < 60; ++k) {
     now_us = std::uint64_t{k} * kPeriodUs;
     const bool sensor_gap = k >= 20 && k < 30;  // ten periods without samples: failsafe

@@ -92,6 +92,7 @@ enum class TransferError : std::uint8_t {
   Timeout = 65,         ///< frames still missing after the resend requests or the transfer timeout
   Format = 66,          ///< a record's unused bytes are not 0
   UnknownMission = 67,  ///< a start command for a mission id that is not the one loaded
+  WhileFlying = 68,     ///< a mission or start command completed while the controller is armed
 };
 
 struct MissionAck {

@@ -348,6 +348,9 @@ class SensorSampleAssembler {
   void setIndexWindow(std::uint16_t base, std::uint16_t max_ahead) noexcept;
   /// Takes frames of any index again (the rules of kStaleWindow).
   void clearIndexWindow() noexcept;
+  /// The E2E alive-counter step of the navigation frames from the next frame on (a parameter
+  /// change); sequences, counters and the pending sample are kept.
+  void setMaxDeltaCounter(std::uint8_t max_delta_counter) noexcept;
 
   [[nodiscard]] const ErrorCounters& counters() const noexcept { return counters_; }
 

@@ -179,6 +179,19 @@ class TrackingController {
     u_applied_ = virtualFromThrust(tau_applied, attitude_, cfg_.inertia);
   }
 
+  /// New NTSM and LADRC gains from cfg (its ntsm and ladrc fields only), in force from the
+  /// next update(). The laws are stateless, so nothing else changes: the observers, the heading
+  /// branch and the applied control carry on (a gain change scales a term of U, no transient of
+  /// the estimates). Gains out of their ranges are the caller's to refuse (parameters.hpp).
+  void setLawGains(const ControllerConfig<T>& cfg) {
+    for (std::size_t i = 0; i < kNumChannels; ++i) {
+      cfg_.ntsm[i] = cfg.ntsm[i];
+      cfg_.ladrc[i] = cfg.ladrc[i];
+      ntsm_[i] = NtsmLaw<T>(cfg.ntsm[i]);
+      ladrc_[i] = LadrcLaw<T>(cfg.ladrc[i]);
+    }
+  }
+
   const Leso<T>& observer(std::size_t channel) const { return leso_[channel]; }
   const ControllerConfig<T>& config() const { return cfg_; }
   const Vec5<T>& appliedVirtualControl() const { return u_applied_; }

@@ -4,6 +4,9 @@
 
 #include <optional>
 #include <string>
+#include <vector>
+
+#include "auv/core/mission.hpp"
 
 #include "auv/sim/fault.hpp"
 #include "auv/sim/plant.hpp"
@@ -67,6 +70,10 @@ struct Scenario {
   bool heartbeat_failsafe = false;
   bool supervisor_arm = true;
   double supervisor_heartbeat_end_s = 1e9;
+
+  /// mission.* keys (mission_plan.hpp): the segments the supervisor uploads; empty: the helix
+  /// of the reference.* keys as the one segment.
+  std::vector<mission::Segment<double>> mission;
 
   PaperFigures paper_ntsm, paper_ladrc;
 

@@ -76,6 +76,10 @@ bool validateScenario(const Scenario& s, std::string& error);
 bool validateForDouble(const Scenario& s, std::string& error);
 bool validateForFloat(const Scenario& s, std::string& error);
 bool validateForFixed(const Scenario& s, std::string& error);
+/// The scalar's limits, then validateMission().
 bool validateForScalar(const Scenario& s, ScalarKind scalar, std::string& error);
+/// The mission the scenario's supervisor uploads (mission_plan.hpp's missionOf) passes the
+/// controller's rules on the wire; false with one line naming the rule otherwise.
+bool validateMission(const Scenario& s, std::string& error);
 
 }  // namespace auv::sim::limits

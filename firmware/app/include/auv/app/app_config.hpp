@@ -50,6 +50,11 @@ struct AppDefaults {
   /// station where it is, powered and controllable, instead of drifting with the current
   /// with zero thrust; a supervisor that comes back finds it where it left it.
   static constexpr bool kHeartbeatHold = true;
+  /// Telemetry (auv/core/telemetry.hpp): a set of 15 frames every 100 ms (10 Hz, every second
+  /// step at 20 Hz): fast enough to see the observers converge (the paper's w0 = 10 rad/s
+  /// settles in about half a second), 150 frames/s, about 4 % of a 500 kbit/s bus
+  /// (docs/protocol.md, Bus load).
+  static constexpr std::uint32_t kTelemetryPeriodUs = 100000;
 };
 
 }  // namespace auv::app

@@ -47,10 +47,12 @@
 
 #include <cstdint>
 
-#include "auv/app/app_config.hpp"
-#include "auv/app/freshness.hpp"
+#include "auv/app/mission_link.hpp"
+#include "auv/app/param_server.hpp"
 #include "auv/app/scalar_io.hpp"
 #include "auv/app/supervisor.hpp"
+#include "auv/app/task_config.hpp"
+#include "auv/app/telemetry_source.hpp"
 #include "auv/core/paper_params.hpp"
 #include "auv/core/protocol.hpp"
 #include "auv/core/protocol_sup.hpp"
@@ -60,81 +62,6 @@
 #include "auv/hal/can.hpp"
 
 namespace auv::app {
-
-template <class T>
-struct TaskConfig {
-  ControllerConfig<T> controller;
-  HelixParams<T> reference;
-  /// The control period as a precise coefficient, for the reference's per-step increments.
-  typename Math<T>::Coef reference_period_s;
-  ThrusterSpec<T> thrusters[kNumThrusters];
-  std::uint32_t period_us;
-  std::uint16_t sensor_timeout_periods;
-  std::uint16_t max_latency_periods;      ///< freshness.hpp, rule 3
-  std::uint16_t restart_confirm_samples;  ///< freshness.hpp, rule 4
-  std::uint16_t coast_max_periods;        ///< outages bridged by prediction
-  /// A stuck navigation source is failsafe at once: a sample with the same five raw values as
-  /// the last one acted on (no real sensor repeats all of them to 0.1 mm / 0.1 mrad), or the
-  /// last sample's index again under fresh alive counters. Off only for noise-free simulation
-  /// of a vehicle at rest.
-  bool reject_frozen_data;
-
-  std::uint32_t status_period_us;
-  std::uint32_t errors_period_us;
-  /// Feed the observers the thrust the quantised, saturated commands really produce (true,
-  /// the design) or the controller's own unsaturated demand (false: the observers then wind
-  /// up under saturation; kept to show the difference, see README "Thrust saturation").
-  bool observe_applied_thrust;
-  /// Arming and heartbeat supervision (supervisor.hpp).
-  SupervisorConfig supervision;
-};
-
-/// The paper's controller and helix, the default vehicle with limits max_force_n.
-template <class T>
-TaskConfig<T> defaultTaskConfig(LawKind law, T max_force_n = sc<T>(AppDefaults::kDefaultMaxForceN)) {
-  TaskConfig<T> c{};
-  c.controller = paperControllerConfig<T>(law);
-  using M = Math<T>;
-  c.reference = HelixParams<T>{sc<T>(5),  sc<T>(5),    sc<T>(10),
-                               M::coefFromDouble(0.03), sc<T>(0), M::coefFromDouble(0.05),
-                               sc<T>(0.03), sc<T>(0), M::coefFromDouble(0.03)};
-  c.reference_period_s = M::coefFromDouble(AppDefaults::kPeriodUs * 1e-6);
-  defaultThrusterLayout(c.thrusters, max_force_n);
-  c.period_us = AppDefaults::kPeriodUs;
-  c.sensor_timeout_periods = AppDefaults::kSensorTimeoutPeriods;
-  c.max_latency_periods = AppDefaults::kMaxLatencyPeriods;
-  c.restart_confirm_samples = AppDefaults::kRestartConfirmSamples;
-  c.coast_max_periods = AppDefaults::kCoastMaxPeriods;
-  c.reject_frozen_data = true;
-  c.status_period_us = AppDefaults::kStatusPeriodUs;
-  c.errors_period_us = AppDefaults::kErrorsPeriodUs;
-  c.observe_applied_thrust = true;
-  c.supervision.require_arming = true;
-  c.supervision.heartbeat_timeout_us = AppDefaults::kHeartbeatTimeoutUs;
-  c.supervision.heartbeat_action = AppDefaults::kHeartbeatHold ? HeartbeatAction::kHold : HeartbeatAction::kFailsafe;
-  return c;
-}
-
-/// c for a bus without a supervisor: the task starts armed, ignores SupCmd commands and checks
-/// no heartbeat. For benches and self-tests that replay navigation-only recordings; never on a
-/// vehicle.
-template <class T>
-TaskConfig<T> withoutSupervisor(TaskConfig<T> c) {
-  c.supervision.require_arming = false;
-  return c;
-}
-
-/// The freshness rules of a task configuration.
-template <class T>
-FreshnessConfig freshnessOf(const TaskConfig<T>& c) {
-  FreshnessConfig f;
-  f.period_us = c.period_us;
-  f.timeout_periods = c.sensor_timeout_periods;
-  f.max_latency_periods = c.max_latency_periods;
-  f.restart_confirm_samples = c.restart_confirm_samples;
-  f.coast_max_periods = c.coast_max_periods;
-  return f;
-}
 
 /// What the navigation link did since start (saturating counters).
 struct NavHealth {
@@ -175,7 +102,8 @@ class ControlTask {
         traj_(cfg.reference, cfg.reference_period_s),
         fresh_(freshnessOf(cfg)),
         assembler_(maxCounterStep(freshnessOf(cfg))),
-        sup_(cfg.supervision) {
+        sup_(cfg.supervision),
+        mission_(cfg.reference_period_s) {
     last_ref_ = traj_.sampleStep(0);
   }
 
@@ -189,21 +117,21 @@ class ControlTask {
     last_status_us_ = now_us;
     last_errors_us_ = now_us;
     last_arm_us_ = now_us;
+    last_tlm_us_ = now_us;
     mode_ = proto::Mode::Stopped;
     config_valid_ = false;
     sup_.reset(now_us);
     if (validate(freshnessOf(cfg_)) != FreshnessError::kOk) return false;
     if (!validSupervisor(cfg_.supervision)) return false;
-    if (alloc_.configure(cfg_.thrusters) != AllocStatus::kOk) return false;
-    for (std::size_t i = 0; i < kNumThrusters; ++i) {
-      const T f = cfg_.thrusters[i].max_force_n;
-      to_raw_[i] = T(8192) / f;
-      from_raw_[i] = f / T(8192);
-    }
+    // Without a supervisor nobody could upload the mission arming would wait for.
+    if (cfg_.require_mission && !cfg_.supervision.require_arming) return false;
+    if (!configureThrusters()) return false;
     const hal::CanFilter nav{proto::info(proto::Message::NavPosX).can_id, 0x7FCU, false};
     const hal::CanFilter sup{proto::info(proto::Message::SupCmd).can_id, 0x7FFU, false};
-    const hal::CanFilter filters[2] = {nav, sup};
-    if (bus_.setFilters(filters, 2) != hal::FilterResult::Ok) return false;
+    const hal::CanFilter mis{mission::kMisDataCanId, 0x7FFU, false};
+    const hal::CanFilter par{proto::kParamReqCanId, 0x7FFU, false};
+    const hal::CanFilter filters[4] = {nav, sup, mis, par};
+    if (bus_.setFilters(filters, 4) != hal::FilterResult::Ok) return false;
     mode_ = proto::Mode::Init;
     config_valid_ = true;
     return true;
@@ -213,6 +141,15 @@ class ControlTask {
   /// while armed, or it was an accepted Arm that ran the newest sample's step at once.
   bool onFrame(const CanFrame& frame, std::uint64_t now_us) {
     if (frame.id == proto::info(proto::Message::SupCmd).can_id) return onSupervisorFrame(frame, now_us);
+    CanFrame ack;
+    if (MissionLink<T>::handles(frame.id)) {
+      if (mission_.onFrame(frame, sup_.flying(), now_us, ack)) (void)push(ack, now_us);
+      return false;
+    }
+    if (frame.id == proto::kParamReqCanId) {
+      if (params_.onFrame(frame, cfg_, sup_.flying(), now_us, ack)) (void)push(ack, now_us);
+      return false;
+    }
     if (!config_valid_) return false;
     std::uint16_t base = 0;
     std::uint16_t ahead = 0;
@@ -264,6 +201,9 @@ class ControlTask {
   /// Housekeeping; call at least once per period. Detects the sensor timeout, keeps sending
   /// zero commands in failsafe, and sends the status frames when due.
   void onTick(std::uint64_t now_us) {
+    applyParameters(now_us);
+    CanFrame ack;
+    if (mission_.poll(now_us, ack)) (void)push(ack, now_us);
     const Transition t = sup_.update(now_us);
     if (t != Transition::kNone) afterTransition(t, now_us);
     if (mode_ == proto::Mode::Running && fresh_.timedOut(now_us)) enterFailsafe(now_us);
@@ -283,6 +223,10 @@ class ControlTask {
       push(f, now_us);
     }
     if (cfg_.supervision.require_arming && now_us - last_arm_us_ >= cfg_.status_period_us) sendArm(now_us);
+    if (cfg_.telemetry_period_us != 0U && steps_run_ != telemetry_steps_ &&
+        now_us - last_tlm_us_ >= cfg_.telemetry_period_us) {
+      sendTelemetry(now_us);
+    }
   }
 
   proto::Mode mode() const { return mode_; }
@@ -295,10 +239,13 @@ class ControlTask {
     c.mission_valid = missionValid();
     return c;
   }
-  /// The mission hook of the pre-arm checks: true while the task flies its configured
-  /// trajectory (the helix of TaskConfig::reference, valid by construction). A mission
-  /// uploaded over the bus will answer here whether it passed its validation.
-  bool missionValid() const { return true; }
+  /// The mission pre-arm check: a mission uploaded, validated and started (mission_link.hpp);
+  /// always true when the task flies its configured helix (require_mission false).
+  bool missionValid() const { return !cfg_.require_mission || mission_.ready(); }
+  const MissionLink<T>& mission() const { return mission_; }
+  const ParamServer<T>& parameters() const { return params_; }
+  /// The configuration in force (parameters applied so far included).
+  const TaskConfig<T>& config() const { return cfg_; }
   std::uint16_t faults() const { return faults_ | errorFaults(); }
   const proto::ErrorCounters& counters() const { return assembler_.counters(); }
   const StepInfo<T>& lastStep() const { return last_; }
@@ -388,9 +335,7 @@ class ControlTask {
     const Measurement<T> m{Io::fromTenThousandths(s.x), Io::fromTenThousandths(s.y),
                            Io::fromTenThousandths(s.z), Io::fromTenThousandths(s.theta),
                            Io::fromTenThousandths(s.psi)};
-    const ReferenceSample<T> ref = sup_.state() == proto::ArmState::Hold
-                                       ? hold_ref_
-                                       : traj_.sampleStep(static_cast<std::int32_t>(d.ref_step));
+    const ReferenceSample<T> ref = sup_.state() == proto::ArmState::Hold ? hold_ref_ : referenceAt(d.ref_step);
     last_ref_ = ref;
     ControlOutput<T> out;
     if (d.first) {
@@ -457,6 +402,48 @@ class ControlTask {
     last_sent_index_ = cmd.sample_index;
     sendCommands(cmd, now_us);
     if (mode_ != before) sendStatus(now_us);
+  }
+
+  ReferenceSample<T> referenceAt(std::uint32_t step) const {
+    return cfg_.require_mission ? mission_.reference(step) : traj_.sampleStep(static_cast<std::int32_t>(step));
+  }
+
+  /// A committed parameter set, between two steps: written into cfg_ whole (or refused whole)
+  /// by the server, then every part of the task built from those fields follows.
+  void applyParameters(std::uint64_t now_us) {
+    CanFrame ack;
+    const ParamApplyResult r = params_.applyPending(cfg_, sup_.flying(), ack);
+    if (!r.ack) return;
+    if ((r.changed & param_change::kLaws) != 0U) ctl_.setLawGains(cfg_.controller);
+    // Refused while flying (parameters.hpp): new observer gains restart the observers, which
+    // the next Arm does anyway.
+    if ((r.changed & param_change::kObserver) != 0U) ctl_ = TrackingController<T>(cfg_.controller);
+    if ((r.changed & param_change::kFreshness) != 0U) {
+      fresh_.reconfigure(freshnessOf(cfg_));
+      assembler_.setMaxDeltaCounter(maxCounterStep(freshnessOf(cfg_)));
+    }
+    if ((r.changed & param_change::kThrusters) != 0U) configureThrusters();
+    (void)push(ack, now_us);
+  }
+
+  /// The allocator and the command scaling from cfg_.thrusters. False for a bad description.
+  bool configureThrusters() {
+    if (alloc_.configure(cfg_.thrusters) != AllocStatus::kOk) return false;
+    for (std::size_t i = 0; i < kNumThrusters; ++i) {
+      const T f = cfg_.thrusters[i].max_force_n;
+      to_raw_[i] = T(8192) / f;
+      from_raw_[i] = f / T(8192);
+    }
+    return true;
+  }
+
+  /// The telemetry set of the last step (its reference, the observers and U after it).
+  void sendTelemetry(std::uint64_t now_us) {
+    last_tlm_us_ = now_us;
+    telemetry_steps_ = steps_run_;
+    CanFrame frames[proto::tlm::kFrameCount];
+    tlm_enc_.encode(telemetrySet(ctl_, last_ref_, last_.sample_index), frames);
+    for (const CanFrame& f : frames) (void)push(f, now_us);
   }
 
   void enterFailsafe(std::uint64_t now_us) {
@@ -612,6 +599,11 @@ class ControlTask {
   ReferenceSample<T> last_ref_{};     ///< reference of the last step
   ReferenceSample<T> hold_ref_{};     ///< the held reference in Hold
   std::uint64_t last_arm_us_ = 0;
+  MissionLink<T> mission_;
+  ParamServer<T> params_;
+  proto::tlm::TelemetryEncoder tlm_enc_;
+  std::uint64_t last_tlm_us_ = 0;
+  std::uint32_t telemetry_steps_ = 0;  ///< steps_run_ at the last telemetry set
 };
 
 }  // namespace auv::app

@@ -110,6 +110,11 @@ class SampleFreshness {
   /// Forget everything: the next complete sample is the first one.
   void reset() { *this = SampleFreshness(c_); }
 
+  /// New rules from the next call on, the state kept (a parameter change between two steps;
+  /// c must pass validate()).
+  void reconfigure(const FreshnessConfig& c) { c_ = c; }
+  const FreshnessConfig& config() const { return c_; }
+
   bool synced() const { return synced_; }
   std::uint32_t lastStep() const { return last_step_; }
   std::uint16_t lastIndex() const { return last_index_; }

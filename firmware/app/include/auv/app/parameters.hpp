@@ -24,7 +24,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "auv/app/control_task.hpp"
+#include "auv/app/task_config.hpp"
 #include "auv/core/fixed.hpp"
 #include "auv/core/param_protocol.hpp"
 

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "auv/sim/mission_plan.hpp"
+
 namespace auv::sim {
 namespace {
 
@@ -18,7 +20,7 @@ PlantNode::PlantNode(const Scenario& sc)
     : sc_(sc),
       plant_(sc.plant, sc.environment),
       s_(sc.initial),
-      truth_(helixOf(sc)),
+      helix_(helixOf(sc)),
       h_(sc.control_period_s),
       steps_(std::lround(sc.duration_s / sc.control_period_s)),
       sub_(std::lround(sc.control_period_s / sc.plant_step_s)),
@@ -27,6 +29,7 @@ PlantNode::PlantNode(const Scenario& sc)
   defaultThrusterLayout(spec, sc.thruster_max_force_n);
   (void)layout_.configure(spec);  // the scenario parser has checked the limit
   rows_.reserve(static_cast<std::size_t>(steps_) + 1);
+  (void)mission_.load(missionOf(sc));  // rejected: truth() falls back to the helix
 }
 
 void PlantNode::sensorFrames(CanFrame (&frames)[proto::kNavFrameCount]) {
@@ -62,7 +65,7 @@ void PlantNode::advance() {
   const Vec5d tau = {tau_v(0), tau_v(1), tau_v(2), tau_v(3), tau_v(4)};
 
   const double t = timeS();
-  const ReferenceSample<double> ref = truth_.sample(t);
+  const ReferenceSample<double> ref = truth(t);
   SampleRow row{};
   row.t_s = t;
   for (std::size_t i = 0; i < 5; ++i) {
@@ -85,7 +88,7 @@ void PlantNode::advance() {
       const double tj = t + static_cast<double>(j) * dt;
       plant_.stepRk4(tj, dt, tau, s_);
       if (tj + dt >= sc_.window_start_s) {
-        const ReferenceSample<double> rj = truth_.sample(tj + dt);
+        const ReferenceSample<double> rj = truth(tj + dt);
         const double dx = s_.eta[0] - rj.r(0), dy = s_.eta[1] - rj.r(1), dz = s_.eta[2] - rj.r(2);
         max_fine_ = std::max(max_fine_, std::sqrt(dx * dx + dy * dy + dz * dz));
       }

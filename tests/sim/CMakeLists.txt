@@ -8,6 +8,7 @@ auv_add_cpputest(
     test_metrics.cpp
     test_scenario_limits.cpp
     test_supervision_sim.cpp
+    test_mission_keys.cpp
   LIBS auv_sim auv_core
   LABELS sim)
 target_compile_definitions(test_sim PRIVATE

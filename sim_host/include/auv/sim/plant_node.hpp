@@ -12,6 +12,7 @@
 
 #include "auv/core/can_frame.hpp"
 #include "auv/core/protocol.hpp"
+#include "auv/core/mission.hpp"
 #include "auv/core/trajectory.hpp"
 #include "auv/core/vehicle.hpp"
 #include "auv/sim/metrics.hpp"
@@ -57,7 +58,12 @@ class PlantNode {
   Scenario sc_;
   Plant plant_;
   PlantState s_;
-  HelixTrajectory<double> truth_;
+  /// The reference E is measured against: the scenario's mission in double, as the scenario
+  /// gives it (mission_plan.hpp); the controller flies the same mission as the bus carries it.
+  /// A mission the rules reject (the controller then never arms) falls back to the helix.
+  ReferenceSample<double> truth(double t_s) const { return mission_.loaded() ? mission_.sample(t_s) : helix_.sample(t_s); }
+  HelixTrajectory<double> helix_;
+  mission::MissionTrajectory<double> mission_;
   ThrustAllocator<double, kNumThrusters> layout_;
   double h_;
   long steps_, sub_;

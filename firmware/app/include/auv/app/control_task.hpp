@@ -40,6 +40,20 @@
 // or holding, Stopped for a commanded stop (or a configuration rejected at start), Failsafe for
 // a supervisor failsafe.
 //
+// Missions (mission_link.hpp, docs/missions.md): the reference is the mission uploaded over the
+// bus (MisData, answered on MisAck), validated and started by the supervisor; arming is refused
+// (MissionInvalid) until then, and a mission or start completed while flying is refused, so the
+// reference of a flying vehicle never jumps. The mission's time is the task's step count since
+// the accepted Arm (the controller's clock, never a sender's index). A configuration without
+// require_mission flies TaskConfig::reference instead (benches and recordings only).
+//
+// Parameters (param_server.hpp, docs/parameters.md): ParamReq frames are answered at once; a
+// committed set is applied in onTick(), which never runs inside a step, so every step sees all
+// of a set or none of it; the parts of the task built from the changed fields follow in the same
+// call (the laws' gains in flight, the freshness rules, and, disarmed only, the observers and
+// the thruster scaling). Telemetry (auv/core/telemetry.hpp): in onTick(), the set of the last
+// step every telemetry_period_us while steps run.
+//
 // Time: every call takes now_us from the caller's clock (the task reads none). In lockstep
 // simulation the caller passes the sample's own time, which makes a run deterministic.
 // No heap, no exceptions; every call is bounded.

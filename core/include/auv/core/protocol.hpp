@@ -29,7 +29,7 @@
 //
 // The NAV and ThrCmd messages are sent once per control period (20 Hz or 100 Hz), CtrlStatus,
 // CtrlArm and SupCmd every 100 ms, CtrlErrors every 500 ms, a telemetry set every telemetry
-// period (200 ms); MisData, MisAck, ParamReq and ParamAck are event messages (cycle_ms 0, DBC
+// period (100 ms); MisData, MisAck, ParamReq and ParamAck are event messages (cycle_ms 0, DBC
 // GenMsgSendType Event), sent only during a transfer or a request. The codec of each message
 // keeps its own id constants; tests/protocol/dbc_vectors.cpp checks them against this table at
 // compile time and tools/dbc_check.py this table against the DBC.
@@ -115,21 +115,21 @@ inline constexpr MessageInfo kMessages[kMessageCount] = {
     {Message::ParamReq, 0x0D8U, 0xA0D8U, 0U, false, "ParamReq"},
     {Message::MisAck, 0x184U, 0xA184U, 0U, false, "MisAck"},
     {Message::ParamAck, 0x186U, 0xA186U, 0U, false, "ParamAck"},
-    {Message::TlmXA, 0x1A0U, 0xA1A0U, 200U, false, "TlmXA"},
-    {Message::TlmXB, 0x1A1U, 0xA1A1U, 200U, false, "TlmXB"},
-    {Message::TlmXC, 0x1A2U, 0xA1A2U, 200U, false, "TlmXC"},
-    {Message::TlmYA, 0x1A3U, 0xA1A3U, 200U, false, "TlmYA"},
-    {Message::TlmYB, 0x1A4U, 0xA1A4U, 200U, false, "TlmYB"},
-    {Message::TlmYC, 0x1A5U, 0xA1A5U, 200U, false, "TlmYC"},
-    {Message::TlmZA, 0x1A6U, 0xA1A6U, 200U, false, "TlmZA"},
-    {Message::TlmZB, 0x1A7U, 0xA1A7U, 200U, false, "TlmZB"},
-    {Message::TlmZC, 0x1A8U, 0xA1A8U, 200U, false, "TlmZC"},
-    {Message::TlmThetaA, 0x1A9U, 0xA1A9U, 200U, false, "TlmThetaA"},
-    {Message::TlmThetaB, 0x1AAU, 0xA1AAU, 200U, false, "TlmThetaB"},
-    {Message::TlmThetaC, 0x1ABU, 0xA1ABU, 200U, false, "TlmThetaC"},
-    {Message::TlmPsiA, 0x1ACU, 0xA1ACU, 200U, false, "TlmPsiA"},
-    {Message::TlmPsiB, 0x1ADU, 0xA1ADU, 200U, false, "TlmPsiB"},
-    {Message::TlmPsiC, 0x1AEU, 0xA1AEU, 200U, false, "TlmPsiC"},
+    {Message::TlmXA, 0x1A0U, 0xA1A0U, 100U, false, "TlmXA"},
+    {Message::TlmXB, 0x1A1U, 0xA1A1U, 100U, false, "TlmXB"},
+    {Message::TlmXC, 0x1A2U, 0xA1A2U, 100U, false, "TlmXC"},
+    {Message::TlmYA, 0x1A3U, 0xA1A3U, 100U, false, "TlmYA"},
+    {Message::TlmYB, 0x1A4U, 0xA1A4U, 100U, false, "TlmYB"},
+    {Message::TlmYC, 0x1A5U, 0xA1A5U, 100U, false, "TlmYC"},
+    {Message::TlmZA, 0x1A6U, 0xA1A6U, 100U, false, "TlmZA"},
+    {Message::TlmZB, 0x1A7U, 0xA1A7U, 100U, false, "TlmZB"},
+    {Message::TlmZC, 0x1A8U, 0xA1A8U, 100U, false, "TlmZC"},
+    {Message::TlmThetaA, 0x1A9U, 0xA1A9U, 100U, false, "TlmThetaA"},
+    {Message::TlmThetaB, 0x1AAU, 0xA1AAU, 100U, false, "TlmThetaB"},
+    {Message::TlmThetaC, 0x1ABU, 0xA1ABU, 100U, false, "TlmThetaC"},
+    {Message::TlmPsiA, 0x1ACU, 0xA1ACU, 100U, false, "TlmPsiA"},
+    {Message::TlmPsiB, 0x1ADU, 0xA1ADU, 100U, false, "TlmPsiB"},
+    {Message::TlmPsiC, 0x1AEU, 0xA1AEU, 100U, false, "TlmPsiC"},
 };
 
 constexpr const MessageInfo& info(Message m) { return kMessages[static_cast<std::size_t>(m)]; }
@@ -398,6 +398,9 @@ class SensorSampleAssembler {
   void setIndexWindow(std::uint16_t base, std::uint16_t max_ahead) noexcept;
   /// Takes frames of any index again (the rules of kStaleWindow).
   void clearIndexWindow() noexcept;
+  /// The E2E alive-counter step of the navigation frames from the next frame on (a parameter
+  /// change); sequences, counters and the pending sample are kept.
+  void setMaxDeltaCounter(std::uint8_t max_delta_counter) noexcept;
 
   [[nodiscard]] const ErrorCounters& counters() const noexcept { return counters_; }
 

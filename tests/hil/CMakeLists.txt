@@ -109,8 +109,9 @@ if(TARGET auv-ctl AND TARGET auv-plant AND TARGET auv-replay)
   set_tests_properties(replay_inprocess_logs PROPERTIES LABELS "replay" TIMEOUT 120)
 endif()
 
-# A python-can supervisor written from the DBC alone arms, disarms and stops the controller over
-# vcan (tools/auv-supervise; docs/supervision.md). Not in the default set yet: on a loaded host
+# A python-can supervisor written from the DBC alone uploads a mission (refused arming before it),
+# arms, sees thrust, disarms and stops the controller over vcan (tools/auv-supervise;
+# docs/supervision.md, docs/missions.md "Uploading with auv-supervise"). Not in the default set yet: on a loaded host
 # about one run in four sees no thrust while armed (CtrlStatus Init or Failsafe), cause not found
 # yet; run it with `ctest -C supervise -R hil_supervise`.
 if(TARGET auv-ctl AND TARGET auv-plant)

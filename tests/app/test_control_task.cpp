@@ -150,6 +150,17 @@ TEST(ControlTaskBadFrames, SecondCopyOfAFrameOfThePendingSampleIsMismatch) {
   CHECK((rig->task.faults() & kMismatchSeen) != 0U);
 }
 
+TEST(ControlTaskBadFrames, AnAbandonedSampleAloneSetsMismatchSeen) {
+  // Three of sample 4's frames, then sample 5: sample 4 is abandoned (incomplete), nothing else.
+  const proto::NavSampleRaw s4 = sampleAt(4);
+  for (std::size_t slot = 0; slot < 3; ++slot) rig->feed(rig->nav.frame(slot, s4), 4 * kPeriodUs);
+  CHECK((rig->task.faults() & kMismatchSeen) == 0U);
+  rig->sendSample(sampleAt(5), 5 * kPeriodUs);
+  UNSIGNED_LONGS_EQUAL(1, rig->task.counters().incomplete);
+  UNSIGNED_LONGS_EQUAL(0, rig->task.counters().mismatch);
+  CHECK((rig->task.faults() & kMismatchSeen) != 0U);
+}
+
 TEST(ControlTaskBadFrames, ErrorFrameFromThePortIsIgnored) {
   CanFrame err;
   err.flags = kCanFlagError;

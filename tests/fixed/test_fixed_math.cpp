@@ -37,6 +37,19 @@ void sweep(int64_t lo, int64_t hi, int64_t step, Fn fn) {
 
 }  // namespace
 
+TEST_GROUP(FixedQ31){};
+
+// The Q1.31 product under every polynomial rounds to nearest (ties up), not towards -infinity:
+// a truncating product biases every sin/cos/tanh term by half an internal LSB, which the
+// Q16.16 results round away. Seen here at the products' last bit.
+TEST(FixedQ31, ProductRoundsToNearest) {
+  const int64_t half = int64_t{1} << 30;  // 0.5 in Q1.31
+  LONGS_EQUAL(2, auv::fixed_detail::mulQ31(3, half));    // 1.5 -> 2
+  LONGS_EQUAL(-1, auv::fixed_detail::mulQ31(-3, half));  // -1.5 -> -1
+  LONGS_EQUAL(1, auv::fixed_detail::mulQ31(1, half));    // 0.5 -> 1
+  LONGS_EQUAL(0, auv::fixed_detail::mulQ31(1, half - 1));
+}
+
 TEST_GROUP(FixedSinCos){};
 
 TEST(FixedSinCos, WithinOneLsbForEveryInputOfOneTurn) {

@@ -40,6 +40,47 @@ void Plant::derivative(double t_s, const PlantState& s, const Vec5d& tau, PlantS
   ds.nu[4] = ((p_.m11 - p_.m22) * u * v - d66 * r + tau[4] + d[4]) / p_.m66;
 }
 
+namespace {
+
+// eta'' = J(eta) nu' + J'(eta, nu) nu for the kinematics of derivative(). The first term is the
+// rotation of a body acceleration into the channels (the B map of decoupling.hpp without the
+// inertia); the second, with_rates, the terms of the turning frame. The current is constant and
+// drops out.
+Vec5d channelAcceleration(const PlantState& s, const Vec5d& nu_dot, bool with_rates) {
+  const double th = s.eta[3], ps = s.eta[4];
+  const double cth = std::cos(th), sth = std::sin(th), cps = std::cos(ps), sps = std::sin(ps);
+  const double du = nu_dot[0], dv = nu_dot[1], dw = nu_dot[2];
+  Vec5d a{cps * cth * du - sps * dv + cps * sth * dw, sps * cth * du + cps * dv + sps * sth * dw,
+          -sth * du + cth * dw, nu_dot[3], nu_dot[4] / cth};
+  if (!with_rates) return a;
+  const double u = s.nu[0], v = s.nu[1], w = s.nu[2], r = s.nu[4];
+  const double th_dot = s.nu[3], ps_dot = r / cth;
+  a[0] += u * (-sps * ps_dot * cth - cps * sth * th_dot) - v * cps * ps_dot +
+          w * (cps * cth * th_dot - sps * sth * ps_dot);
+  a[1] += u * (cps * ps_dot * cth - sps * sth * th_dot) - v * sps * ps_dot +
+          w * (sps * cth * th_dot + cps * sth * ps_dot);
+  a[2] += -u * cth * th_dot - w * sth * th_dot;
+  a[4] += r * sth * th_dot / (cth * cth);
+  return a;
+}
+
+}  // namespace
+
+ChannelTruth Plant::channelTruth(double t_s, const PlantState& s) const {
+  ChannelTruth out;
+  PlantState ds;
+  derivative(t_s, s, Vec5d{}, ds);  // without thrust: B tau is all the thrust contributes
+  out.total = channelAcceleration(s, ds.nu, true);
+  if (env_.disturbance_scale != 0.0) {
+    const Vec5d d = disturbance(t_s);
+    const double m[5] = {p_.m11, p_.m22, p_.m33, p_.m55, p_.m66};
+    Vec5d d_per_inertia{};
+    for (int i = 0; i < 5; ++i) d_per_inertia[i] = d[i] * env_.disturbance_scale / m[i];
+    out.w = channelAcceleration(s, d_per_inertia, false);
+  }
+  return out;
+}
+
 void Plant::stepRk4(double t_s, double dt_s, const Vec5d& tau, PlantState& s) const {
   PlantState k1, k2, k3, k4, tmp;
   auto axpy = [](const PlantState& x, double a, const PlantState& k, PlantState& out) {

@@ -79,6 +79,26 @@ class TappedBus final : public ForwardingCanBus {
   const std::uint64_t& now_us_;
 };
 
+struct ControllerState {
+  std::array<double, 5> z1, z2, z3, sigma, u_virtual;
+};
+
+// What the controller holds after the latest step, in double for the CSV (host-side inspection).
+template <class T>
+ControllerState controllerState(const TrackingController<T>& c) {
+  ControllerState s{};
+  for (std::size_t i = 0; i < 5; ++i) {
+    const auto k = Eigen::Index(i);
+    const Leso<T>& o = c.observer(i);
+    s.z1[i] = Math<T>::toDouble(o.z1());
+    s.z2[i] = Math<T>::toDouble(o.z2());
+    s.z3[i] = Math<T>::toDouble(o.z3());
+    s.sigma[i] = c.hasSlidingVariable() ? Math<T>::toDouble(c.slidingVariables()(k)) : std::nan("");
+    s.u_virtual[i] = Math<T>::toDouble(c.appliedVirtualControl()(k));
+  }
+  return s;
+}
+
 // One path from sensor frame to thruster frame: the plant node and the firmware's control
 // task exchange the vehicle's CAN frames over the in-memory bus, in lockstep.
 template <class T>
@@ -106,6 +126,8 @@ CaseResult runTyped(const Scenario& sc, LawKind law, ScalarKind scalar, IFrameTa
   FaultInjector faults(sc.faults, period_us);
   FaultMonitor monitor(faults, period_us);
   std::vector<CanFrame> nav, sent_cmd, cmd, sup;
+  std::vector<ControllerState> states;
+  states.reserve(static_cast<std::size_t>(node.steps()) + 1);
   while (!node.finished()) {
     const long k = node.sampleIndex();
     now_us = static_cast<std::uint64_t>(k) * period_us;
@@ -138,9 +160,21 @@ CaseResult runTyped(const Scenario& sc, LawKind law, ScalarKind scalar, IFrameTa
     faults.apply(FaultDirection::kCmd, now_us, sent_cmd.data(), sent_cmd.size(), cmd);
     for (const CanFrame& c : cmd) node.onFrame(c);
     monitor.endPeriod(k, node.commandsForCurrentSample());
+    states.push_back(controllerState(task.controller()));
     node.advance();
   }
   CaseResult r = node.result(law, scalar);
+  // One state per advance(), so per row: the row of t_k gets the state after the step of t_k.
+  for (std::size_t i = 0; i < r.rows.size() && i < states.size(); ++i) {
+    SampleRow& row = r.rows[i];
+    const ControllerState& c = states[i];
+    row.z1 = c.z1;
+    row.z2 = c.z2;
+    row.z3 = c.z3;
+    row.sigma = c.sigma;
+    row.u_virtual = c.u_virtual;
+  }
+  r.controller_recorded = states.size() == r.rows.size();
   if (!sc.faults.empty()) r.fault_json = monitor.jsonFields(r.rows);
   return r;
 }
@@ -156,6 +190,29 @@ CaseResult runCase(const Scenario& sc, LawKind law, ScalarKind scalar, IFrameTap
   return runTyped<Q16_16>(sc, law, scalar, tap);
 }
 
+ObserverFigures observerFigures(const CaseResult& r, double from_s) {
+  ObserverFigures o;
+  o.from_s = from_s;
+  std::array<double, 5> sw{}, sw3{}, sf3{};
+  for (const SampleRow& row : r.rows) {
+    if (row.t_s < from_s) continue;
+    ++o.samples;
+    for (std::size_t c = 0; c < 5; ++c) {
+      sw[c] += row.w[c] * row.w[c];
+      sw3[c] += (row.z3[c] - row.w[c]) * (row.z3[c] - row.w[c]);
+      sf3[c] += (row.z3[c] - row.f_total[c]) * (row.z3[c] - row.f_total[c]);
+    }
+  }
+  const double n = static_cast<double>(o.samples);
+  const bool known = o.samples > 0 && r.controller_recorded;
+  for (std::size_t c = 0; c < 5; ++c) {
+    o.rms_w[c] = o.samples > 0 ? std::sqrt(sw[c] / n) : std::nan("");
+    o.rms_z3_minus_w[c] = known ? std::sqrt(sw3[c] / n) : std::nan("");
+    o.rms_z3_minus_f[c] = known ? std::sqrt(sf3[c] / n) : std::nan("");
+  }
+  return o;
+}
+
 bool writeCsv(const CaseResult& r, const std::string& path) {
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (!f) return false;
@@ -163,6 +220,12 @@ bool writeCsv(const CaseResult& r, const std::string& path) {
                "t_s,x_m,y_m,z_m,theta_rad,psi_rad,xd_m,yd_m,zd_m,thetad_rad,psid_rad,"
                "tau_u_N,tau_v_N,tau_w_N,tau_q_Nm,tau_r_Nm,E_m,status");
   for (std::size_t i = 0; i < kNumThrusters; ++i) std::fprintf(f, ",thr%zu_pct", i);
+  for (std::size_t c = 0; c < 5; ++c) {
+    const char* n = kChannelNames[c];
+    const char* p = c < 3 ? "m" : "rad";  // the channel's coordinate unit
+    std::fprintf(f, ",z1_%s_%s,z2_%s_%s_s,z3_%s_%s_s2,sigma_%s_%s,U_%s_%s_s2,w_%s_%s_s2,f_%s_%s_s2", n, p, n, p,
+                 n, p, n, p, n, p, n, p, n, p);
+  }
   std::fputc('\n', f);
   for (const SampleRow& w : r.rows) {
     std::fprintf(f, "%.3f", w.t_s);
@@ -171,6 +234,12 @@ bool writeCsv(const CaseResult& r, const std::string& path) {
     for (double v : w.tau) std::fprintf(f, ",%.17g", v);
     std::fprintf(f, ",%.17g,%u", w.e_m, w.status);
     for (double v : w.cmd_pct) std::fprintf(f, ",%.17g", v);
+    for (std::size_t c = 0; c < 5; ++c) {
+      const double known = r.controller_recorded ? 1.0 : std::nan("");
+      const double cols[7] = {known * w.z1[c], known * w.z2[c],    known * w.z3[c], known * w.sigma[c],
+                              known * w.u_virtual[c], w.w[c], w.f_total[c]};
+      for (double v : cols) std::fprintf(f, std::isnan(v) ? ",nan" : ",%.17g", v);  // never glibc's "-nan"
+    }
     std::fputc('\n', f);
   }
   return std::fclose(f) == 0;

@@ -32,6 +32,19 @@ struct PlantState {
   Vec5d nu{};   ///< u, v, w (m/s), q, r (rad/s)
 };
 
+/// The truth the channel observers estimate, in the decoupled channel coordinates of
+/// docs/design.md section 2 (eta_i'' = f_i + w_i + U_i, U = B(theta, psi) tau), per channel
+/// x, y, z (m/s^2), theta, psi (rad/s^2).
+struct ChannelTruth {
+  /// w = B(theta, psi) d: the disturbance d(t) the plant applied (scaled as configured), mapped
+  /// through the plant's inertia and its true attitude; the paper's d over each channel's
+  /// inertia, rotated from the body into the inertial channels.
+  Vec5d w{};
+  /// f + w = eta'' - B tau: every acceleration of the channel not produced by the thrust
+  /// (coupling, damping, w); what the LESO's z3 estimates. Independent of tau.
+  Vec5d total{};
+};
+
 class Plant {
  public:
   Plant(const PlantParams& p, const Environment& env) : p_(p), env_(env) {}
@@ -41,6 +54,10 @@ class Plant {
 
   /// State derivative under thrust tau at time t.
   void derivative(double t_s, const PlantState& s, const Vec5d& tau, PlantState& ds) const;
+
+  /// The channel-coordinate disturbance and total disturbance at time t in state s (the pitch is
+  /// used as it is: finite for |theta| < 90 deg, the plant's own singularity).
+  ChannelTruth channelTruth(double t_s, const PlantState& s) const;
 
   /// One classical RK4 step of dt_s with tau held constant (zero-order hold).
   void stepRk4(double t_s, double dt_s, const Vec5d& tau, PlantState& s) const;

@@ -13,6 +13,10 @@ the paper's Figures 5-14), NTSM-ADRDC drawn over LADRC:
   PREFIX_tau.png     the five control inputs
   PREFIX_thr.png     each thruster's command in % of its limit, with the limits (needs the
                      thr<i>_pct columns)
+  PREFIX_z3.png      per channel x, y, z, theta, psi the observer's z3 against the disturbance
+                     w the plant applied in that channel's coordinates and the true total
+                     disturbance f + w that z3 estimates (needs the z3_/w_/f_ columns with
+                     values; docs/usage.md "Observer columns"); zoomed from --observer-from
 The window start and the threshold label the figures; auv-sim passes the scenario's own.
 Exit status: 0 written, 1 a figure could not be written, 2 bad input (missing or malformed CSV,
 matplotlib missing).
@@ -83,6 +87,9 @@ def main(argv):
                     help="start of the metrics window in s (default 20, the scenario default)")
     ap.add_argument("--threshold", type=positive_float, default=0.05, metavar="M",
                     help="convergence threshold of E in m (default 0.05, the scenario default)")
+    ap.add_argument("--observer-from", type=positive_float, default=10.0, metavar="S",
+                    help="the z3 figure's vertical range covers t >= S, after the start's "
+                         "transient (default 10, auv-sim's kObserverFiguresFromS)")
     ap.add_argument("csv", nargs="+", help="one auv-sim CSV per controller")
     a = ap.parse_args(argv)
     try:
@@ -222,7 +229,50 @@ def main(argv):
         axs[-1].set_xlabel("t (s)")
         fig.suptitle(f"{a.name}: thruster commands (% of limit)")
         save(fig, "_thr.png")
+
+    observer_figure(plt, runs, a.name, a.observer_from, save)
     return 0
+
+
+# Channel, coordinate unit of the CSV columns, axis unit.
+OBSERVER_CHANNELS = [("x", "m", "m/s$^2$"), ("y", "m", "m/s$^2$"), ("z", "m", "m/s$^2$"),
+                     ("theta", "rad", "rad/s$^2$"), ("psi", "rad", "rad/s$^2$")]
+
+
+def observer_figure(plt, runs, name, t_from, save):
+    """PREFIX_z3.png, if the runs carry the observer's z3 (auv-sim's in-process CSV)."""
+    def has(d, k):
+        return k in d and any(math.isfinite(v) for v in d[k])
+    runs = [(lab, d) for lab, d in runs
+            if all(has(d, f"z3_{c}_{u}_s2") for c, u, _ in OBSERVER_CHANNELS)]
+    if not runs:
+        return
+    # Each run's truth is its own (f depends on the path flown); w of the run drawn last
+    # (NTSM-ADRDC's, if present): w depends on the attitude only, which the runs share closely.
+    ref = runs[-1][1]
+    fig, axs = plt.subplots(len(OBSERVER_CHANNELS), 1, figsize=(9, 12), sharex=True)
+    for ax, (c, u, unit) in zip(axs, OBSERVER_CHANNELS):
+        w_key, f_key, z3_key = f"w_{c}_{u}_s2", f"f_{c}_{u}_s2", f"z3_{c}_{u}_s2"
+        shown = []
+        for lab, d in runs:
+            idx = window(d, t_from)
+            ax.plot(d["t_s"], d[f_key], color=COLOURS.get(lab), lw=3.0, alpha=0.3, zorder=1,
+                    label=f"f + w, {lab} (true total disturbance)")
+            ax.plot(d["t_s"], d[z3_key], color=COLOURS.get(lab), lw=0.8,
+                    zorder=ZORDER.get(lab, 2), label=f"z3, {lab}")
+            shown += [[d[z3_key][i] for i in idx], [d[f_key][i] for i in idx]]
+        ax.plot(ref["t_s"], ref[w_key], "k--", lw=1.2, zorder=4,
+                label="w = B(theta, psi) d (plant's disturbance)")
+        shown.append([ref[w_key][i] for i in window(ref, t_from)])
+        if any(shown):
+            zoom_limits(ax, shown)
+        ax.axvline(t_from, color="grey", ls=":", lw=1)
+        ax.set_ylabel(f"{c} ({unit})")
+        ax.grid(alpha=0.3)
+    axs[0].legend(loc="best", fontsize=8)
+    axs[-1].set_xlabel("t (s)")
+    axs[0].set_title(f"{name}: observer z3 against the plant's disturbance (range from t = {t_from:g} s)")
+    save(fig, "_z3.png")
 
 
 if __name__ == "__main__":

@@ -228,6 +228,7 @@ int main(int argc, char** argv) {
                   fmtOpt(p.max_m).c_str(), fmtOpt(p.min_m).c_str(), fmtOpt(p.avg_m).c_str(),
                   fmtOpt(p.converge_s, "%.0f").c_str());
     }
+    std::printf("%s", observerTable(results).c_str());
     std::printf("\n%soutputs: %s/\n", metricsFooter(scenarios).c_str(), out_dir.c_str());
   }
   return status;

@@ -53,10 +53,46 @@ std::string metricsFooter(const std::vector<Scenario>& scenarios) {
 }
 
 std::string plotMetricsOptions(const Scenario& sc) {
-  char b[96];
-  std::snprintf(b, sizeof b, " --window-start %.17g --threshold %.17g", sc.window_start_s,
-                sc.converge_threshold_m);
+  char b[160];
+  std::snprintf(b, sizeof b, " --window-start %.17g --threshold %.17g --observer-from %.17g", sc.window_start_s,
+                sc.converge_threshold_m, kObserverFiguresFromS);
   return b;
+}
+
+std::string observerTable(const std::vector<CaseResult>& results) {
+  std::string out;
+  char b[200];
+  for (const CaseResult& r : results) {
+    if (r.status != RunStatus::kOk) continue;
+    const ObserverFigures o = observerFigures(r);
+    if (out.empty()) {
+      std::snprintf(b, sizeof b,
+                    "\nobservers: RMS over t >= %g s of the plant's disturbance w, of z3 - w and of z3 - (f + w)"
+                    " (m/s^2; theta, psi: rad/s^2)\n%-36s %-13s",
+                    o.from_s, "case", "");
+      out += b;
+      for (const char* n : kChannelNames) {
+        std::snprintf(b, sizeof b, " %-9s", n);
+        out += b;
+      }
+      out += "\n" + std::string(36 + 14 + 5 * 10, '-') + "\n";
+    }
+    const std::string name = r.scenario + " " + lawName(r.law) + " " + scalarName(r.scalar);
+    const struct {
+      const char* label;
+      const std::array<double, 5>& v;
+    } lines[3] = {{"w", o.rms_w}, {"z3 - w", o.rms_z3_minus_w}, {"z3 - (f + w)", o.rms_z3_minus_f}};
+    for (const auto& l : lines) {
+      std::snprintf(b, sizeof b, "%-36s %-13s", &l == lines ? name.c_str() : "", l.label);
+      out += b;
+      for (double v : l.v) {
+        std::snprintf(b, sizeof b, " %-9.5f", v);
+        out += b;
+      }
+      out += "\n";
+    }
+  }
+  return out;
 }
 
 namespace {

@@ -25,9 +25,16 @@ void printJson(const CaseResult& r);
 /// window start (s) and convergence threshold (m). Ends with a newline.
 std::string metricsFooter(const std::vector<Scenario>& scenarios);
 
-/// The options that tell tools/plot_case.py the scenario's metrics window and threshold
-/// (" --window-start S --threshold M"), so that the figures label what the JSON reports.
+/// The options that tell tools/plot_case.py the scenario's metrics window and threshold and
+/// where the observer figures start (" --window-start S --threshold M --observer-from S"), so
+/// that the figures label what the JSON and the summary report.
 std::string plotMetricsOptions(const Scenario& sc);
+
+/// The terminal table of the observers: per case that ran (status ok) and per channel, the RMS
+/// over t >= kObserverFiguresFromS of the plant's disturbance w, of z3 - w and of z3 - (f + w)
+/// (observerFigures(); docs/usage.md "Observer columns"). Empty if no case ran. Each line ends
+/// with a newline.
+std::string observerTable(const std::vector<CaseResult>& results);
 
 /// runCase() that also writes every frame pushed on the in-memory bus, by the plant node and by
 /// the control task, to log_path in candump -L format (interface iface, a valid Linux interface

@@ -5,7 +5,12 @@
   hil_compare.py lockstep --ref DIR --hil DIR
       Every case of DIR/results.json of the in-process run (auv-sim --json, CSVs beside it) must
       have the same JSON line, character for character, in the HIL run's results.json, and the
-      same CSV, byte for byte. Prints one line per case.
+      same CSV, byte for byte, except the controller's columns (z1_, z2_, z3_, sigma_, U_;
+      docs/usage.md "Observer columns"), which auv-plant cannot see and writes as nan. Prints
+      one line per case.
+
+  hil_compare.py csv REF HIL
+      The same CSV comparison for two files (exit 0 same, 1 different).
 
   hil_compare.py realtime --hil DIR [--max-missed N] [--max-missed-by-controller M]
       Prints each realtime case's missed deadlines and latency (median, p99, max); fails if a
@@ -16,7 +21,6 @@
 Exit 0 pass, 1 fail, 2 usage, 77 the HIL run left no results (it was skipped).
 """
 import argparse
-import filecmp
 import json
 import os
 import sys
@@ -30,6 +34,24 @@ def load_lines(path):
 
 def case_key(obj):
     return f"{obj['scenario']}_{obj['controller']}_{obj['scalar']}"
+
+
+# The columns only the in-process run knows (the controller's state); auv-plant writes nan.
+CONTROLLER_COLUMNS = ("z1_", "z2_", "z3_", "sigma_", "U_")
+
+
+def same_plant_csv(ref_path, hil_path):
+    """Byte for byte equal, once the controller's columns are dropped from both."""
+    if not os.path.exists(hil_path):
+        return False
+
+    def plant_side(path):
+        with open(path) as f:
+            lines = f.read().split("\n")
+        keep = [i for i, name in enumerate(lines[0].split(",")) if not name.startswith(CONTROLLER_COLUMNS)]
+        return [",".join(cells[i] for i in keep if i < len(cells))
+                for cells in (line.split(",") for line in lines)]
+    return plant_side(ref_path) == plant_side(hil_path)
 
 
 def lockstep(args):
@@ -48,7 +70,7 @@ def lockstep(args):
         json_same = got == line
         csv_ref = os.path.join(args.ref, key + ".csv")
         csv_hil = os.path.join(args.hil, key + ".csv")
-        csv_same = os.path.exists(csv_hil) and filecmp.cmp(csv_ref, csv_hil, shallow=False)
+        csv_same = same_plant_csv(csv_ref, csv_hil)
         ok = json_same and csv_same
         failed += not ok
         figures = json.loads(line)
@@ -106,7 +128,12 @@ def main():
                    help="missed deadlines allowed per case (default 0)")
     b.add_argument("--max-missed-by-controller", type=int, default=0, metavar="M",
                    help="of those, how many may be the controller's (default 0)")
+    c = sub.add_parser("csv", help="compare two CSVs as lockstep does")
+    c.add_argument("ref", help="the in-process run's CSV")
+    c.add_argument("hil", help="auv-plant's CSV")
     args = p.parse_args()
+    if args.cmd == "csv":
+        return 0 if same_plant_csv(args.ref, args.hil) else 1
     return lockstep(args) if args.cmd == "lockstep" else realtime(args)
 
 

@@ -48,7 +48,7 @@ def main():
     expect(len(footer) == 1 and "own-window 40 s" in footer[0] and "own-window 0.01 m" in footer[0]
            and "20 s" not in footer[0] and "0.05" not in footer[0],
            f"footer names the scenario's window and threshold: {footer}")
-    for kind in ("3d", "xyz", "att", "errors", "E", "tau", "thr"):
+    for kind in ("3d", "xyz", "att", "errors", "E", "tau", "thr", "z3"):
         png = os.path.join(out, f"own-window_double_{kind}.png")
         expect(os.path.isfile(png) and os.path.getsize(png) > 1000, f"figure {png} written")
 
@@ -56,9 +56,9 @@ def main():
         rows = list(csv.reader(f))
     head = rows[0]
     thr = [f"thr{i}_pct" for i in range(6)]
-    expect(head[:18][-2:] == ["E_m", "status"] and head[18:] == thr,
-           f"CSV columns end with E_m, status, {thr} (got {head})")
-    cmds = [float(v) for r in rows[1:] for v in r[18:]]
+    expect(head[:18][-2:] == ["E_m", "status"] and head[18:24] == thr,
+           f"CSV columns E_m, status, then {thr} (got {head})")
+    cmds = [float(v) for r in rows[1:] for v in r[18:24]]
     expect(len(cmds) == 6 * (len(rows) - 1) and all(-100 <= v < 100 for v in cmds)
            and any(abs(v) > 1 for v in cmds), "thruster commands in % within [-100, 100)")
 

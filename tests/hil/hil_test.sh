@@ -111,7 +111,7 @@ case "$cmd" in
       # equal the in-process run of the same duration.
       local csv_rc=0
       if [[ $rt_rc -eq 0 && $(grep -o '"missed_deadlines": [0-9]*' "$out/hil/results.json") == '"missed_deadlines": 0' ]]; then
-        if cmp -s "$out/inproc/${name}_ntsm_double.csv" "$out/hil/${name}_ntsm_double.csv"; then
+        if "$kPython" "$src/tools/hil_compare.py" csv "$out/inproc/${name}_ntsm_double.csv" "$out/hil/${name}_ntsm_double.csv"; then
           echo "ok   realtime CSV identical to the in-process run of $duration_s s"
         else
           echo "FAIL realtime CSV differs from the in-process run although no deadline was missed"

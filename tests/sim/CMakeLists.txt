@@ -31,3 +31,18 @@ auv_add_cpputest(NAME test_sim_sensors
   SOURCES test_sensors.cpp
   LIBS auv_sim_sensors
   LABELS sim)
+
+# The observer columns of auv-sim's CSV: the plant's truth in channel coordinates, and z3
+# following it on the disturbed case within a bound derived from the observer (docs/usage.md).
+auv_add_cpputest(NAME test_sim_observer
+  SOURCES test_observer_truth.cpp
+  LIBS auv_sim auv_core
+  LABELS sim)
+target_compile_definitions(test_sim_observer PRIVATE
+  AUV_TEST_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/sim_host/scenarios")
+# The same columns as auv-sim writes them, and its summary's observer table against the CSV.
+add_test(NAME sim_observer_csv
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_observer_csv.py
+          $<TARGET_FILE:auv-sim> ${PROJECT_SOURCE_DIR}/sim_host/scenarios
+          ${CMAKE_CURRENT_BINARY_DIR}/observer_csv)
+set_tests_properties(sim_observer_csv PROPERTIES LABELS "sim;cli" TIMEOUT 120)

@@ -72,7 +72,7 @@ std::string observerTable(const std::vector<CaseResult>& results) {
                     o.from_s, "case", "");
       out += b;
       for (const char* n : kChannelNames) {
-        std::snprintf(b, sizeof b, " %-9s", n);
+        std::snprintf(b, sizeof b, " %9s", n);
         out += b;
       }
       out += "\n" + std::string(36 + 14 + 5 * 10, '-') + "\n";
@@ -86,7 +86,7 @@ std::string observerTable(const std::vector<CaseResult>& results) {
       std::snprintf(b, sizeof b, "%-36s %-13s", &l == lines ? name.c_str() : "", l.label);
       out += b;
       for (double v : l.v) {
-        std::snprintf(b, sizeof b, " %-9.5f", v);
+        std::snprintf(b, sizeof b, " %9.5f", v);
         out += b;
       }
       out += "\n";

@@ -162,9 +162,9 @@ auv::sim::Scenario disturbedScenario() {
   return sc;
 }
 
-void checkZ3FollowsTheTruth(auv::LawKind law) {
+void checkZ3FollowsTheTruth(auv::LawKind law, auv::sim::ScalarKind scalar) {
   const auv::sim::Scenario sc = disturbedScenario();
-  const auv::sim::CaseResult r = auv::sim::runCase(sc, law, auv::sim::ScalarKind::kDouble);
+  const auv::sim::CaseResult r = auv::sim::runCase(sc, law, scalar);
   CHECK(r.status == auv::sim::RunStatus::kOk);
   CHECK(r.controller_recorded);
   const ObserverBound b = observerBound(sc.observer_bandwidth_rad_s, sc.control_period_s);
@@ -200,9 +200,18 @@ void checkZ3FollowsTheTruth(auv::LawKind law) {
 
 TEST_GROUP(ObserverFollowsTruth){};
 
-TEST(ObserverFollowsTruth, NtsmOnTheDisturbedCase) { checkZ3FollowsTheTruth(auv::LawKind::kNtsm); }
+TEST(ObserverFollowsTruth, NtsmOnTheDisturbedCase) {
+  checkZ3FollowsTheTruth(auv::LawKind::kNtsm, auv::sim::ScalarKind::kDouble);
+}
 
-TEST(ObserverFollowsTruth, LadrcOnTheDisturbedCase) { checkZ3FollowsTheTruth(auv::LawKind::kLadrc); }
+TEST(ObserverFollowsTruth, LadrcOnTheDisturbedCase) {
+  checkZ3FollowsTheTruth(auv::LawKind::kLadrc, auv::sim::ScalarKind::kDouble);
+}
+
+// The same bound in Q16.16: its resolution (1.5e-5) is far below the bus's rounding in z3.
+TEST(ObserverFollowsTruth, NtsmInFixedPointOnTheDisturbedCase) {
+  checkZ3FollowsTheTruth(auv::LawKind::kNtsm, auv::sim::ScalarKind::kFixed);
+}
 
 // Without the controller's state (auv-plant's rows), the figures say so: NaN, not zero.
 TEST(ObserverFollowsTruth, FiguresWithoutTheControllersStateAreNotANumber) {

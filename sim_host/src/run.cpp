@@ -234,10 +234,12 @@ bool writeCsv(const CaseResult& r, const std::string& path) {
     for (double v : w.tau) std::fprintf(f, ",%.17g", v);
     std::fprintf(f, ",%.17g,%u", w.e_m, w.status);
     for (double v : w.cmd_pct) std::fprintf(f, ",%.17g", v);
+    // The controller's columns are NaN where it ran in another process (auv-plant).
+    const double none = std::nan("");
+    const bool own = r.controller_recorded;
     for (std::size_t c = 0; c < 5; ++c) {
-      const double known = r.controller_recorded ? 1.0 : std::nan("");
-      const double cols[7] = {known * w.z1[c], known * w.z2[c],    known * w.z3[c], known * w.sigma[c],
-                              known * w.u_virtual[c], w.w[c], w.f_total[c]};
+      const double cols[7] = {own ? w.z1[c] : none,    own ? w.z2[c] : none, own ? w.z3[c] : none,
+                              own ? w.sigma[c] : none, own ? w.u_virtual[c] : none, w.w[c], w.f_total[c]};
       for (double v : cols) std::fprintf(f, std::isnan(v) ? ",nan" : ",%.17g", v);  // never glibc's "-nan"
     }
     std::fputc('\n', f);

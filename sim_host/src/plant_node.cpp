@@ -77,9 +77,9 @@ void PlantNode::advance() {
   const double ex = s_.eta[0] - ref.r(0), ey = s_.eta[1] - ref.r(1), ez = s_.eta[2] - ref.r(2);
   row.e_m = std::sqrt(ex * ex + ey * ey + ez * ez);
   row.status = have_current_ ? 0u : 1u;
-  const ChannelTruth truth = plant_.channelTruth(t, s_);
-  row.w = truth.w;
-  row.f_total = truth.total;
+  const ChannelTruth disturbance = plant_.channelTruth(t, s_);
+  row.w = disturbance.w;
+  row.f_total = disturbance.total;
   for (std::size_t i = 0; i < kNumThrusters; ++i) {
     row.cmd_pct[i] = 100.0 * proto::thrusterToPhysical<double>(latest_.cmd[i]);
   }

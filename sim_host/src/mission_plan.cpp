@@ -111,9 +111,10 @@ bool finishMission(const MissionKeys& keys, std::vector<mission::Segment<double>
         return false;
       }
     }
-    const auto get = [&](const char* f) {
-      const auto it = seg.values.find(f);
-      return it == seg.values.end() ? 0.0 : it->second;
+    const auto& values = seg.values;  // a lambda may not capture a structured binding in C++17
+    const auto get = [&values](const char* f) {
+      const auto it = values.find(f);
+      return it == values.end() ? 0.0 : it->second;
     };
     mission::Segment<double> s;
     s.kind = seg.kind == "hold" ? mission::SegmentKind::Hold

@@ -29,7 +29,11 @@
 #include "auv/core/fixed_eigen.hpp"
 #include "auv/core/fixed_math.hpp"
 #include "auv/app/control_task.hpp"
+#include "auv/core/mission_transfer.hpp"
+#include "auv/core/param_protocol.hpp"
 #include "auv/core/protocol.hpp"
+#include "auv/core/protocol_sup.hpp"
+#include "auv/core/telemetry.hpp"
 #include "auv/hal/memory_can.hpp"
 #include "fuzz_check.hpp"
 #include "fuzz_format.hpp"
@@ -218,9 +222,28 @@ class Harness {
         AUV_FUZZ_CHECK(esc == proto::FrameStatus::Accepted || esc == proto::FrameStatus::Mismatch, "emitted-frame",
                        "%s: ThrCmd 0x%03" PRIx32 " rejected by the ESC's assembler (status %u)", scalar_, f.id,
                        static_cast<unsigned>(esc));
+      } else if (mon == proto::FrameStatus::NotHandled) {
+        // The controller's other messages (docs/protocol.md): arming state, mission and
+        // parameter answers, telemetry; each must pass its receiver's checks.
+        proto::ParamAck pa;
+        const bool arm = arm_.push(f) == proto::FrameStatus::Accepted;
+        const proto::FrameStatus par = arm ? proto::FrameStatus::NotHandled : param_.push(f, pa);
+        const mission::MisAckReceiver::Result mis =
+            arm || par != proto::FrameStatus::NotHandled ? mission::MisAckReceiver::Result::NotHandled : mission_.push(f);
+        const proto::tlm::TelemetryReceiver::Result tlm = arm || par != proto::FrameStatus::NotHandled ||
+                                                                  mis != mission::MisAckReceiver::Result::NotHandled
+                                                              ? proto::tlm::TelemetryReceiver::Result::NotTelemetry
+                                                              : telemetry_.onFrame(f);
+        AUV_FUZZ_CHECK(arm || par == proto::FrameStatus::Accepted || mis == mission::MisAckReceiver::Result::Taken ||
+                           tlm == proto::tlm::TelemetryReceiver::Result::Added ||
+                           tlm == proto::tlm::TelemetryReceiver::Result::Completed,
+                       "emitted-frame", "%s: the task sent id 0x%03" PRIx32 ", not a controller message it passes",
+                       scalar_, f.id);
+        proto::ArmReport ar;
+        (void)arm_.pop(ar);
+        mission::MissionAck ma;
+        (void)mission_.popAck(ma);
       } else {
-        AUV_FUZZ_CHECK(mon != proto::FrameStatus::NotHandled, "emitted-frame",
-                       "%s: the task sent id 0x%03" PRIx32 ", not a controller message", scalar_, f.id);
         AUV_FUZZ_CHECK(mon == proto::FrameStatus::Accepted, "emitted-frame",
                        "%s: status frame 0x%03" PRIx32 " rejected by the monitor (status %u)", scalar_, f.id,
                        static_cast<unsigned>(mon));
@@ -253,6 +276,10 @@ class Harness {
   std::size_t sent_ = 0;
   proto::ThrusterCommandAssembler esc_{static_cast<std::uint8_t>(kNumThrusters)};
   proto::StatusReceiver monitor_;
+  proto::CtrlArmReceiver arm_;
+  proto::ParamAckDecoder param_;
+  mission::MisAckReceiver mission_;
+  proto::tlm::TelemetryReceiver telemetry_;
   std::uint64_t now_ = kStartUs;
   std::uint32_t steps_ = 0;
   bool have_step_ = false;

@@ -5,7 +5,8 @@
 the DBC's description) against auv-ctl, and checks the controller's answers.
 
   /usr/bin/python3 tools/peer_plant.py --ctl build/.../auv-ctl --dbc firmware/protocol/auv.dbc \
-      --scenario tests/hil/peer-north.scn [--iface vcan0] [--samples 40]
+      --scenario tests/hil/peer-north.scn --mission tests/hil/peer-north-mission.txt \
+      [--iface vcan0] [--samples 40]
 
 The scenario's reference stands 5 m north of the origin; the peer holds the vehicle at the
 origin (level, heading north) and sends that constant sample stream in lockstep (sample k, wait
@@ -15,8 +16,11 @@ for the thruster commands answering k). Checks:
   - the direction: surge pair (Thr0, Thr1) positive and equal, sway, heave pairs zero;
   - a sample whose NavPosX frame has a wrong CRC is not answered, the next complete one is,
     and CtrlErrors then counts the CRC error; CtrlStatus reports Running;
-  - it is also the supervisor (docs/supervision.md): SupCmd Arm with sample 0, then a heartbeat
-    every 100 ms of lockstep time; CtrlArm answers the Arm as accepted and reports Armed;
+  - it is also the supervisor (docs/supervision.md, docs/missions.md): with sample 0 it uploads
+    the mission (the scenario's reference as an auv-supervise mission file; its MisData frames
+    from `auv-supervise --print-mission`, built from the DBC), starts it and sends SupCmd Arm,
+    then a heartbeat every 100 ms of lockstep time; CtrlArm answers the Arm as accepted and
+    reports Armed;
   - auv-ctl stops cleanly (exit 0) on SIGTERM.
 Exit 0 pass, 1 fail, 77 skip (no python-can/canmatrix, or no CAN interface), 2 usage.
 """
@@ -111,6 +115,7 @@ class Peer:
         self.thr_counter = {}
         self.status, self.errors = [], []
         self.frame_problems = 0
+        self.mission = []  # (id, data) of the MisData transfer and start, sent with sample 0
 
     def send_sample(self, k, corrupt=None):
         values = {"NavPosX": {"X": 0.0, "SampleIndex": k}, "NavPosY": {"Y": 0.0, "SampleIndex": k},
@@ -122,6 +127,9 @@ class Peer:
             if name == corrupt:
                 msg.data[0] ^= 0x5A
             self.bus.send(msg)
+        if k == 0:  # the mission and its start before the Arm, as auv-plant sends them
+            for can_id, data in self.mission:
+                self.bus.send(can.Message(arbitration_id=can_id, data=data, is_extended_id=False))
         if k % 2 == 0:  # the supervisor's 100 ms at 20 Hz, after the sample (the Arm finds it fresh)
             cmd = {"Command": 1 if k == 0 else 0, "CommandSeq": 1}
             self.bus.send(self.dbc.encode("SupCmd", cmd, self.sup_counter))
@@ -174,8 +182,17 @@ def main():
     p.add_argument("--scenario", required=True, help="scenario file auv-ctl is started with")
     p.add_argument("--iface", default=os.environ.get("AUV_VM_IFACE", "vcan0"),
                    help="CAN interface (default: $AUV_VM_IFACE, else vcan0)")
+    p.add_argument("--mission", required=True,
+                   help="auv-supervise mission file: the scenario's reference, uploaded before the Arm")
     p.add_argument("--samples", type=int, default=40, help="navigation samples to send (default 40)")
     args = p.parse_args()
+    supervise = os.path.join(os.path.dirname(os.path.abspath(__file__)), "auv-supervise")
+    printed = subprocess.run([sys.executable, supervise, "--print-mission", args.mission, "--dbc", args.dbc],
+                             capture_output=True, text=True)
+    if printed.returncode != 0:
+        print(f"peer_plant: error: {args.mission}: {printed.stderr.strip()}", file=sys.stderr)
+        return 2
+    mission = [(int(i, 16), bytes.fromhex(d)) for i, d in (ln.split() for ln in printed.stdout.splitlines())]
     dbc = Dbc(args.dbc)
     # The DBC states commands in % of the limit; here they are fractions of it.
     lsb = dbc.by_name["ThrCmd01"].signal_by_name("Thr0").factor / 100
@@ -194,6 +211,7 @@ def main():
         check(wait_socket(ctl.pid), f"auv-ctl (pid {ctl.pid}) opened its socket")
         time.sleep(0.2)  # its filters are set right after the socket is bound
         peer = Peer(dbc, bus)
+        peer.mission = mission
         first = None
         answered = 0
         for k in range(args.samples):

@@ -16,6 +16,9 @@ import os
 import subprocess
 import sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+import hil_compare  # noqa: E402  (tools/hil_compare.py: the CSV rule of every lockstep check)
+
 IN_PROCESS_ONLY = {"max_ref_shift_periods"}
 
 
@@ -72,8 +75,8 @@ def main():
         diff.update({k: (None, h[k]) for k in h if k not in j})
         stray = {k: h.get(k) for k in IN_PROCESS_ONLY if h.get(k) is not None}
         csv = "%s_ntsm_double.csv" % name
-        with open(os.path.join(inproc, csv), "rb") as f1:
-            same_csv = os.path.exists(os.path.join(hil, csv)) and f1.read() == open(os.path.join(hil, csv), "rb").read()
+        # Byte for byte but the controller's observer columns, which auv-plant cannot see.
+        same_csv = hil_compare.same_plant_csv(os.path.join(inproc, csv), os.path.join(hil, csv))
         passed = not diff and not stray and same_csv
         ok = ok and passed
         print("%s %s over vcan: JSON %s, CSV %s" % ("PASS" if passed else "FAIL", name,

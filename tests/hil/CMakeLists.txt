@@ -99,6 +99,7 @@ if(TARGET auv-ctl AND TARGET auv-plant AND TARGET auv-replay)
     COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/peer_plant.py
             --ctl $<TARGET_FILE:auv-ctl> --dbc ${PROJECT_SOURCE_DIR}/firmware/protocol/auv.dbc
             --scenario ${CMAKE_CURRENT_SOURCE_DIR}/peer-north.scn
+            --mission ${CMAKE_CURRENT_SOURCE_DIR}/peer-north-mission.txt
     TIMEOUT 240 LABELS peer)
 
   # No vcan needed (label replay, runs everywhere): auv-sim --log records the frames crossing its

@@ -21,6 +21,7 @@ for the thruster commands answering k). Checks:
     from `auv-supervise --print-mission`, built from the DBC), starts it and sends SupCmd Arm,
     then a heartbeat every 100 ms of lockstep time; CtrlArm answers the Arm as accepted and
     reports Armed;
+  - a SupCmd Disarm is answered by a zero thruster set at once and CtrlArm Disarmed;
   - auv-ctl stops cleanly (exit 0) on SIGTERM.
 Exit 0 pass, 1 fail, 77 skip (no python-can/canmatrix, or no CAN interface), 2 usage.
 """
@@ -135,8 +136,13 @@ class Peer:
             self.bus.send(self.dbc.encode("SupCmd", cmd, self.sup_counter))
             self.sup_counter = (self.sup_counter + 1) % 15
 
+    def command(self, command, seq):
+        """One SupCmd frame (Command from the DBC's value table) under sequence seq."""
+        self.bus.send(self.dbc.encode("SupCmd", {"Command": command, "CommandSeq": seq}, self.sup_counter))
+        self.sup_counter = (self.sup_counter + 1) % 15
+
     def receive(self, k, timeout_s):
-        """ThrCmd values answering sample k, or None if none came within timeout_s."""
+        """ThrCmd values answering sample k (None: any sample), or None if none came within timeout_s."""
         got, end = {}, time.monotonic() + timeout_s
         while len(got) < len(THR):
             left = end - time.monotonic()
@@ -155,7 +161,7 @@ class Peer:
             elif fr.name == "CtrlArm":
                 self.arm.append(sig)
             elif fr.name in THR:
-                if int(sig["SampleIndex"]) != k:
+                if k is not None and int(sig["SampleIndex"]) != k:
                     self.frame_problems += 1
                     check(False, f"{fr.name} answers sample {int(sig['SampleIndex'])}, expected {k}")
                     continue
@@ -263,6 +269,27 @@ def main():
         check(bool(answers) and answers[-1] == (1, 1, 0, 1),
               f"CtrlArm: Armed, the Arm (sequence 1) accepted (last (state, command, refusal, seq): "
               f"{answers[-1] if answers else None})")
+        # Disarm (docs/supervision.md): a zero set in the same call, and CtrlArm answers Disarmed.
+        disarm = next(int(k) for k, v in dbc.by_name["SupCmd"].signal_by_name("Command").values.items()
+                      if str(v) == "Disarm")  # the DBC's value table
+        peer.command(disarm, 2)
+        zero = peer.receive(None, timeout_s=5.0)
+        check(zero is not None and all(float(v) == 0.0 for sig in zero.values()
+                                       for name, v in sig.items() if name.startswith("Thr")),
+              "Disarm: a zero thruster set at once (sample %s: %s)" % (
+                  None if zero is None else int(zero["ThrCmd01"]["SampleIndex"]),
+                  None if zero is None else [float(v) for sig in zero.values() for n, v in sig.items()
+                                             if n.startswith("Thr")]))
+        for _ in range(20):  # the answer may trail the zero set
+            if peer.arm and int(peer.arm[-1]["AnsweredSeq"]) == 2:
+                break
+            peer.receive(None, timeout_s=0.1)
+        last = peer.arm[-1] if peer.arm else None
+        check(last is not None and (int(last["ArmState"]), int(last["AnsweredCommand"]), int(last["Refusal"]),
+                                    int(last["AnsweredSeq"])) == (0, disarm, 0, 2),
+              "CtrlArm: Disarmed, the Disarm (sequence 2) accepted (last (state, command, refusal, seq): %s)" % (
+                  None if last is None else (int(last["ArmState"]), int(last["AnsweredCommand"]),
+                                             int(last["Refusal"]), int(last["AnsweredSeq"]))))
         check(peer.frame_problems == 0, f"{peer.frame_problems} bad frames from the controller")
     finally:
         if ctl.poll() is None:

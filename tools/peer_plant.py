@@ -288,8 +288,8 @@ def main():
         check(last is not None and (int(last["ArmState"]), int(last["AnsweredCommand"]), int(last["Refusal"]),
                                     int(last["AnsweredSeq"])) == (0, disarm, 0, 2),
               "CtrlArm: Disarmed, the Disarm (sequence 2) accepted (last (state, command, refusal, seq): %s)" % (
-                  None if last is None else (int(last["ArmState"]), int(last["AnsweredCommand"]),
-                                             int(last["Refusal"]), int(last["AnsweredSeq"]))))
+                  None if last is None else str((int(last["ArmState"]), int(last["AnsweredCommand"]),
+                                                 int(last["Refusal"]), int(last["AnsweredSeq"])))))
         check(peer.frame_problems == 0, f"{peer.frame_problems} bad frames from the controller")
     finally:
         if ctl.poll() is None:

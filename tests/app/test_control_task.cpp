@@ -72,6 +72,19 @@ TEST(ControlTaskBadFrames, FrameWithWrongCrcIsDroppedCountedAndNeverActedOn) {
   UNSIGNED_LONGS_EQUAL(1, rig->errors.crc);
 }
 
+TEST(ControlTaskBadFrames, CrcErrorSeenIsClearedOnceAStatusFrameCarriedIt) {
+  CanFrame bad = rig->nav.frame(1, sampleAt(4));
+  bad.data[0] = static_cast<std::uint8_t>(bad.data[0] ^ 0x01U);
+  sampleWithBadFrame(4, 1, bad);
+  CHECK((rig->faultsSeen() & kCrcErrorSeen) != 0U);
+  // Good samples for 300 ms: the status frames after the one that carried the flag are clean.
+  const std::size_t before = rig->n_statuses;
+  for (std::uint16_t k = 5; k < 11; ++k) rig->period(k);
+  CHECK(rig->n_statuses >= before + 2);
+  CHECK((rig->statuses[rig->n_statuses - 1].faults & kCrcErrorSeen) == 0U);
+  CHECK((rig->task.faults() & kCrcErrorSeen) == 0U);
+}
+
 TEST(ControlTaskBadFrames, RepeatedCounterIsDroppedCountedAndNeverActedOn) {
   // Sample 4's NavPosX with the counter of sample 3's NavPosX: valid CRC, counter not advanced.
   const auto last = static_cast<std::uint8_t>((rig->nav.nextCounter(0) + 14U) % 15U);

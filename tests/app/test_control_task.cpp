@@ -291,3 +291,16 @@ TEST(ControlTaskBadFrames, ErrorSeenFlagSurvivesAStatusFrameThatCouldNotBeSent) 
   CHECK(got);
   CHECK((st.faults & kCrcErrorSeen) != 0U);
 }
+
+TEST(ControlTaskFailsafe, TheRecoveryIsReportedInTheSameCallAsItsStep) {
+  const std::uint16_t k = starve();
+  CHECK(proto::Mode::Failsafe == rig->statuses[rig->n_statuses - 1].mode);
+  // A fresh sample a few ms after the last tick: no periodic status is due, yet the change to
+  // Running goes out with the step that made it.
+  const std::size_t before = rig->n_statuses;
+  rig->sendSample(sampleAt(k), k * kPeriodUs + 1000);
+  CHECK(rig->stepped);
+  CHECK(proto::Mode::Running == rig->task.mode());
+  CHECK(rig->n_statuses == before + 1);
+  CHECK(proto::Mode::Running == rig->statuses[rig->n_statuses - 1].mode);
+}

@@ -131,7 +131,12 @@ bool finishMission(const MissionKeys& keys, std::vector<mission::Segment<double>
     (void)m.push(s);
     out.push_back(s);
   }
-  const mission::Verdict v = verdictOnTheWire(m);
+  mission::Verdict v;
+  if (!verdictOnTheWire(m, v)) {
+    why = "a mission value does not fit its field on the bus (docs/missions.md, Transfer protocol)";
+    lineno = keys.segments.begin()->second.kind_line;
+    return false;
+  }
   if (!v.ok()) {
     const auto& seg = std::next(keys.segments.begin(), v.segment)->second;
     why = "mission segment " + std::to_string(v.segment + 1) + " (" + seg.kind + ") breaks the rule " +
@@ -142,14 +147,13 @@ bool finishMission(const MissionKeys& keys, std::vector<mission::Segment<double>
   return true;
 }
 
-mission::Verdict verdictOnTheWire(const mission::Mission<double>& m) {
+bool verdictOnTheWire(const mission::Mission<double>& m, mission::Verdict& v) {
   mission::MissionRaw raw;
   mission::Mission<double> wire;
-  // A value outside its wire field: the controller would never see this mission.
-  if (!mission::toRaw(m, raw)) return {mission::MissionError::BadKind, 0};
-  mission::Verdict v = mission::fromRaw(raw, wire);
+  if (!mission::toRaw(m, raw)) return false;
+  v = mission::fromRaw(raw, wire);
   if (v.ok()) v = mission::validate(wire);
-  return v;
+  return true;
 }
 
 mission::Mission<double> missionOf(const Scenario& sc) {

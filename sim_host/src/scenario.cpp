@@ -473,12 +473,15 @@ bool validateForScalar(const Scenario& s, ScalarKind scalar, std::string& error)
 }
 
 bool validateMission(const Scenario& s, std::string& error) {
-  const mission::Verdict v = verdictOnTheWire(missionOf(s));
-  if (v.ok()) return true;
+  mission::Verdict v;
+  const bool fits = verdictOnTheWire(missionOf(s), v);
+  if (fits && v.ok()) return true;
+  const std::string what = s.mission.empty() ? std::string("the reference.* helix")
+                                             : "mission segment " + std::to_string(v.segment + 1);
   error = s.source + ": " +
-          (s.mission.empty() ? std::string("the reference.* helix")
-                             : "mission segment " + std::to_string(v.segment + 1)) +
-          " is not a mission the controller accepts: rule " + missionCodeName(static_cast<std::uint8_t>(v.error)) +
+          (fits ? what + " is not a mission the controller accepts: rule " +
+                      missionCodeName(static_cast<std::uint8_t>(v.error))
+                : std::string("a mission value does not fit its field on the bus")) +
           " (docs/missions.md)";
   return false;
 }

@@ -165,10 +165,7 @@ TEST(MissionOnTheBus, BeforeItsStartStepTheMissionIsHeldAtItsTimeZero) {
 
 TEST(MissionOnTheBus, AMissionOrAStartWhileFlyingIsRefusedAndTheFlownOneKept) {
   Flight s;
-  CHECK(s.task.start(0));
-  CHECK(AckStatus::Started == s.upload(helixMission(s.cfg.reference), 1, 0).status);
-  s.sendSample(sampleAt(0), 0);
-  s.command(SupCommand::Arm, 0);
+  s.armOnTheHelix();
   HelixParams<double> other = s.cfg.reference;
   other.radius_m = 3.0;
   const mission::MissionAck a = s.upload(helixMission(other), 2, 0, false);
@@ -236,10 +233,7 @@ TEST(ParametersOnTheBus, ASetIsAppliedWholeBetweenTwoStepsWhileArmed) {
 
 TEST(ParametersOnTheBus, ObserverBandwidthAndFullScaleAreRefusedWhileArmedAndTakenDisarmed) {
   Flight s;
-  CHECK(s.task.start(0));
-  CHECK(AckStatus::Started == s.upload(helixMission(s.cfg.reference), 1, 0).status);
-  s.sendSample(sampleAt(0), 0);
-  s.command(SupCommand::Arm, 0);
+  s.armOnTheHelix();
   s.param(proto::ParamOp::Set, 0x0300U, proto::wireBits(12.0F), 0);
   CHECK(proto::ParamReason::RefusedArmed == s.param_ack.reason);
   s.param(proto::ParamOp::Set, 0x0500U, proto::wireBits(2000.0F), 0);
@@ -311,10 +305,7 @@ TEST(TelemetryOnTheBus, PeriodZeroSendsNone) {
   app::TaskConfig<double> c = app::defaultTaskConfig<double>(LawKind::kNtsm);
   c.telemetry_period_us = 0;
   Flight s(c);
-  CHECK(s.task.start(0));
-  CHECK(AckStatus::Started == s.upload(helixMission(s.cfg.reference), 1, 0).status);
-  s.sendSample(sampleAt(0), 0);
-  s.command(SupCommand::Arm, 0);
+  s.armOnTheHelix();
   for (std::uint16_t k = 1; k <= 20; ++k) s.fly(k);
   UNSIGNED_LONGS_EQUAL(20, s.task.stepsRun() - 1);
   UNSIGNED_LONGS_EQUAL(0, s.n_tlm_sets);

@@ -47,8 +47,9 @@ bool finishMission(const MissionKeys& keys, std::vector<mission::Segment<double>
                    int& lineno);
 
 /// The verdict of the controller's rules (auv/core/mission.hpp) on m as the bus carries it
-/// (converted to wire units and back); a value that does not fit its wire field is BadKind.
-mission::Verdict verdictOnTheWire(const mission::Mission<double>& m);
+/// (converted to wire units and back) in v; false (v untouched) when a value does not fit its
+/// wire field, so that the controller would never see the mission at all.
+bool verdictOnTheWire(const mission::Mission<double>& m, mission::Verdict& v);
 
 /// The mission the scenario's supervisor uploads (see the file comment).
 mission::Mission<double> missionOf(const Scenario& sc);

@@ -332,6 +332,14 @@ bool parseScenario(const std::string& text, const std::string& source, Scenario&
 
 bool parseScenarioNumber(const std::string& text, double& out) { return parseNumber(text, out); }
 
+bool scenarioNumber(const Scenario& s, const std::string& key, double& out) {
+  const Key* k = findKey(key);
+  if (k == nullptr) return false;
+  Scenario copy = s;  // the key table's accessors take a mutable scenario
+  out = k->get(copy);
+  return true;
+}
+
 bool loadScenario(const std::string& path, Scenario& out, std::string& error) {
   std::string text;
   if (!readInputFile(path, limits::kMaxScenarioBytes, "scenario file", text, error)) return false;

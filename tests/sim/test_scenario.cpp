@@ -187,3 +187,19 @@ TEST(Scenario, BadNameIsRefused) {
   refused("name = a/b\n");
   refused("name =\n");
 }
+
+TEST(Scenario, ScenarioNumberReadsEveryPlainNumericKeyAndNothingElse) {
+  Scenario s;
+  std::string err;
+  CHECK_TRUE(parseScenario(kGood, "good.scn", s, err));
+  double v = 0;
+  CHECK_TRUE(auv::sim::scenarioNumber(s, "observer_bandwidth_rad_s", v));
+  DOUBLES_EQUAL(12.5, v, 0);
+  CHECK_TRUE(auv::sim::scenarioNumber(s, "initial.x_m", v));
+  DOUBLES_EQUAL(-1.5, v, 0);
+  CHECK_TRUE(auv::sim::scenarioNumber(s, "reference.center_x_m", v));  // a default
+  DOUBLES_EQUAL(5.0, v, 0);
+  CHECK_FALSE(auv::sim::scenarioNumber(s, "name", v));
+  CHECK_FALSE(auv::sim::scenarioNumber(s, "paper.ntsm.max_m", v));
+  CHECK_FALSE(auv::sim::scenarioNumber(s, "no.such.key", v));
+}

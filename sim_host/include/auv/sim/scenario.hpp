@@ -92,6 +92,11 @@ bool parseScenario(const std::string& text, const std::string& source, Scenario&
 /// A scenario value as a number: the whole text, finite (the rule of every numeric key).
 bool parseScenarioNumber(const std::string& text, double& out);
 
+/// The value of a plain numeric key of the scenario (the keys of one number with a range, not
+/// name, paper.*, mission.*, fault.*, expect.* nor the 0/1 switches): false for any other key.
+/// What a campaign reads to spread a key relative to a base scenario (auv-sweep).
+bool scenarioNumber(const Scenario& s, const std::string& key, double& out);
+
 /// Reads and parses a file; an unreadable file, a directory, a device, a FIFO and a file over
 /// limits::kMaxScenarioBytes are errors like any other (never read as empty, never a hang).
 bool loadScenario(const std::string& path, Scenario& out, std::string& error);

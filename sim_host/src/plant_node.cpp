@@ -21,6 +21,8 @@ PlantNode::PlantNode(const Scenario& sc)
       plant_(sc.plant, sc.environment),
       s_(sc.initial),
       helix_(helixOf(sc)),
+      sensors_(sc.sensors),
+      thrusters_(sc.thruster_model, sc.thruster_max_force_n),
       h_(sc.control_period_s),
       steps_(std::lround(sc.duration_s / sc.control_period_s)),
       sub_(std::lround(sc.control_period_s / sc.plant_step_s)),
@@ -35,11 +37,15 @@ PlantNode::PlantNode(const Scenario& sc)
 void PlantNode::sensorFrames(CanFrame (&frames)[proto::kNavFrameCount]) {
   proto::NavSample<double> n;
   n.sample_index = static_cast<std::uint16_t>(k_ & 0xFFFF);
-  n.x_m = s_.eta[0];
-  n.y_m = s_.eta[1];
-  n.z_m = s_.eta[2];
-  n.theta_rad = s_.eta[3];
-  n.psi_rad = s_.eta[4];  // toRaw() wraps it to (-pi, pi] as a compass would
+  // Without sensor models the truth itself (the paper's world, unchanged bit for bit).
+  const std::array<double, 5> eta =
+      sc_.sensors.identity() ? std::array<double, 5>{s_.eta[0], s_.eta[1], s_.eta[2], s_.eta[3], s_.eta[4]}
+                             : sensors_.measure(timeS(), {s_.eta[0], s_.eta[1], s_.eta[2], s_.eta[3], s_.eta[4]});
+  n.x_m = eta[0];
+  n.y_m = eta[1];
+  n.z_m = eta[2];
+  n.theta_rad = eta[3];
+  n.psi_rad = eta[4];  // toRaw() wraps it to (-pi, pi] as a compass would
   proto::NavSampleRaw raw;
   (void)proto::toRaw(n, raw);  // clamping at the bus's range is what a real sensor does too
   nav_enc_.encode(raw, frames);
@@ -57,12 +63,20 @@ bool PlantNode::onFrame(const CanFrame& f) {
 
 void PlantNode::advance() {
   if (!have_current_) ++missed_;
-  typename ThrustAllocator<double, kNumThrusters>::Forces f;
-  for (std::size_t i = 0; i < kNumThrusters; ++i) {
-    f(Eigen::Index(i)) = static_cast<double>(latest_.cmd[i]) / 8192.0 * sc_.thruster_max_force_n;
-  }
-  const Vec5<double> tau_v = layout_.produced(f);
-  const Vec5d tau = {tau_v(0), tau_v(1), tau_v(2), tau_v(3), tau_v(4)};
+  const bool ideal = sc_.thruster_model.identity();
+  std::array<double, kNumThrusters> u{};
+  for (std::size_t i = 0; i < kNumThrusters; ++i) u[i] = static_cast<double>(latest_.cmd[i]) / 8192.0;
+  // The thrust of the forces f through the layout.
+  auto thrustOf = [this](const std::array<double, kNumThrusters>& f) {
+    typename ThrustAllocator<double, kNumThrusters>::Forces fv;
+    for (std::size_t i = 0; i < kNumThrusters; ++i) fv(Eigen::Index(i)) = f[i];
+    const Vec5<double> t = layout_.produced(fv);
+    return Vec5d{t(0), t(1), t(2), t(3), t(4)};
+  };
+  std::array<double, kNumThrusters> ideal_f{};
+  for (std::size_t i = 0; i < kNumThrusters; ++i) ideal_f[i] = u[i] * sc_.thruster_max_force_n;
+  // The row's thrust: what the thrusters give at t_k (their state from the last period).
+  Vec5d tau = thrustOf(ideal ? ideal_f : thrusters_.forces());
 
   const double t = timeS();
   const ReferenceSample<double> ref = truth(t);
@@ -89,6 +103,12 @@ void PlantNode::advance() {
     const double dt = h_ / static_cast<double>(sub_);
     for (long j = 0; j < sub_; ++j) {
       const double tj = t + static_cast<double>(j) * dt;
+      if (!ideal) {
+        // The thrusters move over the step; the plant sees their force at its end (held over
+        // the 1 ms step, against thruster time constants of 10 ms and more).
+        thrusters_.step(dt, u);
+        tau = thrustOf(thrusters_.forces());
+      }
       plant_.stepRk4(tj, dt, tau, s_);
       if (tj + dt >= sc_.window_start_s) {
         const ReferenceSample<double> rj = truth(tj + dt);

@@ -18,6 +18,7 @@
 #include "auv/core/paper_params.hpp"
 #include "auv/sim/input_file.hpp"
 #include "auv/sim/mission_plan.hpp"
+#include "auv/sim/model_keys.hpp"
 #include "auv/sim/scenario_limits.hpp"
 
 namespace auv::sim {
@@ -288,6 +289,11 @@ bool parseScenario(const std::string& text, const std::string& source, Scenario&
       if (!parseFaultKey(key, val, lineno, s.faults, why)) return fail(why);
       continue;
     }
+    if (isModelKey(key)) {  // sensors.*, plant.*, thrusters.*: sim_host/src/model_keys.cpp
+      std::string why;
+      if (!parseModelKey(key, val, s, why)) return fail(why);
+      continue;
+    }
     double v = 0;
     if (!parseNumber(val, v)) return fail("value of '" + key + "' is not a finite number: '" + val + "'");
     if (setPaperKey(key, v, s)) continue;
@@ -324,6 +330,8 @@ bool parseScenario(const std::string& text, const std::string& source, Scenario&
     return lineno > 0 ? fail(why) : (error = source + ": " + why, false);
   }
 
+  if (std::string why, at; !finishModelKeys(s, why, at)) return failKeys(at.c_str(), at.c_str(), why);
+
   Violation v;
   if (!checkSimulatorLimits(s, v)) return failKeys(v.key_a, v.key_b, v.what);
   out = s;
@@ -334,7 +342,7 @@ bool parseScenarioNumber(const std::string& text, double& out) { return parseNum
 
 bool scenarioNumber(const Scenario& s, const std::string& key, double& out) {
   const Key* k = findKey(key);
-  if (k == nullptr) return false;
+  if (k == nullptr) return modelNumber(s, key, out);
   Scenario copy = s;  // the key table's accessors take a mutable scenario
   out = k->get(copy);
   return true;

@@ -32,3 +32,10 @@ auv_add_cpputest(NAME test_app_command_side
   SOURCES test_command_side.cpp
   LIBS auv_app auv_hal_memory
   LABELS app)
+
+# The task with a thruster curve: commands through the inverse, the observers' thrust, the
+# reverse limit's saturation flag.
+auv_add_cpputest(NAME test_app_thrust_curve
+  SOURCES test_thrust_curve_task.cpp
+  LIBS auv_app auv_hal_memory
+  LABELS app)

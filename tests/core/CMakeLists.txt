@@ -10,6 +10,7 @@ auv_add_cpputest(
     test_trajectory.cpp
     test_tracking_controller.cpp
     test_pid_law.cpp
+    test_thrust_curve.cpp
   LIBS auv_core
   LABELS core)
 

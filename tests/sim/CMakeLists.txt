@@ -47,3 +47,11 @@ add_test(NAME sim_observer_csv
           $<TARGET_FILE:auv-sim> ${PROJECT_SOURCE_DIR}/sim_host/scenarios
           ${CMAKE_CURRENT_BINARY_DIR}/observer_csv)
 set_tests_properties(sim_observer_csv PROPERTIES LABELS "sim;cli" TIMEOUT 120)
+
+# The realistic vehicle in the simulator: sensor, plant and thruster keys, thruster dynamics,
+# the ideal fragment's bit-identity, seeded noise, mismatch, the controller's inverse curve.
+auv_add_cpputest(NAME test_sim_vehicle
+  SOURCES test_vehicle_models.cpp
+  LIBS auv_sim auv_core
+  LABELS sim)
+target_compile_definitions(test_sim_vehicle PRIVATE AUV_TEST_SIM_DIR="${PROJECT_SOURCE_DIR}/sim_host")

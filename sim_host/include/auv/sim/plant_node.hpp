@@ -19,6 +19,8 @@
 #include "auv/sim/plant.hpp"
 #include "auv/sim/run.hpp"
 #include "auv/sim/scenario.hpp"
+#include "auv/sim/sensors.hpp"
+#include "auv/sim/thruster_model.hpp"
 
 namespace auv::sim {
 
@@ -33,7 +35,8 @@ class PlantNode {
   double timeS() const { return static_cast<double>(k_) * h_; }
   bool finished() const { return k_ > steps_; }
 
-  /// The four E2E-protected navigation frames of the current sample.
+  /// The four E2E-protected navigation frames of the current sample: the true pose, or what
+  /// the scenario's sensor models measure of it (sensors.hpp).
   void sensorFrames(CanFrame (&frames)[proto::kNavFrameCount]);
 
   /// Feeds a received frame. True when it completed the command set answering the current
@@ -42,8 +45,9 @@ class PlantNode {
   bool commandsForCurrentSample() const { return have_current_; }
 
   /// Records the current sample's row (state, reference, applied thrust, E), then integrates
-  /// one control period with the latest commands held (zero-order hold) and moves to the next
-  /// sample. Commands that did not answer this sample are held from before and counted.
+  /// one control period with the latest commands held (zero-order hold; through the
+  /// scenario's thruster models, stepped at the plant's step, if it has any) and moves to the
+  /// next sample. Commands that did not answer this sample are held from before and counted.
   void advance();
 
   /// Metrics over the recorded rows (call after the last advance()); status kDiverged if a
@@ -65,6 +69,8 @@ class PlantNode {
   HelixTrajectory<double> helix_;
   mission::MissionTrajectory<double> mission_;
   ThrustAllocator<double, kNumThrusters> layout_;
+  SensorModel sensors_;
+  ThrusterBank thrusters_;
   double h_;
   long steps_, sub_;
   long k_ = 0;

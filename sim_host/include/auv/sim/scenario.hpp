@@ -10,6 +10,8 @@
 
 #include "auv/sim/fault.hpp"
 #include "auv/sim/plant.hpp"
+#include "auv/sim/sensors.hpp"
+#include "auv/sim/thruster_model.hpp"
 
 namespace auv::sim {
 
@@ -45,7 +47,13 @@ struct Scenario {
 
   PlantState initial{};
   Environment environment{};
+  /// The simulated vehicle (plant.* keys); the controller keeps the paper's nominal model.
   PlantParams plant{};
+  /// What navigation gives the controller (sensors.* keys, sensors.hpp); default: the truth.
+  SensorSpec sensors{};
+  /// What the thrusters do with a command (thrusters.* keys, thruster_model.hpp); default: the
+  /// ideal thruster.
+  ThrusterModelSpec thruster_model{};
 
   Tuning tuning;
 

@@ -32,6 +32,13 @@ app::TaskConfig<T> taskConfigFromScenario(const Scenario& sc, LawKind law) {
       M::fromDouble(sc.ref_pitch_rad),       M::fromDouble(sc.ref_yaw0_rad),
       M::coefFromDouble(sc.ref_yaw_rate_rad_s)};
   cfg.reference_period_s = M::coefFromDouble(sc.control_period_s);
+  // The vehicle's thruster curve, which the controller inverts (thruster_model.hpp).
+  const ThrustCurveSpec<double>& curve = sc.thruster_model.curve;
+  cfg.thrust_curve.conversion = curve.conversion;
+  cfg.thrust_curve.dead_band = M::fromDouble(curve.dead_band);
+  cfg.thrust_curve.reverse_ratio = M::fromDouble(curve.reverse_ratio);
+  cfg.thrust_curve.table_points = curve.table_points;
+  for (std::size_t i = 0; i < kThrustTableMaxPoints; ++i) cfg.thrust_curve.table[i] = M::fromDouble(curve.table[i]);
   cfg.period_us = static_cast<std::uint32_t>(std::lround(sc.control_period_s * 1e6));
   cfg.sensor_timeout_periods = static_cast<std::uint16_t>(sc.sensor_timeout_periods);
   cfg.observe_applied_thrust = sc.observe_applied_thrust;

@@ -385,12 +385,23 @@ class ControlTask {
     }
     cmd.count = static_cast<std::uint8_t>(kNumThrusters);
     typename Allocator::Forces applied;
+    bool curve_clamped = false;
     for (std::size_t i = 0; i < kNumThrusters; ++i) {
       const auto k = Eigen::Index(i);
-      const std::int32_t raw = Io::roundClamp(a.force_n(k) * to_raw_[i], proto::kThrusterRawMin,
-                                              proto::kThrusterRawMax);
+      if (curve_.identity()) {  // the paper's ideal thruster, in its own arithmetic
+        const std::int32_t raw = Io::roundClamp(a.force_n(k) * to_raw_[i], proto::kThrusterRawMin,
+                                                proto::kThrusterRawMax);
+        cmd.cmd[i] = static_cast<std::int16_t>(raw);
+        applied(k) = Io::fromInt(raw) * from_raw_[i];
+        continue;
+      }
+      bool clamped = false;
+      const T u = curve_.command(a.force_n(k) * inv_max_[i], clamped);
+      curve_clamped = curve_clamped || clamped;
+      const std::int32_t raw = Io::roundClamp(u * T(8192), proto::kThrusterRawMin, proto::kThrusterRawMax);
       cmd.cmd[i] = static_cast<std::int16_t>(raw);
-      applied(k) = Io::fromInt(raw) * from_raw_[i];
+      // What that command really gives once quantised: the observers' applied thrust.
+      applied(k) = curve_.thrust(Io::fromInt(raw) * sc<T>(1.0 / 8192.0)) * cfg_.thrusters[i].max_force_n;
     }
     const Vec5<T> tau_applied = alloc_.produced(applied);
     if (cfg_.observe_applied_thrust) ctl_.setAppliedThrust(tau_applied);
@@ -400,7 +411,7 @@ class ControlTask {
                                       proto::fault::kNonFiniteOutput));
     if (out.status & kStatusPitchGuarded) f |= proto::fault::kDecouplingGuard;
     if (out.status & kStatusNonFinite) f |= proto::fault::kNonFiniteOutput;
-    if (a.scale < T(1)) f |= proto::fault::kOutputSaturated;
+    if (a.scale < T(1) || curve_clamped) f |= proto::fault::kOutputSaturated;
     faults_ = f;
 
     last_raw_ = s;
@@ -443,10 +454,12 @@ class ControlTask {
   /// The allocator and the command scaling from cfg_.thrusters. False for a bad description.
   bool configureThrusters() {
     if (alloc_.configure(cfg_.thrusters) != AllocStatus::kOk) return false;
+    if (curve_.configure(cfg_.thrust_curve) != ThrustCurveError::kOk) return false;
     for (std::size_t i = 0; i < kNumThrusters; ++i) {
       const T f = cfg_.thrusters[i].max_force_n;
       to_raw_[i] = T(8192) / f;
       from_raw_[i] = f / T(8192);
+      inv_max_[i] = T(1) / f;
     }
     return true;
   }
@@ -585,6 +598,8 @@ class ControlTask {
   Allocator alloc_;
   T to_raw_[kNumThrusters]{};
   T from_raw_[kNumThrusters]{};
+  T inv_max_[kNumThrusters]{};  ///< 1 / max_force_n: the force as a fraction for the curve
+  ThrustCurve<T> curve_;
   proto::SensorSampleAssembler assembler_;
   NavHealth health_{};
   NavHealth reported_health_{};

@@ -11,6 +11,7 @@
 #include "auv/app/freshness.hpp"
 #include "auv/app/supervisor.hpp"
 #include "auv/core/paper_params.hpp"
+#include "auv/core/thrust_curve.hpp"
 #include "auv/core/tracking_controller.hpp"
 #include "auv/core/trajectory.hpp"
 #include "auv/core/vehicle.hpp"
@@ -24,6 +25,11 @@ struct TaskConfig {
   /// The control period as a precise coefficient, for the reference's per-step increments.
   typename Math<T>::Coef reference_period_s;
   ThrusterSpec<T> thrusters[kNumThrusters];
+  /// Every thruster's steady command-to-thrust curve (thrust_curve.hpp), relative to its
+  /// max_force_n: the task sends the command whose thrust is the allocated force. The default
+  /// is the identity (the command is the force over max_force_n, the paper's ideal thruster).
+  /// A curve validate() refuses makes start() fail.
+  ThrustCurveSpec<T> thrust_curve;
   std::uint32_t period_us;
   std::uint16_t sensor_timeout_periods;
   std::uint16_t max_latency_periods;      ///< freshness.hpp, rule 3

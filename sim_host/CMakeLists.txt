@@ -5,7 +5,7 @@ add_compile_definitions(${AUV_FIRMWARE_EIGEN_DEFINITIONS})  # the firmware's own
 add_subdirectory(hil)
 add_library(auv_sim STATIC src/plant.cpp src/scenario.cpp src/mission_plan.cpp src/metrics.cpp src/run.cpp src/plant_node.cpp
                            src/report.cpp src/fault.cpp src/fault_keys.cpp src/fault_metrics.cpp
-                           src/input_file.cpp src/model_keys.cpp src/thruster_model.cpp)
+                           src/input_file.cpp src/model_keys.cpp src/thruster_model.cpp src/scenario_overlay.cpp)
 target_include_directories(auv_sim PUBLIC include)
 target_link_libraries(auv_sim PUBLIC auv_core auv_app auv_hal_memory auv_host_candump auv_sim_sensors)
 auv_host_flags(auv_sim)

@@ -10,6 +10,7 @@
 #include "auv/sim/report.hpp"
 #include "auv/sim/run.hpp"
 #include "auv/sim/scenario.hpp"
+#include "auv/sim/scenario_overlay.hpp"
 #include "auv/sim/scenario_limits.hpp"
 
 #ifndef AUV_SCENARIO_DIR
@@ -38,6 +39,9 @@ options:
   --controller ntsm|ladrc|pid  run only this controller (default: ntsm and ladrc, the paper's two)
   --scalar double|float|fixed  scalar of the controller (default: double; fixed =
                             Q16.16); the plant is always double
+  --with FRAGMENT           lay a scenario fragment over every scenario (repeatable; a key
+                            it sets replaces the scenario's): a vehicle file of
+                            sim_host/vehicles/, a sensor suite of sim_host/sensors/
   --out DIR                 output folder for CSV and PNG (default: out)
   --no-plots                write CSV only
   --json                    print one JSON object per case on stdout instead of the table
@@ -98,7 +102,7 @@ int main(int argc, char** argv) {
   std::string log_dir;
   std::string log_iface = "mem0";
   bool json = false, plots = true;
-  std::vector<std::string> files;
+  std::vector<std::string> files, fragments;
 
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -110,6 +114,9 @@ int main(int argc, char** argv) {
       laws = {arg.law()};
     } else if (a == "--scalar") {
       scalar = arg.scalar();
+    } else if (a == "--with") {
+      fragments.push_back(arg.value("--with"));
+      if (fragments.back().empty()) badInput("--with needs a fragment file");
     } else if (a == "--out") {
       out_dir = arg.value("--out");
       if (out_dir.empty()) badInput("--out needs a folder name");
@@ -139,7 +146,7 @@ int main(int argc, char** argv) {
   for (const auto& f : files) {
     Scenario s;
     std::string err;
-    if (!loadScenario(f, s, err)) badInput(err);
+    if (!loadScenarioWith(f, fragments, s, err)) badInput(err);
     if (!limits::validateForScalar(s, scalar, err)) badInput(err);
     scenarios.push_back(s);
   }

@@ -10,6 +10,7 @@
 
 #include "auv/sim/run.hpp"
 #include "auv/sim/scenario.hpp"
+#include "auv/sim/scenario_overlay.hpp"
 #include "auv/sim/thruster_model.hpp"
 
 #include <CppUTest/TestHarness.h>
@@ -241,4 +242,29 @@ TEST(VehicleInTheLoop, TheControllerInvertsTheVehiclesCurve) {
   // A command inside the dead band never goes out: every non-zero command jumps it.
   for (const SampleRow& row : r.rows)
     for (double c : row.cmd_pct) CHECK(c == 0.0 || std::fabs(c) > 6.0 - 0.02);
+}
+
+TEST_GROUP(ScenarioOverlay){};
+
+TEST(ScenarioOverlay, AFragmentsKeyReplacesTheBasesAndErrorsNameTheirFile) {
+  const ScenarioText base{"base.scn", "name = b\nduration_s = 30\nthrusters.max_force_n = 4000\n"};
+  const ScenarioText vehicle{"veh.scn", "# a vehicle\nthrusters.max_force_n = 100\nthrusters.dead_band = 0.05\n"};
+  const ScenarioText later{"later.scn", "thrusters.max_force_n = 200\n"};
+  Scenario s;
+  std::string err;
+  CHECK_TEXT(parseScenarioWith(base, {vehicle, later}, s, err), err.c_str());
+  DOUBLES_EQUAL(200, s.thruster_max_force_n, 0);  // the last part wins
+  DOUBLES_EQUAL(0.05, s.thruster_model.curve.dead_band, 0);
+  DOUBLES_EQUAL(30, s.duration_s, 0);
+  STRCMP_EQUAL("base.scn", s.source.c_str());
+  const ScenarioText bad{"bad.scn", "\n\nplant.m11 = -3\n"};
+  CHECK_FALSE(parseScenarioWith(base, {vehicle, bad}, s, err));
+  CHECK_TEXT(err.rfind("bad.scn:3: ", 0) == 0, err.c_str());
+  const ScenarioText bad_base{"base.scn", "duration_s = 30\nbogus = 1\n"};
+  CHECK_FALSE(parseScenarioWith(bad_base, {vehicle}, s, err));
+  CHECK_TEXT(err.rfind("base.scn:2: unknown key 'bogus'", 0) == 0, err.c_str());
+  std::string missing;
+  CHECK_FALSE(loadScenarioWith(std::string(AUV_TEST_SIM_DIR) + "/scenarios/paper-disturbed.scn", {"/nonexistent.scn"}, s,
+                               missing));
+  CHECK_TEXT(missing.find("/nonexistent.scn") != std::string::npos, missing.c_str());
 }

@@ -37,3 +37,5 @@ endif()
 
 # auv-param (the parameter protocol's host tool): its own folder, sim_host/param.
 add_subdirectory(param)
+# auv-sweep (Monte Carlo campaigns, docs/sweep.md): its own folder, sim_host/sweep.
+add_subdirectory(sweep)

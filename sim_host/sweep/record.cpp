@@ -249,8 +249,8 @@ Activity thrustActivity(const std::vector<sim::SampleRow>& rows, double control_
     for (std::size_t i = 0; i < kNumThrusters; ++i) {
       const double c = rows[k].cmd_pct[i];
       if (k > 0) a.tv_pct[i] += std::fabs(c - rows[k - 1].cmd_pct[i]);
-      if (std::fabs(c) >= kSaturationPct) ++saturated[i];
-      if (!std::isfinite(c)) finite[i] = false;
+      if (!std::isfinite(c)) finite[i] = false;  // checked first: comparing a NaN raises FE_INVALID
+      else if (std::fabs(c) >= kSaturationPct) ++saturated[i];
     }
   }
   // Counted, then scaled once: the same figure whatever the order of the rows.

@@ -9,7 +9,8 @@
   * the summary, recomputed here from the JSON lines (nearest rank), equals both --summary's
     and `summarize --json`'s;
   * one run, rebuilt by `auv-sweep scenario` and run by auv-sim, gives the same figures;
-  * bad input (campaign, option, runs file) exits 2 with one line naming file:line.
+  * bad input (campaign, option, runs file) exits 2 with one line naming file:line;
+  * tools/plot_sweep.py draws its three figures from the runs, and refuses a malformed file.
 
   check_sweep.py AUV_SWEEP AUV_SIM TEST_DIR WORKDIR
 """
@@ -185,6 +186,17 @@ def main(argv):
     (work / "bad.jsonl").write_text(whole.splitlines()[0] + "\n{\"condition\": 1}\n")
     r = subprocess.run([str(sweep), "summarize", str(work / "bad.jsonl")], capture_output=True, text=True, timeout=60)
     check(r.returncode == 2 and f"{work / 'bad.jsonl'}:2:" in r.stderr, f"bad runs file: {r.returncode} {r.stderr}")
+    # The figures: two box plots and, the campaign having a sweep, the trade-off curve.
+    plot = test_dir / "../../tools/plot_sweep.py"
+    figs = work / "figures"
+    figs.mkdir(exist_ok=True)
+    run(["/usr/bin/python3", plot, "--out", figs, "--name", "small", work / "runs.jsonl"])
+    for suffix in ("error", "activity", "tradeoff"):
+        f = figs / f"small_{suffix}.png"
+        check(f.is_file() and f.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", f"{f.name} not written")
+    r = subprocess.run(["/usr/bin/python3", str(plot), "--out", str(figs), "--name", "bad", str(work / "bad.jsonl")],
+                       capture_output=True, text=True, timeout=120)
+    check(r.returncode == 2 and "bad.jsonl:2:" in r.stderr, f"plot_sweep.py on a bad file: {r.returncode} {r.stderr}")
     h = run([sweep, "--help"]).stdout
     check("usage: auv-sweep" in h and "--seeds A:B" in h, "--help")
 

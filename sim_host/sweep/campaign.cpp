@@ -37,7 +37,7 @@ std::vector<std::string> words(const std::string& s) {
 }
 
 bool validName(const std::string& n) {
-  if (n.empty() || n.size() > 64) return false;
+  if (n.empty() || n.size() > kMaxConditionName) return false;
   for (char ch : n) {
     const bool ok = (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') ||
                     ch == '_' || ch == '-' || ch == '.';
@@ -152,7 +152,8 @@ bool parseCampaign(const std::string& text, const std::string& path, Campaign& o
       if (line.back() != ']' || w.size() != 2 || w[0] != "condition" || w[1].back() != ']')
         return fail("expected '[condition NAME]', got '" + line + "'");
       const std::string name = w[1].substr(0, w[1].size() - 1);
-      if (!validName(name)) return fail("condition name '" + name + "' must be 1 to 64 letters, digits, '_', '-' or '.'");
+      if (!validName(name)) return fail("condition name '" + name + "' must be 1 to " + std::to_string(kMaxConditionName) +
+                                       " letters, digits, '_', '-' or '.'");
       for (const Section& s : sections)
         if (s.c.name == name) return fail("condition '" + name + "' is already defined at " + s.c.at.text());
       Section s;

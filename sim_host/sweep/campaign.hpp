@@ -24,6 +24,8 @@ inline constexpr std::uint64_t kMaxSeeds = 1000000;
 inline constexpr std::size_t kMaxPoints = 10000;
 /// Largest campaign file read.
 inline constexpr long kMaxCampaignBytes = 1L << 20;
+/// Longest condition name (it names the runs in the JSON lines and the summary table).
+inline constexpr std::size_t kMaxConditionName = 64;
 
 /// Where a line came from: "file:line".
 struct Origin {

@@ -127,6 +127,25 @@ TEST(SweepCampaign, ErrorsNameTheLine) {
   CHECK(contains(parseError("seeds = 3\ncampaign_seed = 5\n"), "t.sweep:1: condition 'default' has no base scenario"));
 }
 
+TEST(SweepCampaign, TheShippedCampaignsParse) {
+  // Their format only: the sensor, plant and vehicle keys they set are checked when they run.
+  Campaign c;
+  std::string err;
+  CHECK_TEXT(loadCampaign(std::string(AUV_TEST_SWEEPS_DIR) + "/robustness.sweep", c, err), err.c_str());
+  LONGS_EQUAL(5, c.conditions.size());
+  LONGS_EQUAL(1000, c.seeds);
+  LONGS_EQUAL(3, c.laws.size());
+  STRCMP_EQUAL("sensors.seed", c.seed_key.c_str());
+  const Condition& all = c.conditions[4];
+  STRCMP_EQUAL("e-all", all.name.c_str());
+  // 4 initial offsets + 5 sensor biases + the thruster limit + 5 masses + 10 damping terms.
+  LONGS_EQUAL(25, all.overrides.size());
+  LONGS_EQUAL(2, all.overlays.size());
+  CHECK_TEXT(loadCampaign(std::string(AUV_TEST_SWEEPS_DIR) + "/bandwidth.sweep", c, err), err.c_str());
+  LONGS_EQUAL(1, c.conditions.size());
+  LONGS_EQUAL(11, pointCount(c.conditions[0]));
+}
+
 TEST_GROUP(SweepRuns){};
 
 TEST(SweepRuns, OverridesReplaceTheBaseLinesAndErrorsPointAtTheCampaignLine) {

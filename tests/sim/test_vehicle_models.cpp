@@ -195,9 +195,8 @@ TEST(VehicleInTheLoop, TheIdealVehicleFragmentChangesNothing) {
 }
 
 TEST(VehicleInTheLoop, ANoisyRunIsScenarioPlusSeedBitForBit) {
-  const std::string noisy = shortDisturbed() + fileText("sensors/realistic-nav.scn");
-  std::string seed2 = noisy;
-  seed2.replace(seed2.find("sensors.seed = 1"), 16, "sensors.seed = 2");
+  const std::string noisy = shortDisturbed() + fileText("sensors/realistic-nav.scn") + "sensors.seed = 1\n";
+  const std::string seed2 = shortDisturbed() + fileText("sensors/realistic-nav.scn") + "sensors.seed = 2\n";
   const CaseResult a = runCase(parsed(noisy), LawKind::kNtsm, ScalarKind::kDouble);
   const CaseResult b = runCase(parsed(noisy), LawKind::kNtsm, ScalarKind::kDouble);
   const CaseResult c = runCase(parsed(seed2), LawKind::kNtsm, ScalarKind::kDouble);

@@ -132,7 +132,7 @@ TEST(SweepCampaign, TheShippedCampaignsParse) {
   Campaign c;
   std::string err;
   CHECK_TEXT(loadCampaign(std::string(AUV_TEST_SWEEPS_DIR) + "/robustness.sweep", c, err), err.c_str());
-  LONGS_EQUAL(5, c.conditions.size());
+  LONGS_EQUAL(6, c.conditions.size());  // (a)..(e) and (f), (e) at the noise-aware bandwidth
   LONGS_EQUAL(1000, c.seeds);
   LONGS_EQUAL(3, c.laws.size());
   STRCMP_EQUAL("sensors.seed", c.seed_key.c_str());

@@ -5,8 +5,15 @@
 // of both. The same source is built for the target (firmware_target_image) and for the host
 // (tests/target: host_board.cpp), and CTest compares the two outputs.
 //
-// Output lines: "s <k> <6 commands, 4 hex digits> <5 tau bit patterns, 8 hex digits> <status>",
-// then "digest: commands=<hex> tau=<hex> steps=<n>". Lines starting with "info:" differ between
+// Two passes over the samples. The first flies the paper's controller (NTSM-ADRDC) on the
+// ideal vehicle; the second, the PID baseline on a real vehicle's thrusters (100 N, the
+// quadratic curve with dead band and weaker reverse that the task inverts; the curve of
+// sim_host/vehicles/small-auv.scn), so that the law and the inverse curve are bit-identical on
+// the targets too.
+//
+// Output lines, per pass P ("s" for the first, "v" for the second): "P <k> <6 commands, 4 hex
+// digits> <5 tau bit patterns, 8 hex digits> <status>", then "digest: ..." (first pass) or
+// "digest-vehicle: ..." (second), each "commands=<hex> tau=<hex> steps=<n>". Lines starting with "info:" differ between
 // host and target (sizes, stack) and are not compared. Exit 0 if every sample produced a command
 // set, 1 otherwise.
 //
@@ -40,17 +47,22 @@ namespace {
 
 Replay<Scalar> g_replay;
 
-int run() {
-  Line line;
-  line.str("auv-selftest: scalar=").str(kScalarName).str(" board=").str(hal::boardName())
-      .str(" samples=").dec(static_cast<std::uint32_t>(kRecordedNavCount)).end();
-  line.str("info: sizeof TrackingController=")
-      .dec(static_cast<std::uint32_t>(sizeof(TrackingController<Scalar>)))
-      .str(" ControlTask=").dec(static_cast<std::uint32_t>(sizeof(app::ControlTask<Scalar>)))
-      .str(" Replay=").dec(static_cast<std::uint32_t>(sizeof(Replay<Scalar>))).end();
-  if (!g_replay.start()) {
+// The second pass's task: PID on the real vehicle's thrusters.
+app::TaskConfig<Scalar> vehicleConfig() {
+  app::TaskConfig<Scalar> c = app::withoutSupervisor(app::defaultTaskConfig<Scalar>(LawKind::kPid, sc<Scalar>(100.0)));
+  c.thrust_curve.conversion = ThrustConversion::kQuadratic;
+  c.thrust_curve.dead_band = sc<Scalar>(0.06);
+  c.thrust_curve.reverse_ratio = sc<Scalar>(0.77);
+  return c;
+}
+
+Replay<Scalar> g_vehicle(vehicleConfig());
+
+/// One pass over the recorded samples: its step lines (tag "s" or "v") and its digest line.
+bool pass(Replay<Scalar>& replay, const char* tag, const char* digest_name, Line& line) {
+  if (!replay.start()) {
     line.str("auv-selftest: FAILED: the task refused its configuration").end();
-    return 1;
+    return false;
   }
   Fnv1a commands;
   Fnv1a tau;
@@ -58,13 +70,13 @@ int run() {
   for (std::size_t k = 0; k < kRecordedNavCount; ++k) {
     proto::ThrusterCommandRaw cmd;
     const std::uint64_t now_us = static_cast<std::uint64_t>(k) * Replay<Scalar>::kPeriodUs;
-    if (!g_replay.step(recordedSample(k), now_us, cmd)) {
+    if (!replay.step(recordedSample(k), now_us, cmd)) {
       line.str("auv-selftest: FAILED: no command set for sample ").dec(static_cast<std::uint32_t>(k)).end();
-      return 1;
+      return false;
     }
     ++steps;
-    const auto& last = g_replay.task().lastStep();
-    line.str("s ").dec(static_cast<std::uint32_t>(k));
+    const auto& last = replay.task().lastStep();
+    line.str(tag).sp().dec(static_cast<std::uint32_t>(k));
     commands.u16(cmd.sample_index);
     for (std::size_t i = 0; i < cmd.count; ++i) {
       const auto raw = static_cast<std::uint16_t>(cmd.cmd[i]);
@@ -78,8 +90,21 @@ int run() {
     }
     line.sp().hex(last.output.status, 2).end();
   }
-  line.str("digest: commands=").hex(commands.value()).str(" tau=").hex(tau.value())
+  line.str(digest_name).str(" commands=").hex(commands.value()).str(" tau=").hex(tau.value())
       .str(" steps=").dec(steps).end();
+  return true;
+}
+
+int run() {
+  Line line;
+  line.str("auv-selftest: scalar=").str(kScalarName).str(" board=").str(hal::boardName())
+      .str(" samples=").dec(static_cast<std::uint32_t>(kRecordedNavCount)).end();
+  line.str("info: sizeof TrackingController=")
+      .dec(static_cast<std::uint32_t>(sizeof(TrackingController<Scalar>)))
+      .str(" ControlTask=").dec(static_cast<std::uint32_t>(sizeof(app::ControlTask<Scalar>)))
+      .str(" Replay=").dec(static_cast<std::uint32_t>(sizeof(Replay<Scalar>))).end();
+  if (!pass(g_replay, "s", "digest:", line)) return 1;
+  if (!pass(g_vehicle, "v", "digest-vehicle:", line)) return 1;
   line.str("info: stack used ").dec(hal::boardStackUsedBytes()).str(" of ")
       .dec(hal::boardStackSizeBytes()).str(" bytes").end();
   line.str("auv-selftest: OK").end();

@@ -4,14 +4,20 @@
 
     compare_selftest.py TARGET_OUT HOST_OUT [--float]
 
-Both are auv-selftest outputs (firmware/selftest/selftest_main.cpp). "info:" lines and the
-board name are not compared. Exit 0 if every step line and the digests are identical
+Both are auv-selftest outputs (firmware/selftest/selftest_main.cpp), both passes ("s" and "v"
+step lines, "digest:" and "digest-vehicle:"). "info:" lines and the board name are not compared. Exit 0 if every step line and the digests are identical
 (bit-identical commands and tau); otherwise prints how many steps differ, the largest command
 difference in LSB and, with --float, the largest relative difference of tau (decoded from the
 bit patterns), and exits 1.
 """
 import struct
 import sys
+
+
+# The passes' step-line tags and digest names (selftest_main.cpp): the paper's controller ("s")
+# and the PID baseline on the real vehicle's thrusters ("v").
+PASSES = ("s", "v")
+DIGESTS = ("digest:", "digest-vehicle:")
 
 
 def load(path):
@@ -21,10 +27,11 @@ def load(path):
             w = line.split()
             if not w or w[0] == "info:":
                 continue
-            if w[0] == "s":
-                steps[int(w[1])] = w[2:]
-            elif w[0] == "digest:":
-                digest = " ".join(w[1:])
+            if w[0] in PASSES:
+                steps[(w[0], int(w[1]))] = w[2:]
+            elif w[0] in DIGESTS:
+                digest = (digest or {})
+                digest[w[0]] = " ".join(w[1:])
             elif line.startswith("auv-selftest: scalar="):
                 header = [x for x in w[1:] if not x.startswith("board=")]
     return steps, digest, header
@@ -64,7 +71,8 @@ def main():
                 if rel > max_rel:
                     max_rel, worst = rel, k
     if differ == 0 and td == hd:
-        print("compare_selftest: bit-identical, %d steps, %s" % (len(ts), td))
+        print("compare_selftest: bit-identical, %d steps, %s"
+              % (len(ts), "; ".join("%s %s" % kv for kv in sorted(td.items()))))
         return 0
     print("compare_selftest: FAIL: %d of %d steps differ; largest command difference %d LSB"
           % (differ, len(ts), max_cmd))

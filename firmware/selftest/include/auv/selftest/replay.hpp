@@ -31,7 +31,10 @@ class Replay {
   using Bus = hal::MemoryCanBus<2, 8>;
   static constexpr std::uint64_t kPeriodUs = app::AppDefaults::kPeriodUs;
 
-  Replay() : cfg_(app::withoutSupervisor(app::defaultTaskConfig<T>(LawKind::kNtsm))), task_(bus_.endpoint(1), cfg_), thr_(6) {}
+  /// The paper's controller (NTSM-ADRDC) on the default vehicle.
+  Replay() : Replay(app::withoutSupervisor(app::defaultTaskConfig<T>(LawKind::kNtsm))) {}
+  /// Any configuration of the task (the self-test's second pass: another law and vehicle).
+  explicit Replay(const app::TaskConfig<T>& cfg) : cfg_(cfg), task_(bus_.endpoint(1), cfg_), thr_(6) {}
   Replay(const Replay&) = delete;
   Replay& operator=(const Replay&) = delete;
 

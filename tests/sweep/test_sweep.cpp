@@ -138,8 +138,9 @@ TEST(SweepCampaign, TheShippedCampaignsParse) {
   STRCMP_EQUAL("sensors.seed", c.seed_key.c_str());
   const Condition& all = c.conditions[4];
   STRCMP_EQUAL("e-all", all.name.c_str());
-  // 4 initial offsets + 5 sensor biases + the thruster limit + 5 masses + 10 damping terms.
-  LONGS_EQUAL(25, all.overrides.size());
+  // 4 initial offsets + 5 sensor biases + 5 noise levels + the thruster limit + 5 masses +
+  // 10 damping terms + 2 current components + the disturbance scale.
+  LONGS_EQUAL(33, all.overrides.size());
   LONGS_EQUAL(2, all.overlays.size());
   CHECK_TEXT(loadCampaign(std::string(AUV_TEST_SWEEPS_DIR) + "/bandwidth.sweep", c, err), err.c_str());
   LONGS_EQUAL(1, c.conditions.size());

@@ -254,8 +254,8 @@ int runMode(int argc, char** argv) {
       std::optional<Record> rec;
       if (buildRun(p, all[k].spec, in, error)) {
         const sim::CaseResult r = sim::runCase(in.scenario, all[k].law, c.scalar);
-        rec = makeRecord(c.conditions[all[k].spec.condition].name, in.point, all[k].spec.seed_index, in.seed, in.drawn,
-                         r, in.scenario.control_period_s);
+        rec = makeRecord(c.conditions[all[k].spec.condition].name, in.point, all[k].spec.point, all[k].spec.seed_index,
+                         in.seed, in.drawn, r, in.scenario.control_period_s);
       }
       std::lock_guard<std::mutex> lock(mu);
       if (!rec) {

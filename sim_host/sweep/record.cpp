@@ -260,12 +260,13 @@ Activity thrustActivity(const std::vector<sim::SampleRow>& rows, double control_
 }
 
 Record makeRecord(const std::string& condition, const std::vector<std::pair<std::string, double>>& point,
-                  std::uint64_t seed_index, std::uint64_t seed,
+                  std::uint64_t point_index, std::uint64_t seed_index, std::uint64_t seed,
                   const std::vector<std::pair<std::string, double>>& drawn, const sim::CaseResult& r,
                   double control_period_s) {
   Record rec;
   rec.condition = condition;
   rec.point = point;
+  rec.point_index = point_index;
   rec.controller = sim::lawName(r.law);
   rec.seed_index = seed_index;
   rec.seed = seed;
@@ -292,6 +293,7 @@ Record makeRecord(const std::string& condition, const std::vector<std::pair<std:
 
 std::string jsonLine(const Record& r) {
   return "{\"condition\": " + jsonString(r.condition) + ", \"point\": " + pairsJson(r.point) +
+         ", \"point_index\": " + std::to_string(r.point_index) +
          ", \"controller\": " + jsonString(r.controller) + ", \"seed_index\": " + std::to_string(r.seed_index) +
          ", \"seed\": " + std::to_string(r.seed) + ", \"drawn\": " + pairsJson(r.drawn) +
          ", \"status\": " + jsonString(r.status) + ", \"avg_m\": " + jsonNumber(r.avg_m) +
@@ -320,6 +322,7 @@ bool parseJsonLine(const std::string& line, Record& out, std::string& error) {
   if (v == nullptr || v->type != Json::Type::kString) return missing("status");
   r.status = v->text;
   if (!pairs(j.get("point"), r.point)) return missing("point");
+  if (!wholeNumber(j.get("point_index"), r.point_index)) return missing("point_index");
   if (!pairs(j.get("drawn"), r.drawn)) return missing("drawn");
   if (!wholeNumber(j.get("seed_index"), r.seed_index)) return missing("seed_index");
   if (!wholeNumber(j.get("seed"), r.seed)) return missing("seed");

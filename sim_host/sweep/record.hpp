@@ -30,6 +30,7 @@ Activity thrustActivity(const std::vector<sim::SampleRow>& rows, double control_
 struct Record {
   std::string condition;
   std::vector<std::pair<std::string, double>> point;  ///< sweep key -> value
+  std::uint64_t point_index = 0;                      ///< the point's index (auv-sweep scenario)
   std::string controller;                             ///< ntsm | ladrc | pid
   std::uint64_t seed_index = 0, seed = 0;
   std::vector<std::pair<std::string, double>> drawn;  ///< spread key -> value
@@ -43,11 +44,11 @@ struct Record {
 
 /// The record of a finished case.
 Record makeRecord(const std::string& condition, const std::vector<std::pair<std::string, double>>& point,
-                  std::uint64_t seed_index, std::uint64_t seed,
+                  std::uint64_t point_index, std::uint64_t seed_index, std::uint64_t seed,
                   const std::vector<std::pair<std::string, double>>& drawn, const sim::CaseResult& r,
                   double control_period_s);
 
-/// One line of JSON without its newline; keys in this order: condition, point, controller,
+/// One line of JSON without its newline; keys in this order: condition, point, point_index, controller,
 /// seed_index, seed, drawn, status, avg_m, max_m, converge_s, tv_pct, tv_total_pct, sat_s,
 /// sat_total_s. Numbers %.17g (exact); a non-finite number or a never-converged run is null.
 std::string jsonLine(const Record& r);

@@ -156,7 +156,8 @@ def main(argv):
     # A run reproduced from its JSON line: auv-sweep scenario + auv-sim.
     r0 = next(r for r in lines if r["condition"] == "weak" and r["seed_index"] == 3 and r["controller"] == "ladrc"
               and r["point"]["observer_bandwidth_rad_s"] == 30)
-    scn = run([sweep, "scenario", camp, "weak", "3", "1"]).stdout
+    check(r0["point_index"] == 1, f"the point of 30 rad/s is not index 1: {r0}")
+    scn = run([sweep, "scenario", camp, r0["condition"], r0["seed_index"], r0["point_index"]]).stdout
     for k, v in r0["drawn"].items():
         check(re.search(rf"^{re.escape(k)} = (\S+)$", scn, re.M) and
               float(re.search(rf"^{re.escape(k)} = (\S+)$", scn, re.M).group(1)) == v,

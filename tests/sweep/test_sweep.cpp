@@ -227,6 +227,7 @@ TEST(SweepRecords, JsonLinesRoundTripExactly) {
   Record r;
   r.condition = "a \"quoted\"";
   r.point = {{"observer_bandwidth_rad_s", 4.5}};
+  r.point_index = 3;
   r.controller = "ntsm";
   r.seed_index = 17;
   r.seed = kRunSeedMax;
@@ -247,6 +248,7 @@ TEST(SweepRecords, JsonLinesRoundTripExactly) {
   STRCMP_EQUAL(r.condition.c_str(), back.condition.c_str());
   CHECK(back.point == r.point && back.drawn == r.drawn);
   CHECK_EQUAL(r.seed, back.seed);
+  CHECK_EQUAL(r.point_index, back.point_index);
   DOUBLES_EQUAL(r.avg_m, back.avg_m, 0);
   DOUBLES_EQUAL(-1, back.converge_s, 0);
   CHECK(std::isnan(back.tv_pct[5]) && std::isnan(back.tv_total_pct));

@@ -136,6 +136,9 @@ def tradeoff_figure(plt, runs, title):
         ax.set_ylabel(ylabel)
         if all(r[field] > 0 for r in swept if r["status"] == "ok"):
             ax.set_yscale("log")
+        # The activity spans decades over a bandwidth sweep: log, unless a run had none.
+        if all(r["tv_total_pct"] > 0 for r in swept if r["status"] == "ok"):
+            ax.set_xscale("log")
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=8)
     fig.suptitle(f"{title}: error against thrust activity as {', '.join(keys)} varies (labels: its value)",
@@ -170,7 +173,7 @@ def main(argv):
     pre = os.path.join(a.out, a.name)
     figures = [
         ("_error.png", box_figure(plt, runs, (("avg_m", "avg_m (m)", True), ("max_m", "max_m (m)", True)), a.name)),
-        ("_activity.png", box_figure(plt, runs, (("tv_total_pct", "total variation (%)", False),
+        ("_activity.png", box_figure(plt, runs, (("tv_total_pct", "total variation (%)", True),
                                                  ("sat_total_s", "time at saturation (s)", False)), a.name)),
     ]
     if any(r["point"] for r in runs):

@@ -154,9 +154,12 @@ TEST(ThrusterModels, EachDynamicsHasItsDocumentedResponse) {
   DOUBLES_EQUAL(50.0, forceAfter(s, 0.5, 3.0), 1e-6);                            // steady: the curve's
   // Yoerger: quadratic rotor drag; its steady state is the command, reached more slowly from
   // rest for a small command than for a large one (relative to the command).
+  // From rest, n' = (a^2 - n^2) / tau has the solution n = a tanh(a t / tau): a small command
+  // (a = 0.1) has reached 1 % of itself after tau, a large one (0.9) 72 %; first order: 63 %.
   s.dynamics = ThrusterDynamics::kYoerger;
   DOUBLES_EQUAL(50.0, forceAfter(s, 0.5, 5.0), 1e-3);
-  CHECK(forceAfter(s, 0.1, 0.1) / 10.0 < forceAfter(s, 0.9, 0.1) / 90.0);
+  DOUBLES_EQUAL(10.0 * std::tanh(0.1), forceAfter(s, 0.1, 0.1), 0.01);
+  DOUBLES_EQUAL(90.0 * std::tanh(0.9), forceAfter(s, 0.9, 0.1), 0.3);
   // Bessa: between the two; k = 1 is the first-order model.
   s.dynamics = ThrusterDynamics::kBessa;
   s.bessa_linear_share = 1.0;

@@ -33,13 +33,6 @@ Tuning::Tuning() {
 
 namespace {
 
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return "";
-  const auto e = s.find_last_not_of(" \t\r");
-  return s.substr(b, e - b + 1);
-}
-
 bool parseNumber(const std::string& v, double& out) {
   if (v.empty()) return false;
   errno = 0;
@@ -265,12 +258,12 @@ bool parseScenario(const std::string& text, const std::string& source, Scenario&
     ++lineno;
     const auto hash = line.find('#');
     if (hash != std::string::npos) line = line.substr(0, hash);
-    line = trim(line);
+    line = trimBlanks(line);
     if (line.empty()) continue;
     const auto eq = line.find('=');
     if (eq == std::string::npos) return fail("expected 'key = value', got '" + line + "'");
-    const std::string key = trim(line.substr(0, eq));
-    const std::string val = trim(line.substr(eq + 1));
+    const std::string key = trimBlanks(line.substr(0, eq));
+    const std::string val = trimBlanks(line.substr(eq + 1));
     if (key.empty()) return fail("missing key before '='");
     if (!seen.emplace(key, lineno).second) return fail("duplicate key '" + key + "'");
     if (key == "name") {
@@ -339,6 +332,13 @@ bool parseScenario(const std::string& text, const std::string& source, Scenario&
 }
 
 bool parseScenarioNumber(const std::string& text, double& out) { return parseNumber(text, out); }
+
+std::string trimBlanks(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return "";
+  const auto e = s.find_last_not_of(" \t\r");
+  return s.substr(b, e - b + 1);
+}
 
 bool scenarioNumber(const Scenario& s, const std::string& key, double& out) {
   const Key* k = findKey(key);

@@ -22,11 +22,7 @@ std::string keyOf(const std::string& raw) {
   std::string line = raw.substr(0, raw.find('#'));
   const auto eq = line.find('=');
   if (eq == std::string::npos) return "";
-  line = line.substr(0, eq);
-  const auto b = line.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return "";
-  const auto e = line.find_last_not_of(" \t\r");
-  return line.substr(b, e - b + 1);
+  return trimBlanks(line.substr(0, eq));
 }
 
 }  // namespace

@@ -16,17 +16,10 @@ namespace auv::sweep {
 
 namespace {
 
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return "";
-  const auto e = s.find_last_not_of(" \t\r");
-  return s.substr(b, e - b + 1);
-}
-
 // The scenario parser's rule: '#' starts a comment anywhere on a line.
 std::string stripComment(const std::string& line) {
   const auto hash = line.find('#');
-  return trim(hash == std::string::npos ? line : line.substr(0, hash));
+  return sim::trimBlanks(hash == std::string::npos ? line : line.substr(0, hash));
 }
 
 std::vector<std::string> words(const std::string& s) {
@@ -73,7 +66,7 @@ std::string resolve(const std::string& campaign_path, const std::string& p) {
 std::string scenarioKey(const std::string& line) {
   const std::string l = stripComment(line);
   const auto eq = l.find('=');
-  return eq == std::string::npos ? std::string() : trim(l.substr(0, eq));
+  return eq == std::string::npos ? std::string() : sim::trimBlanks(l.substr(0, eq));
 }
 
 // The parser names its errors "<source>:<line>: what" or "<source>: what"; the runs' text is
@@ -165,7 +158,7 @@ bool parseCampaign(const std::string& text, const std::string& path, Campaign& o
     const auto eq = line.find('=');
     if (eq == std::string::npos) return fail("expected 'setting = value', 'set|spread|sweep KEY = ...' or '[condition NAME]', got '" + line + "'");
     const std::vector<std::string> lhs = words(line.substr(0, eq));
-    const std::string rhs = trim(line.substr(eq + 1));
+    const std::string rhs = sim::trimBlanks(line.substr(eq + 1));
     if (lhs.empty()) return fail("missing name before '='");
     const std::string& word = lhs[0];
     if (word == "set" || word == "spread" || word == "sweep") {
@@ -206,7 +199,7 @@ bool parseCampaign(const std::string& text, const std::string& path, Campaign& o
       sec.own.push_back(o);
       continue;
     }
-    if (lhs.size() != 1) return fail("unknown setting '" + trim(line.substr(0, eq)) + "'");
+    if (lhs.size() != 1) return fail("unknown setting '" + sim::trimBlanks(line.substr(0, eq)) + "'");
     if (word == "overlay") {
       if (rhs.empty()) return fail("overlay needs a file name");
       sec.c.overlays.push_back({resolve(path, rhs), here});

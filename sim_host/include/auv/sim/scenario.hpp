@@ -97,6 +97,10 @@ struct Scenario {
 bool parseScenario(const std::string& text, const std::string& source, Scenario& out,
                    std::string& error);
 
+/// s without its leading and trailing blanks (spaces, tabs, CR): the parser's rule for keys and
+/// values, shared by the tools that read scenario-like text (fragments, auv-sweep campaigns).
+std::string trimBlanks(const std::string& s);
+
 /// A scenario value as a number: the whole text, finite (the rule of every numeric key).
 bool parseScenarioNumber(const std::string& text, double& out);
 

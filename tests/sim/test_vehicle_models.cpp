@@ -262,6 +262,10 @@ TEST(ScenarioOverlay, AFragmentsKeyReplacesTheBasesAndErrorsNameTheirFile) {
   const ScenarioText bad{"bad.scn", "\n\nplant.m11 = -3\n"};
   CHECK_FALSE(parseScenarioWith(base, {vehicle, bad}, s, err));
   CHECK_TEXT(err.rfind("bad.scn:3: ", 0) == 0, err.c_str());
+  // A key twice in one fragment is the parser's duplicate, at the fragment's second line.
+  const ScenarioText twice{"twice.scn", "plant.m11 = 300\n# again\nplant.m11 = 310\n"};
+  CHECK_FALSE(parseScenarioWith(base, {twice}, s, err));
+  CHECK_TEXT(err.rfind("twice.scn:3: duplicate key 'plant.m11'", 0) == 0, err.c_str());
   const ScenarioText bad_base{"base.scn", "duration_s = 30\nbogus = 1\n"};
   CHECK_FALSE(parseScenarioWith(bad_base, {vehicle}, s, err));
   CHECK_TEXT(err.rfind("base.scn:2: unknown key 'bogus'", 0) == 0, err.c_str());

@@ -134,6 +134,12 @@ TEST(ThrustCurve, BadSpecsAreRefusedAndLeaveTheIdentity) {
   s.table[4] = 0.99;  // must end at full thrust
   LONGS_EQUAL(int(ThrustCurveError::kBadTable), int(c.configure(s)));
   s = spec<double>(ThrustConversion::kTable, 0.0, 1.0);
+  s.table[2] = std::nan("");
+  LONGS_EQUAL(int(ThrustCurveError::kBadTable), int(c.configure(s)));
+  s = {};
+  s.dead_band = std::nan("");
+  LONGS_EQUAL(int(ThrustCurveError::kBadDeadBand), int(c.configure(s)));
+  s = spec<double>(ThrustConversion::kTable, 0.0, 1.0);
   s.table[0] = 0.01;  // must start at zero
   LONGS_EQUAL(int(ThrustCurveError::kBadTable), int(c.configure(s)));
   s = {};

@@ -55,17 +55,23 @@ enum class ThrustCurveError : std::uint8_t {
   kBadTable,
 };
 
-/// kOk if the spec is usable, else the first bad field.
+/// kOk if the spec is usable, else the first bad field. A NaN is refused like any other bad
+/// value, without an ordered comparison on it (which would raise FE_INVALID).
 template <class T>
-constexpr ThrustCurveError validate(const ThrustCurveSpec<T>& s) {
+ThrustCurveError validate(const ThrustCurveSpec<T>& s) {
+  using M = Math<T>;
   if (s.conversion != ThrustConversion::kLinear && s.conversion != ThrustConversion::kQuadratic &&
       s.conversion != ThrustConversion::kTable)
     return ThrustCurveError::kBadConversion;
-  if (!(s.dead_band >= T(0)) || !(s.dead_band <= sc<T>(0.5))) return ThrustCurveError::kBadDeadBand;
-  if (!(s.reverse_ratio > T(0)) || !(s.reverse_ratio <= T(1))) return ThrustCurveError::kBadReverseRatio;
+  if (!M::isFinite(s.dead_band) || s.dead_band < T(0) || sc<T>(0.5) < s.dead_band)
+    return ThrustCurveError::kBadDeadBand;
+  if (!M::isFinite(s.reverse_ratio) || !(T(0) < s.reverse_ratio) || T(1) < s.reverse_ratio)
+    return ThrustCurveError::kBadReverseRatio;
   if (s.conversion == ThrustConversion::kTable) {
     const std::size_t n = s.table_points;
     if (n < 2 || n > kThrustTableMaxPoints) return ThrustCurveError::kBadTable;
+    for (std::size_t i = 0; i < n; ++i)
+      if (!M::isFinite(s.table[i])) return ThrustCurveError::kBadTable;
     if (!(s.table[0] == T(0)) || !(s.table[n - 1] == T(1))) return ThrustCurveError::kBadTable;
     for (std::size_t i = 1; i < n; ++i)
       if (!(s.table[i - 1] < s.table[i])) return ThrustCurveError::kBadTable;

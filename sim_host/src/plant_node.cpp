@@ -23,6 +23,8 @@ PlantNode::PlantNode(const Scenario& sc)
       helix_(helixOf(sc)),
       sensors_(sc.sensors),
       thrusters_(sc.thruster_model, sc.thruster_max_force_n),
+      ideal_sensors_(sc.sensors.identity()),
+      ideal_thrusters_(sc.thruster_model.identity()),
       h_(sc.control_period_s),
       steps_(std::lround(sc.duration_s / sc.control_period_s)),
       sub_(std::lround(sc.control_period_s / sc.plant_step_s)),
@@ -38,9 +40,8 @@ void PlantNode::sensorFrames(CanFrame (&frames)[proto::kNavFrameCount]) {
   proto::NavSample<double> n;
   n.sample_index = static_cast<std::uint16_t>(k_ & 0xFFFF);
   // Without sensor models the truth itself (the paper's world, unchanged bit for bit).
-  const std::array<double, 5> eta =
-      sc_.sensors.identity() ? std::array<double, 5>{s_.eta[0], s_.eta[1], s_.eta[2], s_.eta[3], s_.eta[4]}
-                             : sensors_.measure(timeS(), {s_.eta[0], s_.eta[1], s_.eta[2], s_.eta[3], s_.eta[4]});
+  const std::array<double, 5> truth{s_.eta[0], s_.eta[1], s_.eta[2], s_.eta[3], s_.eta[4]};
+  const std::array<double, 5> eta = ideal_sensors_ ? truth : sensors_.measure(timeS(), truth);
   n.x_m = eta[0];
   n.y_m = eta[1];
   n.z_m = eta[2];
@@ -63,7 +64,6 @@ bool PlantNode::onFrame(const CanFrame& f) {
 
 void PlantNode::advance() {
   if (!have_current_) ++missed_;
-  const bool ideal = sc_.thruster_model.identity();
   std::array<double, kNumThrusters> u{};
   for (std::size_t i = 0; i < kNumThrusters; ++i) u[i] = static_cast<double>(latest_.cmd[i]) / 8192.0;
   // The thrust of the forces f through the layout.
@@ -73,10 +73,15 @@ void PlantNode::advance() {
     const Vec5<double> t = layout_.produced(fv);
     return Vec5d{t(0), t(1), t(2), t(3), t(4)};
   };
-  std::array<double, kNumThrusters> ideal_f{};
-  for (std::size_t i = 0; i < kNumThrusters; ++i) ideal_f[i] = u[i] * sc_.thruster_max_force_n;
-  // The row's thrust: what the thrusters give at t_k (their state from the last period).
-  Vec5d tau = thrustOf(ideal ? ideal_f : thrusters_.forces());
+  // The row's thrust: the commanded force of the ideal thruster, else what the thrusters give
+  // at t_k (their state from the last period).
+  std::array<double, kNumThrusters> f{};
+  if (ideal_thrusters_) {
+    for (std::size_t i = 0; i < kNumThrusters; ++i) f[i] = u[i] * sc_.thruster_max_force_n;
+  } else {
+    f = thrusters_.forces();
+  }
+  Vec5d tau = thrustOf(f);
 
   const double t = timeS();
   const ReferenceSample<double> ref = truth(t);
@@ -103,7 +108,7 @@ void PlantNode::advance() {
     const double dt = h_ / static_cast<double>(sub_);
     for (long j = 0; j < sub_; ++j) {
       const double tj = t + static_cast<double>(j) * dt;
-      if (!ideal) {
+      if (!ideal_thrusters_) {
         // The thrusters move over the step; the plant sees their force at its end (held over
         // the 1 ms step, against thruster time constants of 10 ms and more).
         thrusters_.step(dt, u);

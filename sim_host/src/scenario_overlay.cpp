@@ -2,6 +2,7 @@
 #include "auv/sim/scenario_overlay.hpp"
 
 #include <cstdlib>
+#include <set>
 #include <sstream>
 
 #include "auv/sim/input_file.hpp"
@@ -9,65 +10,58 @@
 
 namespace auv::sim {
 
-namespace {
-
-struct Line {
-  std::string text;
-  std::size_t part;  ///< 0 = base, i = fragment i
-  int line;          ///< in its own file
-};
-
-// The key of a scenario line, "" for a blank or comment line (parseScenario's own rules).
-std::string keyOf(const std::string& raw) {
-  std::string line = raw.substr(0, raw.find('#'));
-  const auto eq = line.find('=');
-  if (eq == std::string::npos) return "";
-  return trimBlanks(line.substr(0, eq));
+std::vector<ScenarioLine> scenarioLines(const ScenarioText& t) {
+  std::vector<ScenarioLine> out;
+  std::istringstream in(t.text);
+  int n = 0;
+  for (std::string l; std::getline(in, l);) out.push_back({l, t.source + ":" + std::to_string(++n)});
+  return out;
 }
 
-}  // namespace
+std::string scenarioLineKey(const std::string& line) {
+  const std::string l = line.substr(0, line.find('#'));
+  const auto eq = l.find('=');
+  return eq == std::string::npos ? std::string() : trimBlanks(l.substr(0, eq));
+}
 
-bool parseScenarioWith(const ScenarioText& base, const std::vector<ScenarioText>& fragments, Scenario& out,
-                       std::string& error) {
-  std::vector<Line> lines;
-  auto add = [&](const ScenarioText& t, std::size_t part) {
-    std::istringstream in(t.text);
-    std::string l;
-    int n = 0;
-    while (std::getline(in, l)) {
-      ++n;
-      const std::string key = keyOf(l);
-      // A key set again by a later part replaces the earlier line (kept blank, so that the
-      // merged text's line numbers still map back).
-      if (part > 0 && !key.empty())
-        for (Line& old : lines)
-          if (old.part < part && keyOf(old.text) == key) old.text.clear();
-      lines.push_back({l, part, n});
-    }
-  };
-  add(base, 0);
-  for (std::size_t i = 0; i < fragments.size(); ++i) add(fragments[i], i + 1);
+void layOver(std::vector<ScenarioLine>& lines, const std::vector<ScenarioLine>& later) {
+  std::set<std::string> keys;
+  for (const ScenarioLine& l : later) {
+    const std::string k = scenarioLineKey(l.text);
+    if (!k.empty()) keys.insert(k);
+  }
+  for (ScenarioLine& old : lines)
+    if (keys.count(scenarioLineKey(old.text)) != 0) old.text.clear();
+  lines.insert(lines.end(), later.begin(), later.end());
+}
+
+bool parseScenarioLines(const std::vector<ScenarioLine>& lines, const std::string& source, Scenario& out,
+                        std::string& error) {
   std::string merged;
-  for (const Line& l : lines) merged += l.text + "\n";
-  const std::string tag = "\x01merged";
+  for (const ScenarioLine& l : lines) merged += l.text + "\n";
+  // Parsed under a tag no file is named, so that "tag:N: what" maps back to line N's origin.
+  const std::string tag = "\x01layers";
   if (parseScenario(merged, tag, out, error)) {
-    out.source = base.source;
+    out.source = source;
     return true;
   }
-  // "tag:N: what" back to "file:line: what"; "tag: what" (no line) to the base's name.
   if (error.rfind(tag + ":", 0) == 0) {
     const std::string rest = error.substr(tag.size() + 1);
     char* end = nullptr;
     const long n = std::strtol(rest.c_str(), &end, 10);
-    if (end != rest.c_str() && *end == ':' && n >= 1 && std::size_t(n) <= lines.size()) {
-      const Line& l = lines[std::size_t(n) - 1];
-      const std::string& src = l.part == 0 ? base.source : fragments[l.part - 1].source;
-      error = src + ":" + std::to_string(l.line) + std::string(end);
-    } else {
-      error = base.source + rest;
-    }
+    if (end != rest.c_str() && *end == ':' && n >= 1 && std::size_t(n) <= lines.size())
+      error = lines[std::size_t(n) - 1].origin + std::string(end);
+    else
+      error = source + ":" + rest;
   }
   return false;
+}
+
+bool parseScenarioWith(const ScenarioText& base, const std::vector<ScenarioText>& fragments, Scenario& out,
+                       std::string& error) {
+  std::vector<ScenarioLine> lines = scenarioLines(base);
+  for (const ScenarioText& f : fragments) layOver(lines, scenarioLines(f));
+  return parseScenarioLines(lines, base.source, out, error);
 }
 
 bool loadScenarioWith(const std::string& path, const std::vector<std::string>& fragment_paths, Scenario& out,

@@ -62,39 +62,16 @@ std::string resolve(const std::string& campaign_path, const std::string& p) {
   return !p.empty() && p[0] == '/' ? p : folderOf(campaign_path) + "/" + p;
 }
 
-// The key of a scenario line, or "" for a blank or comment line (the parser's own split).
-std::string scenarioKey(const std::string& line) {
-  const std::string l = stripComment(line);
-  const auto eq = l.find('=');
-  return eq == std::string::npos ? std::string() : sim::trimBlanks(l.substr(0, eq));
-}
-
-// The parser names its errors "<source>:<line>: what" or "<source>: what"; the runs' text is
-// parsed under this source so that the line can be mapped back to where it came from.
-const char kRunSource[] = "<run>";
-
-std::string mapError(const std::string& err, const std::vector<SourceLine>& lines, const std::string& fallback) {
-  const std::string prefix = std::string(kRunSource) + ":";
-  if (err.compare(0, prefix.size(), prefix) != 0) return err;
-  std::size_t i = prefix.size();
-  std::size_t n = 0;
-  const std::size_t digits_from = i;
-  while (i < err.size() && err[i] >= '0' && err[i] <= '9') n = n * 10 + static_cast<std::size_t>(err[i++] - '0');
-  if (i > digits_from && err.compare(i, 2, ": ") == 0 && n >= 1 && n <= lines.size())
-    return lines[n - 1].origin + ": " + err.substr(i + 2);
-  const std::size_t rest = err.compare(prefix.size(), 1, " ") == 0 ? prefix.size() + 1 : prefix.size();
-  return fallback + ": " + err.substr(rest);
-}
-
-bool readLines(const std::string& path, const Origin& named_at, std::vector<SourceLine>& out, std::string& error) {
-  std::string text, why;
-  if (!sim::readInputFile(path, sim::limits::kMaxScenarioBytes, "scenario file", text, why)) {
+// A base or overlay file's lines; an error names the campaign line that named the file.
+bool readLines(const std::string& path, const Origin& named_at, std::vector<sim::ScenarioLine>& out,
+               std::string& error) {
+  sim::ScenarioText t{path, ""};
+  std::string why;
+  if (!sim::readInputFile(path, sim::limits::kMaxScenarioBytes, "scenario file", t.text, why)) {
     error = named_at.text() + ": " + why;
     return false;
   }
-  std::istringstream in(text);
-  int n = 0;
-  for (std::string line; std::getline(in, line);) out.push_back({line, path + ":" + std::to_string(++n)});
+  out = sim::scenarioLines(t);
   return true;
 }
 
@@ -309,25 +286,22 @@ bool prepare(const Campaign& c, Prepared& out, std::string& error) {
   Prepared p;
   p.campaign = c;
   for (const Condition& cond : c.conditions) {
-    std::vector<SourceLine> all;
+    // The base, the overlays laid over it (a key an overlay sets replaces the base's).
+    std::vector<sim::ScenarioLine> all, layer;
     if (!readLines(cond.base, cond.base_at, all, error)) return false;
-    for (const auto& ov : cond.overlays)
-      if (!readLines(ov.first, ov.second, all, error)) return false;
+    for (const auto& ov : cond.overlays) {
+      if (!readLines(ov.first, ov.second, layer, error)) return false;
+      sim::layOver(all, layer);
+    }
     // The base scenario as it stands, for the base values of the scale spreads.
-    std::string text;
-    for (const SourceLine& l : all) text += l.text + "\n";
     sim::Scenario base;
-    std::string why;
-    if (!sim::parseScenario(text, kRunSource, base, why)) {
-      error = mapError(why, all, c.path + ": condition '" + cond.name + "': base and overlays") +
-              " (condition '" + cond.name + "', base and overlays)";
+    const std::string where = c.path + ": condition '" + cond.name + "': base and overlays";
+    if (!sim::parseScenarioLines(all, where, base, error)) {
+      error += " (condition '" + cond.name + "', base and overlays)";
       return false;
     }
     std::vector<double> scale_base;
-    std::set<std::string> overridden;
-    if (!c.seed_key.empty()) overridden.insert(c.seed_key);
     for (const Override& o : cond.overrides) {
-      overridden.insert(o.key);
       double v = 0;
       if (o.kind == Override::Kind::kSpread && o.spread == SpreadKind::kScale && !sim::scenarioNumber(base, o.key, v)) {
         error = o.at.text() + ": spread " + o.key + " = scale: '" + o.key +
@@ -336,10 +310,7 @@ bool prepare(const Campaign& c, Prepared& out, std::string& error) {
       }
       scale_base.push_back(v);
     }
-    std::vector<SourceLine> kept;
-    for (const SourceLine& l : all)
-      if (overridden.count(scenarioKey(l.text)) == 0) kept.push_back(l);
-    p.fixed.push_back(kept);
+    p.fixed.push_back(all);
     p.scale_base.push_back(scale_base);
   }
   out = p;
@@ -352,7 +323,7 @@ bool buildRun(const Prepared& p, const RunSpec& spec, RunInput& out, std::string
   RunInput r;
   r.seed = runSeed(c.campaign_seed, cond.name, spec.seed_index);
   Draws draws(r.seed);
-  std::vector<SourceLine> lines = p.fixed[spec.condition];
+  std::vector<sim::ScenarioLine> overrides;
   // The point index in mixed radix over the sweep axes, the first axis the slowest.
   std::vector<std::size_t> axis_index;
   {
@@ -391,16 +362,22 @@ bool buildRun(const Prepared& p, const RunSpec& spec, RunInput& out, std::string
         break;
       }
     }
-    lines.push_back({o.key + " = " + value, o.at.text()});
+    overrides.push_back({o.key + " = " + value, o.at.text()});
   }
-  if (!c.seed_key.empty()) lines.push_back({c.seed_key + " = " + std::to_string(r.seed), c.seed_key_at.text()});
-  for (const SourceLine& l : lines) r.text += l.text + "\n";
+  if (!c.seed_key.empty()) overrides.push_back({c.seed_key + " = " + std::to_string(r.seed), c.seed_key_at.text()});
+  // The overrides as the last layer: their keys' lines of the base and overlays are blanked.
+  std::vector<sim::ScenarioLine> lines = p.fixed[spec.condition];
+  sim::layOver(lines, overrides);
+  for (const sim::ScenarioLine& l : lines) r.text += l.text + "\n";
   std::string why;
   const std::string run_name = "condition '" + cond.name + "', point " + std::to_string(spec.point) +
                                ", seed index " + std::to_string(spec.seed_index);
-  if (!sim::parseScenario(r.text, kRunSource, r.scenario, why) ||
-      !sim::limits::validateForScalar(r.scenario, c.scalar, why)) {
-    error = mapError(why, lines, c.path + ": " + run_name) + " (" + run_name + ")";
+  if (!sim::parseScenarioLines(lines, c.path + ": " + run_name, r.scenario, why)) {
+    error = why + " (" + run_name + ")";
+    return false;
+  }
+  if (!sim::limits::validateForScalar(r.scenario, c.scalar, why)) {
+    error = why + " (" + run_name + ")";
     return false;
   }
   out = r;

@@ -15,6 +15,7 @@
 
 #include "auv/sim/run.hpp"
 #include "auv/sim/scenario.hpp"
+#include "auv/sim/scenario_overlay.hpp"
 
 namespace auv::sweep {
 
@@ -82,17 +83,12 @@ bool loadCampaign(const std::string& path, Campaign& out, std::string& error);
 /// Points of a condition: the product of its sweep axes' lengths (1 without a sweep).
 std::size_t pointCount(const Condition& c);
 
-/// One scenario line and where it came from.
-struct SourceLine {
-  std::string text;
-  std::string origin;  ///< "file:line"
-};
-
-/// A campaign with its files read: per condition, the base and overlay lines without the lines
-/// of the keys the condition overrides, and the base value of each scale spread.
+/// A campaign with its files read: per condition, the lines of the base with the overlays laid
+/// over it (sim/scenario_overlay.hpp; each run lays its overrides over them), and the base value
+/// of each scale spread.
 struct Prepared {
   Campaign campaign;
-  std::vector<std::vector<SourceLine>> fixed;  ///< per condition
+  std::vector<std::vector<sim::ScenarioLine>> fixed;  ///< per condition
   std::vector<std::vector<double>> scale_base; ///< per condition, per override (0 if not scale)
 };
 

@@ -12,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "auv/sim/cli.hpp"
 #include "auv/sim/input_file.hpp"
 #include "auv/sim/run.hpp"
 #include "campaign.hpp"
@@ -74,10 +75,8 @@ std::uint64_t wholeArg(const std::string& v, const char* what) {
   return std::strtoull(v.c_str(), nullptr, 10);
 }
 
-std::string needValue(int argc, char** argv, int& i) {
-  if (i + 1 >= argc) badInput(std::string(argv[i]) + " needs a value");
-  return argv[++i];
-}
+// The value after flag argv[i] (the host programs' shared option cursor, sim/cli.hpp).
+std::string needValue(int argc, char** argv, int& i) { return sim::ArgCursor{argc, argv, i, badInput}.value(argv[i]); }
 
 bool writeText(const std::string& path, const std::string& text) {
   std::FILE* f = std::fopen(path.c_str(), "w");

@@ -266,6 +266,16 @@ TEST(ScenarioOverlay, AFragmentsKeyReplacesTheBasesAndErrorsNameTheirFile) {
   const ScenarioText twice{"twice.scn", "plant.m11 = 300\n# again\nplant.m11 = 310\n"};
   CHECK_FALSE(parseScenarioWith(base, {twice}, s, err));
   CHECK_TEXT(err.rfind("twice.scn:3: duplicate key 'plant.m11'", 0) == 0, err.c_str());
+  // The base's first line is replaced like any other.
+  const ScenarioText first{"first.scn", "duration_s = 30\nname = f\n"};
+  const ScenarioText shorter{"short.scn", "duration_s = 10\n"};
+  CHECK_TEXT(parseScenarioWith(first, {shorter}, s, err), err.c_str());
+  DOUBLES_EQUAL(10, s.duration_s, 0);
+  // An error across keys without a line of its own (a table curve without its table) names the
+  // base scenario, as parseScenario names its source.
+  const ScenarioText no_table{"curve.scn", "thrusters.conversion = table\n"};
+  CHECK_FALSE(parseScenarioWith(base, {no_table}, s, err));
+  CHECK_TEXT(err.rfind("base.scn: thrusters.table must be", 0) == 0, err.c_str());
   const ScenarioText bad_base{"base.scn", "duration_s = 30\nbogus = 1\n"};
   CHECK_FALSE(parseScenarioWith(bad_base, {vehicle}, s, err));
   CHECK_TEXT(err.rfind("base.scn:2: unknown key 'bogus'", 0) == 0, err.c_str());

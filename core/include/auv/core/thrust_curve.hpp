@@ -89,14 +89,13 @@ class ThrustCurve {
     const ThrustCurveError e = validate(s);
     if (e == ThrustCurveError::kOk) s_ = s;
     else s_ = ThrustCurveSpec<T>{};
+    identity_ = s_.conversion == ThrustConversion::kLinear && s_.dead_band == T(0) && s_.reverse_ratio == T(1);
     return e;
   }
   const ThrustCurveSpec<T>& spec() const { return s_; }
 
-  /// True for the default: thrust(u) = u and command(f) = f exactly.
-  bool identity() const {
-    return s_.conversion == ThrustConversion::kLinear && s_.dead_band == T(0) && s_.reverse_ratio == T(1);
-  }
+  /// True for the default: thrust(u) = u and command(f) = f exactly (decided by configure()).
+  bool identity() const { return identity_; }
 
   /// Steady thrust of command u (clamped to [-1, 1]), as a fraction of the forward limit.
   T thrust(T u) const {
@@ -148,6 +147,7 @@ class ThrustCurve {
   }
 
   ThrustCurveSpec<T> s_{};
+  bool identity_ = true;
 };
 
 }  // namespace auv

@@ -71,6 +71,8 @@ class PlantNode {
   ThrustAllocator<double, kNumThrusters> layout_;
   SensorModel sensors_;
   ThrusterBank thrusters_;
+  /// The scenario has no sensor model / no thruster model: the paper's arithmetic, unchanged.
+  bool ideal_sensors_, ideal_thrusters_;
   double h_;
   long steps_, sub_;
   long k_ = 0;

@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
-// A scenario with fragments laid over it: a vehicle file (sim_host/vehicles/), a sensor suite
-// (sim_host/sensors/) or any other scenario text. A key a fragment sets replaces the same key
-// of the base and of earlier fragments (the last one wins); everything else adds up. The
-// result is parsed and checked as one scenario, and an error names the file and line where the
-// offending key was written.
+// Scenario text laid in layers: a base scenario, then fragments over it (a vehicle file of
+// sim_host/vehicles/, a sensor suite of sim_host/sensors/, a campaign's overrides). A key a
+// later layer sets replaces the same key of every earlier layer (the last one wins); everything
+// else adds up; a key twice inside one layer stays the parser's duplicate-key error. The result
+// is parsed and checked as one scenario, and an error names the origin of the offending line
+// (its file and line). Used by auv-sim --with and by auv-sweep.
 #pragma once
 
 #include <string>
@@ -18,8 +19,29 @@ struct ScenarioText {
   std::string text;
 };
 
-/// Lays the fragments over base in order, then parseScenario(). The scenario's source is the
-/// base's. False with `error` ("file:line: what") on any problem of any part.
+/// One line of scenario text and where it came from ("file:line", or any label errors give).
+struct ScenarioLine {
+  std::string text;
+  std::string origin;
+};
+
+/// The lines of t, labelled "source:1", "source:2", ...
+std::vector<ScenarioLine> scenarioLines(const ScenarioText& t);
+
+/// The key a scenario line sets, by the parser's own split ('#' starts a comment, the key ends
+/// at the first '='); "" for a blank line, a comment or a line without '='.
+std::string scenarioLineKey(const std::string& line);
+
+/// Appends the layer `later` to `lines`, first blanking every line already in `lines` whose key
+/// `later` sets (kept as an empty line with its origin, so that positions hold).
+void layOver(std::vector<ScenarioLine>& lines, const std::vector<ScenarioLine>& later);
+
+/// Parses the lines as one scenario whose source is `source`. False with `error`: "origin: what"
+/// for an error on a line, "source: what" for one across keys without a line.
+bool parseScenarioLines(const std::vector<ScenarioLine>& lines, const std::string& source, Scenario& out,
+                        std::string& error);
+
+/// Lays the fragments over base in order, then parses: the scenario's source is the base's.
 bool parseScenarioWith(const ScenarioText& base, const std::vector<ScenarioText>& fragments, Scenario& out,
                        std::string& error);
 

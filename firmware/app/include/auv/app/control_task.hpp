@@ -398,10 +398,11 @@ class ControlTask {
       bool clamped = false;
       const T u = curve_.command(a.force_n(k) * inv_max_[i], clamped);
       curve_clamped = curve_clamped || clamped;
-      const std::int32_t raw = Io::roundClamp(u * T(8192), proto::kThrusterRawMin, proto::kThrusterRawMax);
+      const std::int32_t raw =
+          Io::roundClamp(u * sc<T>(1.0 / proto::kThrusterLsb), proto::kThrusterRawMin, proto::kThrusterRawMax);
       cmd.cmd[i] = static_cast<std::int16_t>(raw);
       // What that command really gives once quantised: the observers' applied thrust.
-      applied(k) = curve_.thrust(Io::fromInt(raw) * sc<T>(1.0 / 8192.0)) * cfg_.thrusters[i].max_force_n;
+      applied(k) = curve_.thrust(Io::fromInt(raw) * sc<T>(proto::kThrusterLsb)) * cfg_.thrusters[i].max_force_n;
     }
     const Vec5<T> tau_applied = alloc_.produced(applied);
     if (cfg_.observe_applied_thrust) ctl_.setAppliedThrust(tau_applied);

@@ -16,7 +16,8 @@
 #     step from received frame to sent frames) and of TrackingController::update;
 #   - arm-none-eabi-size of each self-test and benchmark image (flash = text + data,
 #     RAM = data + bss, including the 16 KiB main stack reserve);
-#   - sizeof(TrackingController<T>) and sizeof(ControlTask<T>) as the images print them;
+#   - sizeof(TrackingController<T>), sizeof(ControlTask<T>) and sizeof(TaskStore<T>) as the
+#     images print them;
 #   - build/host/sim_host/auv-bench: host wall-clock ns per step (its own tables, appended).
 # Instruction counts are deterministic (QEMU TCG plugin, no wall clock); host ns are wall clock.
 # --no-build uses the images as they are; --no-host skips auv-bench.
@@ -125,6 +126,8 @@ for l in ("m4f-float", "m3-q16.16"):
     info = json.load(open(os.path.join(work, l + ".bench.json")))["info"]
     add("controller state sizeof(TrackingController) / sizeof(ControlTask), bytes", l,
         "%d / %d" % (info["sizeof_TrackingController"], info["sizeof_ControlTask"]), "<= 1024", "sizeof on target")
+    add("the task's cold storage sizeof(TaskStore), bytes", l, "%d" % info["sizeof_TaskStore"], "",
+        "sizeof on target")
 print("| figure | target / variant | value | goal | kind |")
 print("|---|---|---|---|---|")
 for r in rows:

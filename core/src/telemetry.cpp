@@ -15,33 +15,34 @@ constexpr std::uint8_t kReceiverMaxDelta = e2e::kCounterMax;
 }  // namespace
 
 void TelemetryEncoder::encode(const SetRaw& set, CanFrame (&frames)[kFrameCount]) noexcept {
-  for (std::size_t c = 0; c < kChannels; ++c) {
-    const ChannelRaw& ch = set.ch[c];
-    for (std::size_t p = 0; p < kPartsPerChannel; ++p) {
-      const std::size_t slot = c * kPartsPerChannel + p;
-      CanFrame& f = frames[slot];
-      f = CanFrame{};
-      f.id = idOf(c, static_cast<Part>(p));
-      f.len = static_cast<std::uint8_t>(e2e::kProtectedLen);
-      switch (static_cast<Part>(p)) {
-        case Part::A:
-          le::storeI32(&f.data[2], wide(ch.ref));
-          le::storeI16(&f.data[6], narrow(ch.z2));
-          break;
-        case Part::B:
-          le::storeI32(&f.data[2], wide(ch.z1));
-          le::storeI16(&f.data[6], narrow(ch.z3));
-          break;
-        case Part::C:
-          // kSigmaNone is a value of its own here, not a clamped number.
-          le::storeI16(&f.data[2], ch.sigma == kSigmaNone ? kSigmaNone : narrow(ch.sigma));
-          le::storeI16(&f.data[4], narrow(ch.u));
-          le::storeU16(&f.data[6], set.sample_index);
-          break;
-      }
-      e2e::protect(e2e::Config{dataIdOf(f.id), 1U}, state_[slot], f);
-    }
+  for (std::size_t slot = 0; slot < kFrameCount; ++slot) encodeFrame(set, slot, frames[slot]);
+}
+
+void TelemetryEncoder::encodeFrame(const SetRaw& set, std::size_t slot, CanFrame& f) noexcept {
+  if (slot >= kFrameCount) slot = kFrameCount - 1U;
+  const std::size_t c = slot / kPartsPerChannel;
+  const std::size_t p = slot % kPartsPerChannel;
+  const ChannelRaw& ch = set.ch[c];
+  f = CanFrame{};
+  f.id = idOf(c, static_cast<Part>(p));
+  f.len = static_cast<std::uint8_t>(e2e::kProtectedLen);
+  switch (static_cast<Part>(p)) {
+    case Part::A:
+      le::storeI32(&f.data[2], wide(ch.ref));
+      le::storeI16(&f.data[6], narrow(ch.z2));
+      break;
+    case Part::B:
+      le::storeI32(&f.data[2], wide(ch.z1));
+      le::storeI16(&f.data[6], narrow(ch.z3));
+      break;
+    case Part::C:
+      // kSigmaNone is a value of its own here, not a clamped number.
+      le::storeI16(&f.data[2], ch.sigma == kSigmaNone ? kSigmaNone : narrow(ch.sigma));
+      le::storeI16(&f.data[4], narrow(ch.u));
+      le::storeU16(&f.data[6], set.sample_index);
+      break;
   }
+  e2e::protect(e2e::Config{dataIdOf(f.id), 1U}, state_[slot], f);
 }
 
 TelemetryReceiver::Result TelemetryReceiver::onFrame(const CanFrame& f) noexcept {

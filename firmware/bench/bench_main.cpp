@@ -258,7 +258,8 @@ int run() {
   Line().str("auv-bench: scalar=").str(kScalarName).str(" board=").str(hal::boardName()).end();
   Line().str("info: sizeof TrackingController=")
       .dec(static_cast<std::uint32_t>(sizeof(TrackingController<Scalar>)))
-      .str(" ControlTask=").dec(static_cast<std::uint32_t>(sizeof(app::ControlTask<Scalar>))).end();
+      .str(" ControlTask=").dec(static_cast<std::uint32_t>(sizeof(app::ControlTask<Scalar>)))
+      .str(" TaskStore=").dec(static_cast<std::uint32_t>(sizeof(app::TaskStore<Scalar>))).end();
   {
     const std::uint32_t at = g_intervals;
     const Mark mark;

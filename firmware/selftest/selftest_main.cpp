@@ -102,6 +102,7 @@ int run() {
   line.str("info: sizeof TrackingController=")
       .dec(static_cast<std::uint32_t>(sizeof(TrackingController<Scalar>)))
       .str(" ControlTask=").dec(static_cast<std::uint32_t>(sizeof(app::ControlTask<Scalar>)))
+      .str(" TaskStore=").dec(static_cast<std::uint32_t>(sizeof(app::TaskStore<Scalar>)))
       .str(" Replay=").dec(static_cast<std::uint32_t>(sizeof(Replay<Scalar>))).end();
   if (!pass(g_replay, "s", "digest:", line)) return 1;
   if (!pass(g_vehicle, "v", "digest-vehicle:", line)) return 1;

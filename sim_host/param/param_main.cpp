@@ -206,7 +206,7 @@ template <class T>
 class SimLink final : public Link {
  public:
   SimLink(const auv::sim::Scenario& sc, const app::TaskConfig<T>& cfg, bool armed)
-      : cfg_(cfg), armed_(armed), supervisor_(planOf(sc, armed)), task_(bus_.endpoint(1), cfg_) {
+      : cfg_(cfg), armed_(armed), supervisor_(planOf(sc, armed)), store_(cfg_), task_(bus_.endpoint(1), store_) {
     if (!task_.start(now_us_)) {
       std::fprintf(stderr, "auv-param: error: the simulated control task did not start\n");
       std::exit(kExitBadInput);
@@ -277,6 +277,7 @@ class SimLink final : public Link {
   app::TaskConfig<T> cfg_;
   bool armed_;
   auv::sim::SupervisorNode supervisor_;
+  app::TaskStore<T> store_;
   app::ControlTask<T> task_;
   proto::NavEncoder nav_;
   proto::ParamRequestEncoder enc_;

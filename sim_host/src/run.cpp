@@ -112,7 +112,8 @@ CaseResult runTyped(const Scenario& sc, LawKind law, ScalarKind scalar, IFrameTa
   // (auv-replay) injects the same faults again and gives the same commands.
   hal::ICanBus& plant_port = bus.endpoint(0);
   TappedBus ctl_port(bus.endpoint(1), tap, now_us);
-  app::ControlTask<T> task(ctl_port, taskConfigFromScenario<T>(sc, law));
+  app::TaskStore<T> store(taskConfigFromScenario<T>(sc, law));
+  app::ControlTask<T> task(ctl_port, store);
   PlantNode node(sc);
   // The supervisor arms the controller with the first sample and sends its heartbeat
   // (docs/supervision.md): its frames follow each instant's navigation frames.

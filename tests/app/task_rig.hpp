@@ -97,7 +97,8 @@ struct Rig {
 
   hal::MemoryCanBus<2, 64> bus;
   app::TaskConfig<double> cfg;
-  app::ControlTask<double> task{bus.endpoint(1), cfg};
+  app::TaskStore<double> store{cfg};
+  app::ControlTask<double> task{bus.endpoint(1), store};
   NavSender nav;
   proto::ThrusterCommandAssembler esc{static_cast<std::uint8_t>(kNumThrusters)};
   proto::StatusReceiver monitor;

@@ -281,7 +281,8 @@ TEST(FreshnessConfig, ParametersThatDisagreeAreRejected) {
   hal::MemoryCanBus<2, 64> bus;
   app::TaskConfig<double> cfg = app::defaultTaskConfig<double>(LawKind::kNtsm);
   cfg.max_latency_periods = 2;  // with a 3-period timeout
-  app::ControlTask<double> task(bus.endpoint(1), cfg);
+  app::TaskStore<double> store(cfg);
+  app::ControlTask<double> task(bus.endpoint(1), store);
   CHECK_FALSE(task.start(0));
 }
 

@@ -44,10 +44,11 @@ proto::NavSampleRaw at(std::uint16_t k, std::int32_t dx = 0, std::int16_t theta 
 }
 
 struct Rig {
-  explicit Rig(const app::TaskConfig<double>& c) : cfg(c), task(bus.endpoint(1), cfg) {}
+  explicit Rig(const app::TaskConfig<double>& c) : cfg(c), store(cfg), task(bus.endpoint(1), store) {}
 
   hal::MemoryCanBus<2, 64> bus;
   app::TaskConfig<double> cfg;
+  app::TaskStore<double> store;
   app::ControlTask<double> task;
   proto::NavEncoder nav;
   proto::ThrusterCommandAssembler esc{static_cast<std::uint8_t>(kNumThrusters)};

@@ -28,7 +28,8 @@ int main() {
   std::cout << "helix at t = 0: x = " << r.r(0) << " m, y = " << r.r(1) << " m\n";
 
   auv::hal::MemoryCanBus<2, 16> bus;
-  auv::app::ControlTask<double> task(bus.endpoint(1), auv::app::defaultTaskConfig<double>(auv::LawKind::kNtsm));
+  auv::app::TaskStore<double> store(auv::app::defaultTaskConfig<double>(auv::LawKind::kNtsm));
+  auv::app::ControlTask<double> task(bus.endpoint(1), store);
   if (!task.start(0)) return EXIT_FAILURE;
 
   const bool ok = m.rows() == 3 && m.cols() == 4 && r.r(0) == 5.0 && r.r(1) == 15.0;

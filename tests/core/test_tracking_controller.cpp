@@ -315,6 +315,38 @@ void checkResetReinitialisesWithoutKick(double tol) {
     DOUBLES_EQUAL_TEXT(0.0, static_cast<double>(out_a2.u_virtual(i)), tol, ScalarInfo<T>::kName);
 }
 
+// reconfigure(cfg) is the same as a controller built from cfg: after a history under another
+// law, other gains and another observer bandwidth, both give the same bits on the same samples.
+template <class T>
+void checkReconfigureEqualsNewController(LawKind from, LawKind to) {
+  ControllerConfig<T> first = auv::paperControllerConfig<T>(from);
+  ControllerConfig<T> second = auv::paperControllerConfig<T>(to);
+  second.observer_bw_rad_s = static_cast<T>(7);
+  second.ntsm[2].beta = static_cast<T>(static_cast<double>(second.ntsm[2].beta) * 1.5);
+  second.ladrc[1].wc_rad_s = static_cast<T>(static_cast<double>(second.ladrc[1].wc_rad_s) * 0.5);
+  second.pitch_limit_rad = static_cast<T>(1.2);
+  second.inertia.m22 = static_cast<T>(static_cast<double>(second.inertia.m22) * 1.3);
+  auto sampleAt = [](int k) {
+    Vec5d eta;
+    eta << 0.3 * std::sin(0.05 * k), 0.2 * k * 0.01, 1.0 - 0.01 * k, 0.1 * std::cos(0.07 * k), 3.0 + 0.02 * k;
+    return eta;
+  };
+  TrackingController<T> a(first);
+  for (int k = 0; k < 40; ++k) (void)a.update(measure<T>(sampleAt(k)), hold<T>(sampleAt(k) * 1.1));
+  a.reconfigure(second);
+  TrackingController<T> b(second);
+  for (int k = 40; k < 80; ++k) {
+    const ControlOutput<T> oa = a.update(measure<T>(sampleAt(k)), hold<T>(sampleAt(k) * 0.9));
+    const ControlOutput<T> ob = b.update(measure<T>(sampleAt(k)), hold<T>(sampleAt(k) * 0.9));
+    CHECK_EQUAL_TEXT(ob.status, oa.status, ScalarInfo<T>::kName);
+    for (int i = 0; i < 5; ++i) {
+      CHECK_TEXT(ob.u_virtual(i) == oa.u_virtual(i), ScalarInfo<T>::kName);
+      CHECK_TEXT(ob.tau(i) == oa.tau(i), ScalarInfo<T>::kName);
+      CHECK_TEXT(b.observer(std::size_t(i)).z3() == a.observer(std::size_t(i)).z3(), ScalarInfo<T>::kName);
+    }
+  }
+}
+
 }  // namespace
 
 TEST_GROUP(TrackingController){};
@@ -387,4 +419,14 @@ TEST(TrackingController, ResetReinitialisesObserversWithoutThrustKickDouble) {
 
 TEST(TrackingController, ResetReinitialisesObserversWithoutThrustKickFloat) {
   checkResetReinitialisesWithoutKick<float>(1e-5);
+}
+
+TEST(TrackingController, ReconfigureIsANewControllerInPlaceDouble) {
+  checkReconfigureEqualsNewController<double>(LawKind::kLadrc, LawKind::kNtsm);
+  checkReconfigureEqualsNewController<double>(LawKind::kNtsm, LawKind::kPid);
+}
+
+TEST(TrackingController, ReconfigureIsANewControllerInPlaceFloat) {
+  checkReconfigureEqualsNewController<float>(LawKind::kNtsm, LawKind::kLadrc);
+  checkReconfigureEqualsNewController<float>(LawKind::kPid, LawKind::kNtsm);
 }

@@ -65,7 +65,7 @@ template <class T>
 class Harness {
  public:
   Harness(LawKind law, const char* scalar)
-      : cfg_(app::withoutSupervisor(app::defaultTaskConfig<T>(law))), task_(bus_.endpoint(1), cfg_), scalar_(scalar) {}
+      : cfg_(app::withoutSupervisor(app::defaultTaskConfig<T>(law))), store_(cfg_), task_(bus_.endpoint(1), store_), scalar_(scalar) {}
 
   void run(Input& in) {
     AUV_FUZZ_CHECK(task_.start(now_), "start", "%s: start() refused the default configuration", scalar_);
@@ -268,6 +268,7 @@ class Harness {
 
   hal::MemoryCanBus<2, kQueueDepth> bus_;
   app::TaskConfig<T> cfg_;
+  app::TaskStore<T> store_;
   app::ControlTask<T> task_;
   const char* scalar_;
   proto::NavEncoder enc_;

@@ -27,7 +27,8 @@ template <class T>
 std::uint32_t runWithoutHeap(LawKind law) {
   hal::MemoryCanBus<2, 64> bus;
   app::TaskConfig<T> cfg = app::defaultTaskConfig<T>(law);
-  app::ControlTask<T> task(bus.endpoint(1), cfg);
+  app::TaskStore<T> store(cfg);
+  app::ControlTask<T> task(bus.endpoint(1), store);
   proto::NavEncoder nav;
   proto::SupCmdEncoder sup;  // the supervisor arms with sample 0 and sends its heartbeat
   // The supervisor's mission: the configured helix, converted on the host before the scope.

@@ -178,3 +178,29 @@ TEST(Telemetry, APartCOfAnotherSampleUnderTheSameCounterIsRejected) {
   CHECK(rx.onFrame(forged) == TelemetryReceiver::Result::Rejected);
   CHECK(rx.onFrame(frames[5]) == TelemetryReceiver::Result::Added);  // the real one still fits
 }
+
+TEST(Telemetry, FrameByFrameEncodingGivesTheBitsOfTheWholeSetAndASlotPastTheEndIsTheLast) {
+  TelemetryEncoder single;
+  for (int k = 0; k < 20; ++k) {
+    const SetRaw set = sampleSet(static_cast<std::uint16_t>(3 * k), k);
+    enc.encode(set, frames);
+    for (std::size_t slot = 0; slot < kFrameCount; ++slot) {
+      CanFrame f;
+      single.encodeFrame(set, slot, f);
+      LONGS_EQUAL(frames[slot].id, f.id);
+      LONGS_EQUAL(frames[slot].len, f.len);
+      LONGS_EQUAL(frames[slot].flags, f.flags);
+      MEMCMP_EQUAL(frames[slot].data, f.data, sizeof f.data);
+    }
+  }
+  // Out of range: the last slot (TlmPsiC), with that slot's own next counter.
+  CanFrame last;
+  CanFrame past;
+  TelemetryEncoder a;
+  TelemetryEncoder b;
+  const SetRaw set = sampleSet(9, 1);
+  a.encodeFrame(set, kFrameCount - 1U, last);
+  b.encodeFrame(set, kFrameCount + 7U, past);
+  LONGS_EQUAL(idOf(kChannels - 1U, Part::C), past.id);
+  MEMCMP_EQUAL(last.data, past.data, sizeof past.data);
+}

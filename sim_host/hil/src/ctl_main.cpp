@@ -171,7 +171,8 @@ int run(const Options& o, const sim::Scenario& sc) {
   hal::PosixMonotonicClock clock;
   const app::TaskConfig<T> cfg = sim::taskConfigFromScenario<T>(sc, o.law);
   RebasedDeadlineBus lockstep_bus(bus);
-  app::ControlTask<T> task(o.realtime ? static_cast<hal::ICanBus&>(bus) : lockstep_bus, cfg);
+  app::TaskStore<T> store(cfg);
+  app::ControlTask<T> task(o.realtime ? static_cast<hal::ICanBus&>(bus) : lockstep_bus, store);
   const std::uint64_t t0 = clock.nowUs();
   if (!task.start(o.realtime ? t0 : 0)) {
     std::fprintf(stderr, "auv-ctl: error: the control task did not start (vehicle description or "

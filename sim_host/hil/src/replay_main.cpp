@@ -105,7 +105,8 @@ int run(const Options& o, const sim::Scenario& sc, const std::vector<host::Candu
   hal::ICanBus& nav_port = bus.endpoint(0);
   hal::ICanBus& ctl_port = bus.endpoint(1);
   const app::TaskConfig<T> cfg = sim::taskConfigFromScenario<T>(sc, o.law);
-  app::ControlTask<T> task(ctl_port, cfg);
+  app::TaskStore<T> store(cfg);
+  app::ControlTask<T> task(ctl_port, store);
   if (!task.start(0)) {
     std::fprintf(stderr, "auv-replay: error: the control task did not start with this scenario\n");
     return kExitMismatch;

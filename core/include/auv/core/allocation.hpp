@@ -68,7 +68,9 @@ class ThrustAllocator {
       t_(4, c) = s.pos_x_m * s.dir_y - s.pos_y_m * s.dir_x;  // (r x d)_z
       limit_(c) = s.max_force_n;
     }
-    Eigen::Matrix<T, 5, 5> a = t_ * t_.transpose();
+    // noalias(): the products are written in place, not through a temporary on the stack.
+    Eigen::Matrix<T, 5, 5> a;
+    a.noalias() = t_ * t_.transpose();
     Eigen::Matrix<T, 5, 5> inv = Eigen::Matrix<T, 5, 5>::Identity();
     T scale_ref = T(0);
     for (Eigen::Index r = 0; r < 5; ++r) scale_ref = Math<T>::max(scale_ref, Math<T>::abs(a(r, r)));
@@ -89,7 +91,7 @@ class ThrustAllocator {
         inv.row(r) -= f * inv.row(col);
       }
     }
-    pinv_ = t_.transpose() * inv;
+    pinv_.noalias() = t_.transpose() * inv;
     ok_ = true;
     return AllocStatus::kOk;
   }

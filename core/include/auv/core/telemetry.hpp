@@ -76,6 +76,10 @@ class TelemetryEncoder {
   /// this order. A reserved raw value (-2^31 in Ref or Z1, -32768 in Z2, Z3 or U) is sent as the
   /// field's minimum instead. Cannot fail.
   void encode(const SetRaw& set, CanFrame (&frames)[kFrameCount]) noexcept;
+  /// Frame `slot` (0..14, the order of encode()) of the set alone, the same bits as encode()'s
+  /// frames[slot] (each slot has its own alive counter): for a sender that pushes each frame as
+  /// it is made, without 15 frames on its stack. A slot above 14 is taken as 14.
+  void encodeFrame(const SetRaw& set, std::size_t slot, CanFrame& frame) noexcept;
 
  private:
   e2e::ProtectState state_[kFrameCount]{};

@@ -80,6 +80,20 @@ class TrackingController {
     reset();
   }
 
+  /// The same as assigning TrackingController(cfg), built in place: no copy of the whole
+  /// controller (about 1 KiB) passes through the stack. Every state is forgotten (reset()).
+  void reconfigure(const ControllerConfig<T>& cfg) {
+    cfg_ = cfg;
+    gains_ = lesoGainsZoh(cfg.observer_bw_rad_s, cfg.period_s);
+    for (std::size_t i = 0; i < kNumChannels; ++i) {
+      leso_[i] = Leso<T>(gains_);
+      ntsm_[i] = NtsmLaw<T>(cfg.ntsm[i]);
+      ladrc_[i] = LadrcLaw<T>(cfg.ladrc[i]);
+      pid_[i] = PidLaw<T>(cfg.pid[i], cfg.period_s);
+    }
+    reset();
+  }
+
   /// Forget all state. The next update() initialises every observer from its measurement
   /// (z = [y, 0, 0]) and assumes zero applied control, so a restart gives no thrust kick from
   /// stale estimates.

@@ -85,7 +85,8 @@ class LockstepDeadlineBus final : public hal::ICanBus {
 hal::IMonotonicClock& g_clock = board::boardClock();
 hal::CanpsBus<hal::CanpsMmio> g_can(hal::CanpsMmio(board::kCan0Base), g_clock);
 LockstepDeadlineBus g_lockstep_bus(g_can);
-app::ControlTask<Scalar> g_task(AUV_FW_LOCKSTEP != 0 ? static_cast<hal::ICanBus&>(g_lockstep_bus) : g_can, fwConfig());
+app::TaskStore<Scalar> g_store(fwConfig());
+app::ControlTask<Scalar> g_task(AUV_FW_LOCKSTEP != 0 ? static_cast<hal::ICanBus&>(g_lockstep_bus) : g_can, g_store);
 host::LockstepFeeder<Scalar> g_feeder(g_task, fwConfig().period_us);
 
 void printSummary(const char* why, std::uint64_t frames, std::uint64_t errors) {

@@ -66,6 +66,7 @@
 #include "auv/app/scalar_io.hpp"
 #include "auv/app/supervisor.hpp"
 #include "auv/app/task_config.hpp"
+#include "auv/app/task_store.hpp"
 #include "auv/app/telemetry_source.hpp"
 #include "auv/core/paper_params.hpp"
 #include "auv/core/protocol.hpp"
@@ -109,15 +110,18 @@ class ControlTask {
  public:
   using Allocator = ThrustAllocator<T, kNumThrusters>;
 
-  ControlTask(hal::ICanBus& bus, const TaskConfig<T>& cfg)
+  /// store: the task's cold storage (task_store.hpp), built from the configuration the task
+  /// starts with; it must outlive the task and serve no other task.
+  ControlTask(hal::ICanBus& bus, TaskStore<T>& store)
       : bus_(bus),
-        fresh_(freshnessOf(cfg)),
-        assembler_(maxCounterStep(freshnessOf(cfg))),
-        sup_(cfg.supervision),
-        ctl_(cfg.controller),
-        cfg_(cfg),
-        traj_(cfg.reference, cfg.reference_period_s),
-        mission_(cfg.reference_period_s) {
+        fresh_(freshnessOf(store.cfg)),
+        assembler_(maxCounterStep(freshnessOf(store.cfg))),
+        sup_(store.cfg.supervision),
+        ctl_(store.cfg.controller),
+        cfg_(store.cfg),
+        traj_(store.traj),
+        mission_(store.mission),
+        params_(store.params) {
     last_ref_ = traj_.sampleStep(0);
   }
 
@@ -450,7 +454,7 @@ class ControlTask {
     if ((r.changed & param_change::kLaws) != 0U) ctl_.setLawGains(cfg_.controller);
     // Refused while flying (parameters.hpp): new observer gains restart the observers, which
     // the next Arm does anyway.
-    if ((r.changed & param_change::kObserver) != 0U) ctl_ = TrackingController<T>(cfg_.controller);
+    if ((r.changed & param_change::kObserver) != 0U) ctl_.reconfigure(cfg_.controller);
     if ((r.changed & param_change::kFreshness) != 0U) {
       fresh_.reconfigure(freshnessOf(cfg_));
       assembler_.setMaxDeltaCounter(maxCounterStep(freshnessOf(cfg_)));
@@ -476,9 +480,13 @@ class ControlTask {
   void sendTelemetry(std::uint64_t now_us) {
     last_tlm_us_ = now_us;
     telemetry_steps_ = steps_run_;
-    CanFrame frames[proto::tlm::kFrameCount];
-    tlm_enc_.encode(telemetrySet(ctl_, last_ref_, last_.sample_index), frames);
-    for (const CanFrame& f : frames) (void)push(f, now_us);
+    // Frame by frame: a whole set of frames would be 240 bytes of this call's stack.
+    const proto::tlm::SetRaw set = telemetrySet(ctl_, last_ref_, last_.sample_index);
+    for (std::size_t slot = 0; slot < proto::tlm::kFrameCount; ++slot) {
+      CanFrame f;
+      tlm_enc_.encodeFrame(set, slot, f);
+      (void)push(f, now_us);
+    }
   }
 
   void enterFailsafe(std::uint64_t now_us) {
@@ -599,8 +607,8 @@ class ControlTask {
   }
 
   // Member order: what every step touches first, so that it lies within the short load/store
-  // offsets of the target (Thumb-2 VLDR/VSTR reach 1020 bytes); the configuration, the
-  // trajectories and the mission's storage, read rarely or through their own pointers, last.
+  // offsets of the target (Thumb-2 VLDR/VSTR reach 1020 bytes); the references into the
+  // cold storage last.
   hal::ICanBus& bus_;
   StepInfo<T> last_{};
   ReferenceSample<T> last_ref_{};     ///< reference of the last step
@@ -640,10 +648,11 @@ class ControlTask {
   std::uint64_t pending_us_ = 0;
   ReferenceSample<T> hold_ref_{};     ///< the held reference in Hold
   proto::tlm::TelemetryEncoder tlm_enc_;
-  TaskConfig<T> cfg_;
-  HelixTrajectory<T> traj_;
-  MissionLink<T> mission_;
-  ParamServer<T> params_;
+  // The cold storage (task_store.hpp), through references: a step reads a few of its words.
+  TaskConfig<T>& cfg_;
+  const HelixTrajectory<T>& traj_;
+  MissionLink<T>& mission_;
+  ParamServer<T>& params_;
 };
 
 }  // namespace auv::app

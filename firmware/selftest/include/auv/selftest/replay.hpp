@@ -34,7 +34,7 @@ class Replay {
   /// The paper's controller (NTSM-ADRDC) on the default vehicle.
   Replay() : Replay(app::withoutSupervisor(app::defaultTaskConfig<T>(LawKind::kNtsm))) {}
   /// Any configuration of the task (the self-test's second pass: another law and vehicle).
-  explicit Replay(const app::TaskConfig<T>& cfg) : cfg_(cfg), task_(bus_.endpoint(1), cfg_), thr_(6) {}
+  explicit Replay(const app::TaskConfig<T>& cfg) : cfg_(cfg), store_(cfg_), task_(bus_.endpoint(1), store_), thr_(6) {}
   Replay(const Replay&) = delete;
   Replay& operator=(const Replay&) = delete;
 
@@ -100,6 +100,7 @@ class Replay {
   }
 
   app::TaskConfig<T> cfg_;
+  app::TaskStore<T> store_;
   Bus bus_;
   app::ControlTask<T> task_;
   proto::NavEncoder nav_;

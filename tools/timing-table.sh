@@ -12,8 +12,9 @@
 #     weighted by the Cortex-M4 / Cortex-M3 TRM cycle table, zero-wait-state memory; docs/cycles.md)
 #     and its µs at 168 MHz (M4F) / 72 MHz (M3), of the recorded case's mean and of the WCET bound,
 #     for m4f-float and m3-q16.16;
-#   - tools/stack-usage.py on each image: worst-case stack of ControlTask::onFrame (the whole
-#     step from received frame to sent frames) and of TrackingController::update;
+#   - tools/stack-usage.py on each image: worst-case stack of ControlTask::onFrame (any frame:
+#     the deepest is a MisData frame completing a mission), of the control step below it
+#     (ControlTask::runStep), of ControlTask::onTick and of TrackingController::update;
 #   - arm-none-eabi-size of each self-test and benchmark image (flash = text + data,
 #     RAM = data + bss, including the 16 KiB main stack reserve);
 #   - sizeof(TrackingController<T>), sizeof(ControlTask<T>) and sizeof(TaskStore<T>) as the
@@ -64,7 +65,9 @@ for entry in "${images[@]}"; do
   python3 tests/target/bench_report.py "$work/$label.out" "$work/$label.insn" --core "$core" --check --json \
     >"$work/$label.bench.json"
   python3 tools/stack-usage.py "$img" --json \
-    --root 'Replay<.*>::feed' --root 'TrackingController<.*>::(update|step|stepInto)\(' >"$work/$label.stack.json"
+    --root 'Replay<.*>::feed' --root 'TrackingController<.*>::(update|step|stepInto)\(' \
+    --root 'ControlTask<.*>::runStep\(.*, unsigned long long, unsigned long long\)' \
+    --root 'ControlTask<.*>::onTick' >"$work/$label.stack.json"
   arm-none-eabi-size -B "$img" | awk 'NR==2{print $1, $2, $3}' >"$work/$label.size"
 done
 for p in m4f m3; do
@@ -111,10 +114,12 @@ for l in labels:
     s = json.load(open(os.path.join(work, l + ".stack.json")))
     r = {}
     for x in s["roots"]:  # update() is a forwarder to step() where GCC keeps step() out of line
-        k = "feed" if "feed" in x["root"] else "update"
+        k = next(n for n in ("feed", "runStep", "onTick", "update") if n in x["root"])
         r[k] = max(r.get(k) or 0, x["bytes"] or 0)
     add("worst-case stack, ControlTask::onFrame / TrackingController::update, bytes", l,
         "%s / %s" % (r.get("feed"), r.get("update")), "<= 512", "static (objdump call graph)")
+    add("  worst-case stack, ControlTask::runStep (the step below onFrame) / ControlTask::onTick, bytes",
+        l, "%s / %s" % (r.get("runStep"), r.get("onTick")), "", "static (objdump call graph)")
 for l in labels:
     t, d, bss = map(int, open(os.path.join(work, l + ".size")).read().split())
     add("bench image flash / RAM (incl. 16 KiB stack), bytes", l, "%d / %d" % (t + d, d + bss), "", "arm-none-eabi-size")

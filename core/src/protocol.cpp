@@ -128,24 +128,32 @@ void NavEncoder::encode(const NavSampleRaw& s, CanFrame (&frames)[kNavFrameCount
   }
 }
 
+std::size_t ThrusterCommandEncoder::frameCount(const ThrusterCommandRaw& cmd) noexcept {
+  const std::size_t count = cmd.count < kMaxThrusters ? cmd.count : kMaxThrusters;
+  return (count + 1U) / 2U;
+}
+
 std::size_t ThrusterCommandEncoder::encode(const ThrusterCommandRaw& cmd,
                                            CanFrame (&frames)[kThrusterFrameMax]) noexcept {
-  const std::size_t count = cmd.count < kMaxThrusters ? cmd.count : kMaxThrusters;
-  const std::size_t n = (count + 1U) / 2U;
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto m = static_cast<Message>(kThrFirst + i);
-    CanFrame& f = frames[i];
-    f = blankFrame(m);
-    for (std::size_t k = 0; k < 2U; ++k) {
-      const std::size_t t = 2U * i + k;
-      const std::int16_t v = t < count ? clampRaw(cmd.cmd[t], kThrusterRawMin, kThrusterRawMax)
-                                       : static_cast<std::int16_t>(0);
-      le::storeI16(&f.data[2U + 2U * k], v);
-    }
-    le::storeU16(&f.data[6], cmd.sample_index);
-    protectAs(m, state_[i], f);
-  }
+  const std::size_t n = frameCount(cmd);
+  for (std::size_t i = 0; i < n; ++i) encodeFrame(cmd, i, frames[i]);
   return n;
+}
+
+void ThrusterCommandEncoder::encodeFrame(const ThrusterCommandRaw& cmd, std::size_t i, CanFrame& f) noexcept {
+  const std::size_t count = cmd.count < kMaxThrusters ? cmd.count : kMaxThrusters;
+  const std::size_t n = frameCount(cmd);
+  if (i >= n) i = n == 0U ? 0U : n - 1U;
+  const auto m = static_cast<Message>(kThrFirst + i);
+  f = blankFrame(m);
+  for (std::size_t k = 0; k < 2U; ++k) {
+    const std::size_t t = 2U * i + k;
+    const std::int16_t v = t < count ? clampRaw(cmd.cmd[t], kThrusterRawMin, kThrusterRawMax)
+                                     : static_cast<std::int16_t>(0);
+    le::storeI16(&f.data[2U + 2U * k], v);
+  }
+  le::storeU16(&f.data[6], cmd.sample_index);
+  protectAs(m, state_[i], f);
 }
 
 void StatusEncoder::encodeStatus(const ControllerStatus& s, CanFrame& f) noexcept {

@@ -482,6 +482,31 @@ TEST(ThrusterCommands, BadCrcAndMismatchedIndicesAreDropped) {
   LONGS_EQUAL(1, asmb.counters().incomplete);
 }
 
+TEST(ThrusterCommands, FrameByFrameEncodingGivesTheBitsOfTheWholeSet) {
+  proto::ThrusterCommandEncoder single;
+  for (std::uint8_t count = 0; count <= 9; ++count) {
+    for (std::uint16_t k = 0; k < 17; ++k) {
+      auto cmd = command(count, static_cast<std::uint16_t>(100 + k));
+      cmd.cmd[0] = static_cast<std::int16_t>(9000 - 700 * k);  // clamped above 8191 at first
+      const std::size_t n = enc.encode(cmd, f);
+      UNSIGNED_LONGS_EQUAL(n, proto::ThrusterCommandEncoder::frameCount(cmd));
+      for (std::size_t i = 0; i < n; ++i) {
+        CanFrame g;
+        single.encodeFrame(cmd, i, g);
+        UNSIGNED_LONGS_EQUAL(f[i].id, g.id);
+        UNSIGNED_LONGS_EQUAL(f[i].len, g.len);
+        MEMCMP_EQUAL(f[i].data, g.data, sizeof g.data);
+      }
+    }
+  }
+  // Past the set: its last frame (ThrCmd45 of six thrusters), never a frame of another id.
+  CanFrame g;
+  single.encodeFrame(command(6, 1), 7, g);
+  UNSIGNED_LONGS_EQUAL(0x122, g.id);
+  single.encodeFrame(command(0, 1), 3, g);
+  UNSIGNED_LONGS_EQUAL(0x120, g.id);
+}
+
 TEST_GROUP(ControllerStatus) {
   proto::StatusEncoder enc;
   proto::StatusReceiver rx;

@@ -327,6 +327,14 @@ class ThrusterCommandEncoder {
   [[nodiscard]] std::size_t encode(const ThrusterCommandRaw& cmd,
                                    CanFrame (&frames)[kThrusterFrameMax]) noexcept;
 
+  /// The number of frames encode() fills for cmd: ceil(min(count, 8) / 2).
+  [[nodiscard]] static std::size_t frameCount(const ThrusterCommandRaw& cmd) noexcept;
+
+  /// Frame i of the set alone, the same bits as encode()'s frames[i] (each frame has its own
+  /// alive counter): for a sender that pushes each frame as it is made. i must be below
+  /// frameCount(cmd); a larger i is taken as the last frame of the set (the first if none).
+  void encodeFrame(const ThrusterCommandRaw& cmd, std::size_t i, CanFrame& frame) noexcept;
+
  private:
   e2e::ProtectState state_[kThrusterFrameMax]{};
 };

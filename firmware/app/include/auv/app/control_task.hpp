@@ -559,9 +559,13 @@ class ControlTask {
   }
 
   void sendCommands(const proto::ThrusterCommandRaw& cmd, std::uint64_t now_us) {
-    CanFrame frames[proto::kThrusterFrameMax];
-    const std::size_t n = thr_enc_.encode(cmd, frames);
-    for (std::size_t i = 0; i < n; ++i) push(frames[i], now_us);
+    // Frame by frame, as telemetry: no whole set of frames on the step's stack.
+    const std::size_t n = proto::ThrusterCommandEncoder::frameCount(cmd);
+    for (std::size_t i = 0; i < n; ++i) {
+      CanFrame f;
+      thr_enc_.encodeFrame(cmd, i, f);
+      push(f, now_us);
+    }
   }
 
   void sendStatus(std::uint64_t now_us) {

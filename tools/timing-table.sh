@@ -114,7 +114,7 @@ for l in labels:
     s = json.load(open(os.path.join(work, l + ".stack.json")))
     r = {}
     for x in s["roots"]:  # update() is a forwarder to step() where GCC keeps step() out of line
-        k = next(n for n in ("feed", "runStep", "onTick", "update") if n in x["root"])
+        k = next((n for n in ("feed", "runStep", "onTick") if n in x["root"]), "update")
         r[k] = max(r.get(k) or 0, x["bytes"] or 0)
     add("worst-case stack, ControlTask::onFrame / TrackingController::update, bytes", l,
         "%s / %s" % (r.get("feed"), r.get("update")), "<= 512", "static (objdump call graph)")

@@ -208,6 +208,20 @@ struct Planned {
   Vec5<T> u = Vec5<T>::Constant(T(0));
   T v0{0}, v1{0}, vp{0}, a{0}, t1{0}, t12{0}, d1{0};
   HelixParams<T> helix{};
+
+  /// Back to the values above, in place (an assignment from Planned{} builds the whole
+  /// temporary on the stack first).
+  void clear() {
+    kind = SegmentKind::Hold;
+    start_s = duration_s = T(0);
+    r0.setZero();
+    rd0.setZero();
+    r1.setZero();
+    rd1.setZero();
+    u.setZero();
+    v0 = v1 = vp = a = t1 = t12 = d1 = T(0);
+    helix = HelixParams<T>{};
+  }
 };
 
 template <class T>
@@ -321,13 +335,22 @@ MissionError planHelix(const Segment<T>& s, Planned<T>& p) {
   using M = Math<T>;
   const HelixParams<T>& h = s.helix;
   if (!positiveAtMost(s.duration_s, B::kMaxSegmentDuration)) return MissionError::DurationOutOfRange;
-  const HelixTrajectory<T> traj(h);
-  const ReferenceSample<T> a = traj.sample(T(0));
-  const ReferenceSample<T> b = traj.sample(s.duration_s);
+  {
+    // The two ends, one sample at a time (each sample is 60 bytes of stack).
+    const HelixTrajectory<T> traj(h);
+    {
+      const ReferenceSample<T> a = traj.sample(T(0));
+      p.r0 = a.r;
+      p.rd0 = a.rd;
+    }
+    const ReferenceSample<T> b = traj.sample(s.duration_s);
+    p.r1 = b.r;
+    p.rd1 = b.rd;
+  }
   // Every point of the circle: |c| + |R| per horizontal axis; depth and heading are monotonic,
   // so their two ends bound them.
   const T ra = M::abs(h.radius_m);
-  Vec5<T> lo = a.r, hi = b.r;
+  Vec5<T> lo = p.r0, hi = p.r1;
   lo(0) = M::abs(h.center_x_m) + ra;
   lo(1) = M::abs(h.center_y_m) + ra;
   hi(0) = lo(0);
@@ -344,10 +367,6 @@ MissionError planHelix(const Segment<T>& s, Planned<T>& p) {
     return MissionError::AngularRateOutOfRange;
   p.helix = h;
   p.duration_s = s.duration_s;
-  p.r0 = a.r;
-  p.rd0 = a.rd;
-  p.r1 = b.r;
-  p.rd1 = b.rd;
   return MissionError::None;
 }
 
@@ -424,10 +443,17 @@ MissionError planLine(const Segment<T>& s, const Vec5<T>& start, Planned<T>& p) 
   return MissionError::None;
 }
 
+/// Where the segment before ends: what the next one must join (40 bytes, not a whole Planned).
+template <class T>
+struct JoinPoint {
+  Vec5<T> r1 = Vec5<T>::Constant(T(0));
+  Vec5<T> rd1 = Vec5<T>::Constant(T(0));
+};
+
 /// Plans segment s after prev (null for the first), starting at start_s. Joins checked here.
 template <class T>
-MissionError plan(const Segment<T>& s, const Planned<T>* prev, T start_s, Planned<T>& p) {
-  p = Planned<T>{};
+MissionError plan(const Segment<T>& s, const JoinPoint<T>* prev, T start_s, Planned<T>& p) {
+  p.clear();
   p.kind = s.kind;
   p.start_s = start_s;
   MissionError e = MissionError::None;
@@ -453,18 +479,20 @@ MissionError plan(const Segment<T>& s, const Planned<T>* prev, T start_s, Planne
 }  // namespace detail
 
 /// Checks a mission against every rule (docs/missions.md); the first rule broken wins, segment
-/// by segment in order. Uses two planned segments of stack, nothing else.
+/// by segment in order. Uses one planned segment and the join point before it of stack, nothing
+/// else.
 template <class T>
 Verdict validate(const Mission<T>& m) noexcept {
   if (m.size() == 0U) return {MissionError::NoSegments, 0};
   if (m.size() > kMaxSegments) return {MissionError::TooManySegments, 0};
-  detail::Planned<T> buf[2];
+  detail::Planned<T> cur;
+  detail::JoinPoint<T> join;
   T start(0);
   for (std::size_t i = 0; i < m.size(); ++i) {
-    detail::Planned<T>& cur = buf[i % 2U];
-    const detail::Planned<T>* prev = i == 0U ? nullptr : &buf[(i + 1U) % 2U];
-    const MissionError e = detail::plan(m[i], prev, start, cur);
+    const MissionError e = detail::plan(m[i], i == 0U ? nullptr : &join, start, cur);
     if (e != MissionError::None) return {e, static_cast<std::uint8_t>(i)};
+    join.r1 = cur.r1;
+    join.rd1 = cur.rd1;
     start = start + cur.duration_s;
     if (!(start <= detail::Bounds<T>::kMaxMissionDuration))
       return {MissionError::MissionTooLong, static_cast<std::uint8_t>(i)};
@@ -489,9 +517,12 @@ class MissionTrajectory final : public ITrajectory<T> {
     const Verdict v = validate(m);
     if (!v.ok()) return v;
     T start(0);
+    detail::JoinPoint<T> join;
     for (std::size_t i = 0; i < m.size(); ++i) {
       // Deterministic: the same planning validate() just passed.
-      (void)detail::plan(m[i], i == 0U ? nullptr : &seg_[i - 1U], start, seg_[i]);
+      (void)detail::plan(m[i], i == 0U ? nullptr : &join, start, seg_[i]);
+      join.r1 = seg_[i].r1;
+      join.rd1 = seg_[i].rd1;
       start = start + seg_[i].duration_s;
     }
     count_ = m.size();

@@ -318,6 +318,78 @@ TEST(FreshnessConfig, ClockStepsAreExactAcrossTwoToTheThirtyTwoMicroseconds) {
   }
 }
 
+// The rules at their edges, on SampleFreshness alone (the default configuration: h = 50 ms,
+// N = 3, L = 1, K = 3).
+TEST_GROUP(FreshnessEdges) {
+  app::FreshnessConfig c;
+  std::uint64_t h = 0;
+
+  void setup() override { h = c.period_us; }
+
+  /// Samples 0..4 acted on at their own instants k h.
+  void actOnFive(app::SampleFreshness& f) {
+    for (std::uint16_t k = 0; k < 5; ++k) {
+      const app::SampleDecision d = f.classify(k, k * h);
+      CHECK(d.verdict == app::SampleVerdict::kFresh);
+      f.accept(k, d, k * h);
+    }
+  }
+};
+
+// Rule 2: a sample exactly one period ahead of the clock is consistent (and fresh); one index
+// further is not.
+TEST(FreshnessEdges, TheIndexWindowEndsOnePeriodAheadOfTheClock) {
+  app::SampleFreshness f(c);
+  actOnFive(f);
+  const std::uint64_t now = 5 * h;  // kc = 5: index 6 is one period ahead
+  std::uint16_t base = 0;
+  std::uint16_t ahead = 0;
+  CHECK(f.indexWindow(now, base, ahead));
+  UNSIGNED_LONGS_EQUAL(4, base);
+  UNSIGNED_LONGS_EQUAL(2, ahead);
+  const app::SampleDecision edge = f.classify(6, now);
+  CHECK(edge.verdict == app::SampleVerdict::kFresh);
+  UNSIGNED_LONGS_EQUAL(6, edge.step);
+  UNSIGNED_LONGS_EQUAL(5, edge.ref_step);  // never ahead of the clock
+  CHECK(f.classify(7, now).verdict == app::SampleVerdict::kStale);
+}
+
+// Rule 4: before the timeout, samples that do not fit the old epoch are stale, however many
+// come in sequence; no restart is pending.
+TEST(FreshnessEdges, NoRestartCandidateBeforeTheTimeout) {
+  app::SampleFreshness f(c);
+  actOnFive(f);
+  for (std::uint16_t j = 0; j < 6; ++j) {
+    // Indices from 1000 on, one per period, inside the N = 3 periods after sample 4.
+    const std::uint64_t now = 4 * h + (j % 2U) * h;
+    CHECK(f.classify(static_cast<std::uint16_t>(1000U + j), now).verdict == app::SampleVerdict::kStale);
+  }
+  // After the timeout the same kind of sequence needs its own K = 3 samples from scratch.
+  const std::uint64_t out = 8 * h;
+  CHECK(f.classify(2000, out).verdict == app::SampleVerdict::kRestartPending);
+  CHECK(f.classify(2001, out + h).verdict == app::SampleVerdict::kRestartPending);
+  CHECK(f.classify(2002, out + 2 * h).verdict == app::SampleVerdict::kRestarted);
+}
+
+// Rule 4: the candidates' indices must increase by exactly 1; a gap or a repeat starts the
+// count again, as does a second sample in the same clock period.
+TEST(FreshnessEdges, RestartNeedsConsecutiveIndicesInLaterPeriods) {
+  app::SampleFreshness f(c);
+  actOnFive(f);
+  std::uint64_t now = 9 * h;
+  for (std::uint16_t idx : {std::uint16_t{100}, std::uint16_t{102}, std::uint16_t{104}, std::uint16_t{106},
+                            std::uint16_t{106}}) {
+    CHECK(f.classify(idx, now).verdict == app::SampleVerdict::kRestartPending);
+    now += h;
+  }
+  // 107 a period after 106 is the second in a row.
+  CHECK(f.classify(107, now).verdict == app::SampleVerdict::kRestartPending);
+  // 108 in the same period as 107 starts the count again; 109 and 110 complete it.
+  CHECK(f.classify(108, now).verdict == app::SampleVerdict::kRestartPending);
+  CHECK(f.classify(109, now + h).verdict == app::SampleVerdict::kRestartPending);
+  CHECK(f.classify(110, now + 2 * h).verdict == app::SampleVerdict::kRestarted);
+}
+
 TEST_GROUP(AssemblerWindow) {
   proto::SensorSampleAssembler asmb;
   proto::NavEncoder enc;

@@ -13,7 +13,7 @@
 #     and its µs at 168 MHz (M4F) / 72 MHz (M3), of the recorded case's mean and of the WCET bound,
 #     for m4f-float and m3-q16.16;
 #   - tools/stack-usage.py on each image: worst-case stack of ControlTask::onFrame (any frame:
-#     the deepest is a MisData frame completing a mission), of the control step below it
+#     a navigation frame that runs the step, or a MisData frame completing a mission), of the control step below it
 #     (ControlTask::runStep), of ControlTask::onTick and of TrackingController::update;
 #   - arm-none-eabi-size of each self-test and benchmark image (flash = text + data,
 #     RAM = data + bss, including the 16 KiB main stack reserve);

@@ -128,9 +128,15 @@ void NavEncoder::encode(const NavSampleRaw& s, CanFrame (&frames)[kNavFrameCount
   }
 }
 
+namespace {
+/// The thrusters a set carries: its count, at most the bus's 8.
+std::size_t thrustersOf(const ThrusterCommandRaw& cmd) {
+  return cmd.count < kMaxThrusters ? cmd.count : kMaxThrusters;
+}
+}  // namespace
+
 std::size_t ThrusterCommandEncoder::frameCount(const ThrusterCommandRaw& cmd) noexcept {
-  const std::size_t count = cmd.count < kMaxThrusters ? cmd.count : kMaxThrusters;
-  return (count + 1U) / 2U;
+  return (thrustersOf(cmd) + 1U) / 2U;
 }
 
 std::size_t ThrusterCommandEncoder::encode(const ThrusterCommandRaw& cmd,
@@ -141,7 +147,7 @@ std::size_t ThrusterCommandEncoder::encode(const ThrusterCommandRaw& cmd,
 }
 
 void ThrusterCommandEncoder::encodeFrame(const ThrusterCommandRaw& cmd, std::size_t i, CanFrame& f) noexcept {
-  const std::size_t count = cmd.count < kMaxThrusters ? cmd.count : kMaxThrusters;
+  const std::size_t count = thrustersOf(cmd);
   const std::size_t n = frameCount(cmd);
   if (i >= n) i = n == 0U ? 0U : n - 1U;
   const auto m = static_cast<Message>(kThrFirst + i);

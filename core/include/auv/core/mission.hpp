@@ -448,6 +448,12 @@ template <class T>
 struct JoinPoint {
   Vec5<T> r1 = Vec5<T>::Constant(T(0));
   Vec5<T> rd1 = Vec5<T>::Constant(T(0));
+
+  /// The end of p.
+  void endOf(const Planned<T>& p) {
+    r1 = p.r1;
+    rd1 = p.rd1;
+  }
 };
 
 /// Plans segment s after prev (null for the first), starting at start_s. Joins checked here.
@@ -491,8 +497,7 @@ Verdict validate(const Mission<T>& m) noexcept {
   for (std::size_t i = 0; i < m.size(); ++i) {
     const MissionError e = detail::plan(m[i], i == 0U ? nullptr : &join, start, cur);
     if (e != MissionError::None) return {e, static_cast<std::uint8_t>(i)};
-    join.r1 = cur.r1;
-    join.rd1 = cur.rd1;
+    join.endOf(cur);
     start = start + cur.duration_s;
     if (!(start <= detail::Bounds<T>::kMaxMissionDuration))
       return {MissionError::MissionTooLong, static_cast<std::uint8_t>(i)};
@@ -521,8 +526,7 @@ class MissionTrajectory final : public ITrajectory<T> {
     for (std::size_t i = 0; i < m.size(); ++i) {
       // Deterministic: the same planning validate() just passed.
       (void)detail::plan(m[i], i == 0U ? nullptr : &join, start, seg_[i]);
-      join.r1 = seg_[i].r1;
-      join.rd1 = seg_[i].rd1;
+      join.endOf(seg_[i]);
       start = start + seg_[i].duration_s;
     }
     count_ = m.size();

@@ -87,10 +87,9 @@ class TrackingController {
     gains_ = lesoGainsZoh(cfg.observer_bw_rad_s, cfg.period_s);
     for (std::size_t i = 0; i < kNumChannels; ++i) {
       leso_[i] = Leso<T>(gains_);
-      ntsm_[i] = NtsmLaw<T>(cfg.ntsm[i]);
-      ladrc_[i] = LadrcLaw<T>(cfg.ladrc[i]);
       pid_[i] = PidLaw<T>(cfg.pid[i], cfg.period_s);
     }
+    setLawGains(cfg);
     reset();
   }
 

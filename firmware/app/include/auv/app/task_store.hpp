@@ -2,7 +2,7 @@
 // The control task's cold storage (TaskStore): what a control step reads at most through a
 // pointer and never keeps in its own state. The configuration in force, the parameter server's
 // staged sets, the fixed reference and the mission link with its transfer buffers and its
-// planned trajectory. Together they are about 8.5 KiB of the task's 10 KiB.
+// planned trajectory: 8280 B on the MCU targets, 80 % of what the task held before the split.
 //
 // Contract:
 //   * One store per ControlTask, given to the task's constructor and outliving it. The task

@@ -34,7 +34,7 @@ class Replay {
   /// The paper's controller (NTSM-ADRDC) on the default vehicle.
   Replay() : Replay(app::withoutSupervisor(app::defaultTaskConfig<T>(LawKind::kNtsm))) {}
   /// Any configuration of the task (the self-test's second pass: another law and vehicle).
-  explicit Replay(const app::TaskConfig<T>& cfg) : cfg_(cfg), store_(cfg_), task_(bus_.endpoint(1), store_), thr_(6) {}
+  explicit Replay(const app::TaskConfig<T>& cfg) : store_(cfg), task_(bus_.endpoint(1), store_), thr_(6) {}
   Replay(const Replay&) = delete;
   Replay& operator=(const Replay&) = delete;
 
@@ -86,7 +86,7 @@ class Replay {
 
   app::ControlTask<T>& task() { return task_; }
   /// The task's configuration (the paper's controller and helix, the default vehicle).
-  const app::TaskConfig<T>& config() const { return cfg_; }
+  const app::TaskConfig<T>& config() const { return task_.config(); }
 
  private:
   bool collect(proto::ThrusterCommandRaw& cmd) {
@@ -99,7 +99,6 @@ class Replay {
     return got;
   }
 
-  app::TaskConfig<T> cfg_;
   app::TaskStore<T> store_;
   Bus bus_;
   app::ControlTask<T> task_;

@@ -65,7 +65,8 @@ void protect(const Config& config, ProtectState& state, CanFrame& frame) noexcep
   frame.len = static_cast<std::uint8_t>(kProtectedLen);
   frame.data[1] = static_cast<std::uint8_t>((frame.data[1] & 0xF0U) | counter);
   frame.data[0] = frameCrc(config.data_id, frame);
-  state.counter = static_cast<std::uint8_t>((counter + 1U) % kCounterModulo);
+  // counter <= kCounterMax here: one compare instead of a division by the modulo.
+  state.counter = counter < kCounterMax ? static_cast<std::uint8_t>(counter + 1U) : std::uint8_t{0};
 }
 
 Status check(const Config& config, CheckState& state, const CanFrame& frame) noexcept {

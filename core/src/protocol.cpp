@@ -151,7 +151,14 @@ void ThrusterCommandEncoder::encodeFrame(const ThrusterCommandRaw& cmd, std::siz
   const std::size_t n = frameCount(cmd);
   if (i >= n) i = n == 0U ? 0U : n - 1U;
   const auto m = static_cast<Message>(kThrFirst + i);
-  f = blankFrame(m);
+  // Every field written in place (the same bits as blankFrame() and then the fields): this
+  // runs for every frame of every control step.
+  f.id = info(m).can_id;
+  f.flags = 0U;
+  f.len = static_cast<std::uint8_t>(e2e::kProtectedLen);
+  f.timestamp_us = 0U;
+  f.data[0] = 0U;
+  f.data[1] = 0U;
   for (std::size_t k = 0; k < 2U; ++k) {
     const std::size_t t = 2U * i + k;
     const std::int16_t v = t < count ? clampRaw(cmd.cmd[t], kThrusterRawMin, kThrusterRawMax)

@@ -194,8 +194,8 @@ TEST(ParametersOnTheBus, ASetIsAppliedWholeBetweenTwoStepsWhileArmed) {
   Flight s;
   Flight twin;
   for (Flight* f : {&s, &twin}) f->armOnTheHelix();
-  const double beta0 = s.task.controller().config().ntsm[0].beta;
-  const double j0 = s.task.controller().config().ntsm[0].j;
+  const double beta0 = s.task.controller().ntsmGains(0).beta;
+  const double j0 = s.task.controller().ntsmGains(0).j;
   const float beta1 = static_cast<float>(beta0 * 1.0625);  // within the armed 10 % step
   const float j1 = static_cast<float>(j0 * 0.9375);
   for (std::uint16_t k = 1; k < 40; ++k) {
@@ -206,8 +206,8 @@ TEST(ParametersOnTheBus, ASetIsAppliedWholeBetweenTwoStepsWhileArmed) {
       const std::size_t acks = s.n_param_acks;
       s.param(proto::ParamOp::Commit, 2, 0, k * kPeriodUs - 1000);
       UNSIGNED_LONGS_EQUAL(acks, s.n_param_acks);  // answered once in force
-      DOUBLES_EQUAL(beta0, s.task.controller().config().ntsm[0].beta, 0.0);
-      DOUBLES_EQUAL(j0, s.task.controller().config().ntsm[0].j, 0.0);
+      DOUBLES_EQUAL(beta0, s.task.controller().ntsmGains(0).beta, 0.0);
+      DOUBLES_EQUAL(j0, s.task.controller().ntsmGains(0).j, 0.0);
     }
     s.fly(k);
     twin.fly(k);
@@ -218,8 +218,8 @@ TEST(ParametersOnTheBus, ASetIsAppliedWholeBetweenTwoStepsWhileArmed) {
     bool commands_differ = false;
     for (std::size_t t = 0; t < kNumThrusters; ++t) commands_differ = commands_differ || a.cmd[t] != b.cmd[t];
     if (k <= 20) CHECK_FALSE(commands_differ);
-    DOUBLES_EQUAL(after ? beta1 : beta0, s.task.controller().config().ntsm[0].beta, 0.0);
-    DOUBLES_EQUAL(after ? j1 : j0, s.task.controller().config().ntsm[0].j, 0.0);
+    DOUBLES_EQUAL(after ? beta1 : beta0, s.task.controller().ntsmGains(0).beta, 0.0);
+    DOUBLES_EQUAL(after ? j1 : j0, s.task.controller().ntsmGains(0).j, 0.0);
     DOUBLES_EQUAL(after ? beta1 : beta0, s.task.config().controller.ntsm[0].beta, 0.0);
   }
   CHECK(proto::ParamReason::Ok == s.param_ack.reason);
@@ -245,7 +245,7 @@ TEST(ParametersOnTheBus, ObserverBandwidthAndFullScaleAreRefusedWhileArmedAndTak
   s.tick(2 * kPeriodUs);
   s.drain();
   CHECK(proto::ParamReason::Ok == s.param_ack.reason);
-  DOUBLES_EQUAL(12.0, s.task.controller().config().observer_bw_rad_s, 0.0);
+  DOUBLES_EQUAL(12.0, s.task.controller().observerBandwidth(), 0.0);
   DOUBLES_EQUAL(2000.0, s.task.config().thrusters[0].max_force_n, 0.0);
   // Re-armed (the observers restart at an arm), the task flies as one configured so from the
   // start: the new bandwidth in the observers, the new full scale in the commands.

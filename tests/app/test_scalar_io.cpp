@@ -14,6 +14,7 @@
 
 using auv::Q16_16;
 using IoD = auv::app::ScalarIo<double>;
+using IoF = auv::app::ScalarIo<float>;
 using IoQ = auv::app::ScalarIo<Q16_16>;
 
 namespace {
@@ -40,6 +41,12 @@ TEST(ScalarIo, DoubleRoundsHalfAwayFromZeroAndClamps) {
   CHECK_EQUAL(10, IoD::roundClamp(10.4, -10, 10));
   CHECK_EQUAL(10, IoD::roundClamp(1e9, -10, 10));
   CHECK_EQUAL(0, IoD::roundClamp(std::numeric_limits<double>::quiet_NaN(), -10, 10));
+  CHECK_EQUAL(0, IoD::roundClamp(std::numeric_limits<double>::infinity(), -10, 10));
+  CHECK_EQUAL(0, IoD::roundClamp(-std::numeric_limits<double>::infinity(), -10, 10));
+  CHECK_EQUAL(0, IoF::roundClamp(std::numeric_limits<float>::infinity(), -10, 10));
+  CHECK_EQUAL(-10, IoF::roundClamp(-10.0f, -10, 10));
+  CHECK_EQUAL(10, IoF::roundClamp(10.0f, -10, 10));
+  CHECK_EQUAL(-3, IoF::roundClamp(-2.5f, -10, 10));
 }
 
 TEST(ScalarIo, DoubleLsbIsATenThousandth) {

@@ -96,12 +96,11 @@ TEST(TelemetrySource, TheSlidingVariableIsTheLawsOwn) {
   const ReferenceSample<double> ref = reference<double>();
   (void)c.update(Measurement<double>{1.0, 2.0, 3.0, 0.1, 0.2}, ref);
   (void)c.update(Measurement<double>{1.1, 2.0, 3.0, 0.1, 0.2}, ref);
-  const auto& g = c.config().ntsm;
   for (std::size_t i = 0; i < 5; ++i) {
     const auto k = Eigen::Index(i);
     const double e = c.observer(i).z1() - ref.r(k);
     const double ed = c.observer(i).z2() - ref.rd(k);
-    const double s = e + std::copysign(std::pow(std::fabs(ed), g[i].lambda), ed) / g[i].beta;
+    const double s = e + std::copysign(std::pow(std::fabs(ed), c.ntsmGains(i).lambda), ed) / c.ntsmGains(i).beta;
     DOUBLES_EQUAL(s, c.slidingVariables()(k), 1e-9 * (1.0 + std::fabs(s)));
   }
 }

@@ -51,9 +51,13 @@ class NtsmLaw {
         beta_over_lambda_(ok_ ? g.beta / g.lambda : T(0)),
         lambda_(g.lambda),
         j_(g.j),
-        sigma_(g.sigma) {
+        sigma_(g.sigma),
+        beta_(g.beta) {
     AUV_ASSERT(ok_);
   }
+
+  /// The gains the law was built from, as given (also when they are invalid).
+  NtsmGains<T> gains() const { return NtsmGains<T>{beta_, lambda_, j_, sigma_}; }
 
   /// Sliding variable S for the given errors.
   T slidingSurface(T e, T edot) const {
@@ -85,6 +89,7 @@ class NtsmLaw {
  private:
   bool ok_;
   T inv_beta_, beta_over_lambda_, lambda_, j_, sigma_;
+  T beta_;  ///< only for gains(): the step uses its reciprocal
 };
 
 template <class T>
@@ -102,10 +107,14 @@ class LadrcLaw {
       : ok_(g.valid()),
         kp_(g.wc_rad_s * g.wc_rad_s),
         kd_(T(2) * g.wc_rad_s),
+        wc_rad_s_(g.wc_rad_s),
         feed_rate_(g.feed_rate),
         feed_accel_(g.feed_accel) {
     AUV_ASSERT(ok_);
   }
+
+  /// The gains the law was built from, as given (also when they are invalid).
+  LadrcGains<T> gains() const { return LadrcGains<T>{wc_rad_s_, feed_rate_, feed_accel_}; }
 
   T update(const ChannelEstimate<T>& z, const ChannelReference<T>& ref) const {
     if (!ok_) return T(0);
@@ -120,6 +129,7 @@ class LadrcLaw {
  private:
   bool ok_;
   T kp_, kd_;
+  T wc_rad_s_;  ///< only for gains()
   bool feed_rate_, feed_accel_;
 };
 

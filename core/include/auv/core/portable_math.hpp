@@ -282,7 +282,12 @@ inline float tanh(float x) {
     return ((((-5.70498872745e-3f * z + 2.06390887954e-2f) * z - 5.37397155531e-2f) * z +
              1.33314422036e-1f) * z - 3.33332819422e-1f) * z * x + x;
   }
-  const float t = 1.0f - 2.0f / (exp(2.0f * ax) + 1.0f);
+  // e^(2|x|) = 2^y with y = 2|x| log2(e) in [1.8, 26): inside exp2Mantissa's range and far
+  // from overflow, so none of exp()'s checks.
+  constexpr float kTwoLog2e = 2.88539008177792681f;
+  std::int32_t q = 0;
+  const float e2x = detail::exp2Mantissa(ax * kTwoLog2e, q) * detail::pow2i(q);
+  const float t = 1.0f - 2.0f / (e2x + 1.0f);
   return x > 0.0f ? t : -t;
 }
 

@@ -67,7 +67,10 @@ template <class T>
 class TrackingController {
  public:
   explicit TrackingController(const ControllerConfig<T>& cfg)
-      : cfg_(cfg),
+      : law_(cfg.law),
+        observer_bw_rad_s_(cfg.observer_bw_rad_s),
+        pitch_limit_rad_(cfg.pitch_limit_rad),
+        inertia_(cfg.inertia),
         gains_(lesoGainsZoh(cfg.observer_bw_rad_s, cfg.period_s)),
         leso_{Leso<T>(gains_), Leso<T>(gains_), Leso<T>(gains_), Leso<T>(gains_), Leso<T>(gains_)},
         ntsm_{NtsmLaw<T>(cfg.ntsm[0]), NtsmLaw<T>(cfg.ntsm[1]), NtsmLaw<T>(cfg.ntsm[2]),
@@ -81,9 +84,12 @@ class TrackingController {
   }
 
   /// The same as assigning TrackingController(cfg), built in place: no copy of the whole
-  /// controller (about 1 KiB) passes through the stack. Every state is forgotten (reset()).
+  /// controller passes through the stack. Every state is forgotten (reset()).
   void reconfigure(const ControllerConfig<T>& cfg) {
-    cfg_ = cfg;
+    law_ = cfg.law;
+    observer_bw_rad_s_ = cfg.observer_bw_rad_s;
+    pitch_limit_rad_ = cfg.pitch_limit_rad;
+    inertia_ = cfg.inertia;
     gains_ = lesoGainsZoh(cfg.observer_bw_rad_s, cfg.period_s);
     for (std::size_t i = 0; i < kNumChannels; ++i) {
       leso_[i] = Leso<T>(gains_);
@@ -100,7 +106,7 @@ class TrackingController {
     for (auto& l : leso_) l.reset();
     heading_.reset();
     u_applied_.setZero();
-    attitude_ = makeAttitude(T(0), T(0), cfg_.pitch_limit_rad);
+    attitude_ = makeAttitude(T(0), T(0), pitch_limit_rad_);
     sliding_.setZero();
     for (auto& p : pid_) p.reset();
   }
@@ -178,16 +184,16 @@ class TrackingController {
       }
       const ChannelEstimate<T> z{leso_[i].z1(), leso_[i].z2(), leso_[i].z3()};
       const ChannelReference<T> r = ref.channel(i);
-      switch (cfg_.law) {
+      switch (law_) {
         case LawKind::kNtsm: out.u_virtual(k) = ntsm_[i].update(z, r, sliding_(k)); break;
         case LawKind::kLadrc: out.u_virtual(k) = ladrc_[i].update(z, r); break;
         case LawKind::kPid: out.u_virtual(k) = pid_[i].update(z, r, u_applied_(k)); break;
         default: out.u_virtual(k) = T(0); break;
       }
     }
-    attitude_ = makeAttitude(m.theta_rad, m.psi_rad, cfg_.pitch_limit_rad);
+    attitude_ = makeAttitude(m.theta_rad, m.psi_rad, pitch_limit_rad_);
     if (attitude_.pitch_guarded) out.status |= kStatusPitchGuarded;
-    out.tau = thrustFromVirtual(out.u_virtual, attitude_, cfg_.inertia);
+    out.tau = thrustFromVirtual(out.u_virtual, attitude_, inertia_);
     bool finite = true;
     for (Eigen::Index k = 0; k < 5; ++k) {
       finite = finite && Math<T>::isFinite(out.tau(k)) && Math<T>::isFinite(out.u_virtual(k));
@@ -206,7 +212,7 @@ class TrackingController {
   /// allocation). The observers' next prediction uses B(theta, psi) tau_applied, with the
   /// attitude of the last update().
   void setAppliedThrust(const Vec5<T>& tau_applied) {
-    u_applied_ = virtualFromThrust(tau_applied, attitude_, cfg_.inertia);
+    u_applied_ = virtualFromThrust(tau_applied, attitude_, inertia_);
   }
 
   /// New NTSM and LADRC gains from cfg (its ntsm and ladrc fields only), in force from the
@@ -215,23 +221,29 @@ class TrackingController {
   /// the estimates). Gains out of their ranges are the caller's to refuse (parameters.hpp).
   void setLawGains(const ControllerConfig<T>& cfg) {
     for (std::size_t i = 0; i < kNumChannels; ++i) {
-      cfg_.ntsm[i] = cfg.ntsm[i];
-      cfg_.ladrc[i] = cfg.ladrc[i];
       ntsm_[i] = NtsmLaw<T>(cfg.ntsm[i]);
       ladrc_[i] = LadrcLaw<T>(cfg.ladrc[i]);
     }
   }
 
   const Leso<T>& observer(std::size_t channel) const { return leso_[channel]; }
-  const ControllerConfig<T>& config() const { return cfg_; }
+  /// What the controller was built with (the parts of its ControllerConfig it keeps; the whole
+  /// configuration is its owner's, e.g. the control task's TaskStore).
+  LawKind law() const { return law_; }
+  T observerBandwidth() const { return observer_bw_rad_s_; }
+  NtsmGains<T> ntsmGains(std::size_t channel) const { return ntsm_[channel].gains(); }
+  LadrcGains<T> ladrcGains(std::size_t channel) const { return ladrc_[channel].gains(); }
   const Vec5<T>& appliedVirtualControl() const { return u_applied_; }
   /// The NTSM law's sliding variable s of each channel at the last update() or resume() (m or
   /// rad); 0 before the first, and always 0 under LADRC, which has none (hasSlidingVariable()).
   const Vec5<T>& slidingVariables() const { return sliding_; }
-  bool hasSlidingVariable() const { return cfg_.law == LawKind::kNtsm; }
+  bool hasSlidingVariable() const { return law_ == LawKind::kNtsm; }
 
  private:
-  ControllerConfig<T> cfg_;
+  LawKind law_;
+  T observer_bw_rad_s_;
+  T pitch_limit_rad_;
+  VehicleInertia<T> inertia_;
   LesoGains<T> gains_;
   Leso<T> leso_[kNumChannels];
   NtsmLaw<T> ntsm_[kNumChannels];

@@ -108,7 +108,7 @@ struct StepInfo {
 template <class T>
 class ControlTask {
  public:
-  using Allocator = ThrustAllocator<T, kNumThrusters>;
+  using Allocator = typename ThrusterStage<T>::Allocator;
 
   /// store: the task's cold storage (task_store.hpp), built from the configuration the task
   /// starts with; it must outlive the task and serve no other task.
@@ -119,6 +119,7 @@ class ControlTask {
         sup_(store.cfg.supervision),
         ctl_(store.cfg.controller),
         cfg_(store.cfg),
+        thr_(store.thrusters),
         traj_(store.traj),
         mission_(store.mission),
         params_(store.params) {
@@ -380,7 +381,7 @@ class ControlTask {
     }
     // tau_applied comes from the quantised commands below, not from the allocator's forces.
     typename Allocator::Result a;
-    (void)alloc_.allocateForces(out.tau, a);
+    (void)thr_.allocate(out.tau, a);
 
     proto::ThrusterCommandRaw& cmd = last_.commands;
     cmd = proto::ThrusterCommandRaw{};
@@ -395,26 +396,8 @@ class ControlTask {
     }
     cmd.count = static_cast<std::uint8_t>(kNumThrusters);
     typename Allocator::Forces applied;
-    bool curve_clamped = false;
-    for (std::size_t i = 0; i < kNumThrusters; ++i) {
-      const auto k = Eigen::Index(i);
-      if (curve_.identity()) {  // the paper's ideal thruster, in its own arithmetic
-        const std::int32_t raw = Io::roundClamp(a.force_n(k) * to_raw_[i], proto::kThrusterRawMin,
-                                                proto::kThrusterRawMax);
-        cmd.cmd[i] = static_cast<std::int16_t>(raw);
-        applied(k) = Io::fromInt(raw) * from_raw_[i];
-        continue;
-      }
-      bool clamped = false;
-      const T u = curve_.command(a.force_n(k) * inv_max_[i], clamped);
-      curve_clamped = curve_clamped || clamped;
-      const std::int32_t raw =
-          Io::roundClamp(u * sc<T>(1.0 / proto::kThrusterLsb), proto::kThrusterRawMin, proto::kThrusterRawMax);
-      cmd.cmd[i] = static_cast<std::int16_t>(raw);
-      // What that command really gives once quantised: the observers' applied thrust.
-      applied(k) = curve_.thrust(Io::fromInt(raw) * sc<T>(proto::kThrusterLsb)) * cfg_.thrusters[i].max_force_n;
-    }
-    last_.tau_applied = alloc_.produced(applied);
+    const bool curve_clamped = thr_.quantise(a.force_n, cmd, applied);
+    last_.tau_applied = thr_.produced(applied);
     if (cfg_.observe_applied_thrust) ctl_.setAppliedThrust(last_.tau_applied);
 
     std::uint16_t f = faults_ & static_cast<std::uint16_t>(
@@ -464,17 +447,7 @@ class ControlTask {
   }
 
   /// The allocator and the command scaling from cfg_.thrusters. False for a bad description.
-  bool configureThrusters() {
-    if (alloc_.configure(cfg_.thrusters) != AllocStatus::kOk) return false;
-    if (curve_.configure(cfg_.thrust_curve) != ThrustCurveError::kOk) return false;
-    for (std::size_t i = 0; i < kNumThrusters; ++i) {
-      const T f = cfg_.thrusters[i].max_force_n;
-      to_raw_[i] = T(8192) / f;
-      from_raw_[i] = f / T(8192);
-      inv_max_[i] = T(1) / f;
-    }
-    return true;
-  }
+  bool configureThrusters() { return thr_.configure(cfg_.thrusters, cfg_.thrust_curve); }
 
   /// The telemetry set of the last step (its reference, the observers and U after it).
   void sendTelemetry(std::uint64_t now_us) {
@@ -631,18 +604,13 @@ class ControlTask {
   std::uint64_t last_arm_us_ = 0;
   std::uint64_t last_tlm_us_ = 0;
   std::uint32_t telemetry_steps_ = 0;  ///< steps_run_ at the last telemetry set
-  T to_raw_[kNumThrusters]{};
-  T from_raw_[kNumThrusters]{};
-  T inv_max_[kNumThrusters]{};  ///< 1 / max_force_n: the force as a fraction for the curve
   SampleFreshness fresh_;
   proto::SensorSampleAssembler assembler_;
   proto::ThrusterCommandEncoder thr_enc_;
   NavHealth health_{};
   proto::NavSampleRaw last_raw_{};
   Supervisor sup_;
-  Allocator alloc_;
   TrackingController<T> ctl_;
-  ThrustCurve<T> curve_;
   NavHealth reported_health_{};
   proto::StatusEncoder status_enc_;
   proto::ErrorCounters reported_{};
@@ -654,6 +622,7 @@ class ControlTask {
   proto::tlm::TelemetryEncoder tlm_enc_;
   // The cold storage (task_store.hpp), through references: a step reads a few of its words.
   TaskConfig<T>& cfg_;
+  ThrusterStage<T>& thr_;
   const HelixTrajectory<T>& traj_;
   MissionLink<T>& mission_;
   ParamServer<T>& params_;

@@ -18,11 +18,13 @@ struct ScalarIo {
   }
   /// round(x) clamped to [lo, hi]; a non-finite x gives 0.
   static std::int32_t roundClamp(T x, std::int32_t lo, std::int32_t hi) {
+    // The common case first, with two compares: a NaN fails both and takes the slow path.
+    if (x > static_cast<T>(lo) && x < static_cast<T>(hi)) {
+      const T h = x < T(0) ? static_cast<T>(-0.5) : static_cast<T>(0.5);
+      return static_cast<std::int32_t>(x + h);
+    }
     if (!Math<T>::isFinite(x)) return 0;
-    if (x <= static_cast<T>(lo)) return lo;
-    if (x >= static_cast<T>(hi)) return hi;
-    const T h = x < T(0) ? static_cast<T>(-0.5) : static_cast<T>(0.5);
-    return static_cast<std::int32_t>(x + h);
+    return x <= static_cast<T>(lo) ? lo : hi;
   }
   static T fromInt(std::int32_t v) { return static_cast<T>(v); }
   /// round(x * scale) clamped to [lo, hi]; a non-finite x gives 0. scale > 0.

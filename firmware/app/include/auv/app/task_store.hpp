@@ -21,6 +21,7 @@
 #include "auv/app/mission_link.hpp"
 #include "auv/app/param_server.hpp"
 #include "auv/app/task_config.hpp"
+#include "auv/app/thruster_stage.hpp"
 #include "auv/core/trajectory.hpp"
 
 namespace auv::app {
@@ -37,6 +38,7 @@ struct TaskStore {
   HelixTrajectory<T> traj;    ///< cfg.reference, flown when cfg.require_mission is false
   MissionLink<T> mission;     ///< MisData receiver, the loaded mission and its start
   ParamServer<T> params;      ///< ParamReq server and its staged sets
+  ThrusterStage<T> thrusters; ///< allocator, curves and scales from cfg (ControlTask::start)
 };
 
 }  // namespace auv::app

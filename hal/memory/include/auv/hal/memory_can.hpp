@@ -35,13 +35,15 @@ class MemoryCanBus {
 
     [[nodiscard]] PushResult push(std::uint64_t deadline_us, const CanFrame& frame) noexcept override {
       if (!canFrameValid(frame)) return PushResult::InvalidFrame;
-      if (bus_->clock_ != nullptr && bus_->clock_->nowUs() > deadline_us) return PushResult::DeadlinePassed;
+      // One clock read serves both the deadline and the receive timestamp.
+      const std::uint64_t now_us = bus_->clock_ != nullptr ? bus_->clock_->nowUs() : 0U;
+      if (bus_->clock_ != nullptr && now_us > deadline_us) return PushResult::DeadlinePassed;
       if (tx_blocked_) {
         ++stats_.tx_would_block;
         return PushResult::WouldBlock;
       }
       ++stats_.tx_frames;
-      bus_->deliver(*this, frame);
+      bus_->deliver(*this, frame, now_us);
       return PushResult::Accepted;
     }
 
@@ -75,7 +77,7 @@ class MemoryCanBus {
       f.flags = kCanFlagError;
       f.len = 8;
       ++stats_.error_frames;
-      enqueue(f);
+      enqueue(f, 0U);
     }
 
    private:
@@ -84,12 +86,15 @@ class MemoryCanBus {
     bool accepts(const CanFrame& f) const noexcept {
       return accept_all_ || canFilterAccepts(filters_, n_filters_, f);
     }
-    void enqueue(const CanFrame& f) noexcept {
+    /// Writes f straight into its slot with the given timestamp (no copy on the way).
+    void enqueue(const CanFrame& f, std::uint64_t timestamp_us) noexcept {
       if (count_ == kQueueDepth) {
         ++stats_.rx_dropped;
         return;
       }
-      ring_[(head_ + count_) % kQueueDepth] = f;
+      CanFrame& slot = ring_[(head_ + count_) % kQueueDepth];
+      slot = f;
+      slot.timestamp_us = timestamp_us;
       ++count_;
       ++stats_.rx_frames;
     }
@@ -123,11 +128,9 @@ class MemoryCanBus {
   static constexpr std::size_t queueDepth() { return kQueueDepth; }
 
  private:
-  void deliver(const Endpoint& from, const CanFrame& frame) noexcept {
-    CanFrame f = frame;
-    f.timestamp_us = clock_ != nullptr ? clock_->nowUs() : 0U;
+  void deliver(const Endpoint& from, const CanFrame& f, std::uint64_t now_us) noexcept {
     for (Endpoint& e : endpoints_) {
-      if (&e != &from && e.accepts(f)) e.enqueue(f);
+      if (&e != &from && e.accepts(f)) e.enqueue(f, now_us);
     }
   }
 

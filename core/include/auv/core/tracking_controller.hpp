@@ -15,6 +15,8 @@
 #pragma once
 
 #include <cstdint>
+#include <new>
+#include <type_traits>
 
 #include "auv/core/control_laws.hpp"
 #include "auv/core/decoupling.hpp"
@@ -72,14 +74,8 @@ class TrackingController {
         pitch_limit_rad_(cfg.pitch_limit_rad),
         inertia_(cfg.inertia),
         gains_(lesoGainsZoh(cfg.observer_bw_rad_s, cfg.period_s)),
-        leso_{Leso<T>(gains_), Leso<T>(gains_), Leso<T>(gains_), Leso<T>(gains_), Leso<T>(gains_)},
-        ntsm_{NtsmLaw<T>(cfg.ntsm[0]), NtsmLaw<T>(cfg.ntsm[1]), NtsmLaw<T>(cfg.ntsm[2]),
-              NtsmLaw<T>(cfg.ntsm[3]), NtsmLaw<T>(cfg.ntsm[4])},
-        ladrc_{LadrcLaw<T>(cfg.ladrc[0]), LadrcLaw<T>(cfg.ladrc[1]), LadrcLaw<T>(cfg.ladrc[2]),
-               LadrcLaw<T>(cfg.ladrc[3]), LadrcLaw<T>(cfg.ladrc[4])},
-        pid_{PidLaw<T>(cfg.pid[0], cfg.period_s), PidLaw<T>(cfg.pid[1], cfg.period_s),
-             PidLaw<T>(cfg.pid[2], cfg.period_s), PidLaw<T>(cfg.pid[3], cfg.period_s),
-             PidLaw<T>(cfg.pid[4], cfg.period_s)} {
+        leso_{Leso<T>(gains_), Leso<T>(gains_), Leso<T>(gains_), Leso<T>(gains_), Leso<T>(gains_)} {
+    buildLaws(cfg);
     reset();
   }
 
@@ -91,11 +87,8 @@ class TrackingController {
     pitch_limit_rad_ = cfg.pitch_limit_rad;
     inertia_ = cfg.inertia;
     gains_ = lesoGainsZoh(cfg.observer_bw_rad_s, cfg.period_s);
-    for (std::size_t i = 0; i < kNumChannels; ++i) {
-      leso_[i] = Leso<T>(gains_);
-      pid_[i] = PidLaw<T>(cfg.pid[i], cfg.period_s);
-    }
-    setLawGains(cfg);
+    for (auto& l : leso_) l = Leso<T>(gains_);
+    buildLaws(cfg);
     reset();
   }
 
@@ -108,7 +101,9 @@ class TrackingController {
     u_applied_.setZero();
     attitude_ = makeAttitude(T(0), T(0), pitch_limit_rad_);
     sliding_.setZero();
-    for (auto& p : pid_) p.reset();
+    if (law_ == LawKind::kPid) {
+      for (auto& p : laws_.pid) p.reset();
+    }
   }
 
   /// A measurement with a non-finite field is rejected before it reaches any state: the
@@ -185,9 +180,9 @@ class TrackingController {
       const ChannelEstimate<T> z{leso_[i].z1(), leso_[i].z2(), leso_[i].z3()};
       const ChannelReference<T> r = ref.channel(i);
       switch (law_) {
-        case LawKind::kNtsm: out.u_virtual(k) = ntsm_[i].update(z, r, sliding_(k)); break;
-        case LawKind::kLadrc: out.u_virtual(k) = ladrc_[i].update(z, r); break;
-        case LawKind::kPid: out.u_virtual(k) = pid_[i].update(z, r, u_applied_(k)); break;
+        case LawKind::kNtsm: out.u_virtual(k) = laws_.ntsm[i].update(z, r, sliding_(k)); break;
+        case LawKind::kLadrc: out.u_virtual(k) = laws_.ladrc[i].update(z, r); break;
+        case LawKind::kPid: out.u_virtual(k) = laws_.pid[i].update(z, r, u_applied_(k)); break;
         default: out.u_virtual(k) = T(0); break;
       }
     }
@@ -216,13 +211,15 @@ class TrackingController {
   }
 
   /// New NTSM and LADRC gains from cfg (its ntsm and ladrc fields only), in force from the
-  /// next update(). The laws are stateless, so nothing else changes: the observers, the heading
-  /// branch and the applied control carry on (a gain change scales a term of U, no transient of
-  /// the estimates). Gains out of their ranges are the caller's to refuse (parameters.hpp).
+  /// next update(): those of the law in force are taken (the controller holds one law family;
+  /// its owner keeps the whole configuration). The laws are stateless, so nothing else changes:
+  /// the observers, the heading branch and the applied control carry on (a gain change scales
+  /// a term of U, no transient of the estimates). Gains out of their ranges are the caller's to
+  /// refuse (parameters.hpp). Under PID nothing changes.
   void setLawGains(const ControllerConfig<T>& cfg) {
     for (std::size_t i = 0; i < kNumChannels; ++i) {
-      ntsm_[i] = NtsmLaw<T>(cfg.ntsm[i]);
-      ladrc_[i] = LadrcLaw<T>(cfg.ladrc[i]);
+      if (law_ == LawKind::kNtsm) laws_.ntsm[i] = NtsmLaw<T>(cfg.ntsm[i]);
+      if (law_ == LawKind::kLadrc) laws_.ladrc[i] = LadrcLaw<T>(cfg.ladrc[i]);
     }
   }
 
@@ -231,8 +228,13 @@ class TrackingController {
   /// configuration is its owner's, e.g. the control task's TaskStore).
   LawKind law() const { return law_; }
   T observerBandwidth() const { return observer_bw_rad_s_; }
-  NtsmGains<T> ntsmGains(std::size_t channel) const { return ntsm_[channel].gains(); }
-  LadrcGains<T> ladrcGains(std::size_t channel) const { return ladrc_[channel].gains(); }
+  /// The gains of a channel's law; all zero when another law is in force.
+  NtsmGains<T> ntsmGains(std::size_t channel) const {
+    return law_ == LawKind::kNtsm ? laws_.ntsm[channel].gains() : NtsmGains<T>{};
+  }
+  LadrcGains<T> ladrcGains(std::size_t channel) const {
+    return law_ == LawKind::kLadrc ? laws_.ladrc[channel].gains() : LadrcGains<T>{};
+  }
   const Vec5<T>& appliedVirtualControl() const { return u_applied_; }
   /// The NTSM law's sliding variable s of each channel at the last update() or resume() (m or
   /// rad); 0 before the first, and always 0 under LADRC, which has none (hasSlidingVariable()).
@@ -246,9 +248,31 @@ class TrackingController {
   VehicleInertia<T> inertia_;
   LesoGains<T> gains_;
   Leso<T> leso_[kNumChannels];
-  NtsmLaw<T> ntsm_[kNumChannels];
-  LadrcLaw<T> ladrc_[kNumChannels];
-  PidLaw<T> pid_[kNumChannels];
+  // One law family at a time, the one law_ names (the others would be dead weight in every
+  // channel): built in place by buildLaws(); all three are trivially copyable and
+  // destructible, so the union needs no more than its constructor.
+  union Laws {
+    Laws() : none{} {}
+    std::uint8_t none;  ///< no law (an unknown LawKind: U = 0)
+    NtsmLaw<T> ntsm[kNumChannels];
+    LadrcLaw<T> ladrc[kNumChannels];
+    PidLaw<T> pid[kNumChannels];
+  } laws_;
+  static_assert(std::is_trivially_copyable_v<NtsmLaw<T>> && std::is_trivially_copyable_v<LadrcLaw<T>> &&
+                    std::is_trivially_copyable_v<PidLaw<T>>,
+                "the law union is copied bytewise");
+
+  /// Builds the laws of cfg.law (law_ must already be cfg.law) in laws_.
+  void buildLaws(const ControllerConfig<T>& cfg) {
+    for (std::size_t i = 0; i < kNumChannels; ++i) {
+      switch (law_) {
+        case LawKind::kNtsm: new (&laws_.ntsm[i]) NtsmLaw<T>(cfg.ntsm[i]); break;
+        case LawKind::kLadrc: new (&laws_.ladrc[i]) LadrcLaw<T>(cfg.ladrc[i]); break;
+        case LawKind::kPid: new (&laws_.pid[i]) PidLaw<T>(cfg.pid[i], cfg.period_s); break;
+        default: break;
+      }
+    }
+  }
   HeadingUnwrapper<T> heading_;
   Vec5<T> u_applied_;
   Vec5<T> sliding_ = Vec5<T>::Zero();

@@ -123,6 +123,20 @@ TEST(PidLaw, ResetForgetsTheIntegrator) {
   DOUBLES_EQUAL(2.0 * 0.5 + 0.5 * kH * 0.5, law.update({0, 0, 0}, {1, 0, 0}, 0.0), 1e-12);
 }
 
+TEST(PidLaw, ThePositionLoopsVelocityDemandIsLimitedToVmaxInBothSigns) {
+  // No integrator: U = kp_vel (rd + clamp(kp_pos e, -v_max, v_max) - z2), with kp_pos 0.5,
+  // v_max 1 and kp_vel 2.
+  PidLaw<double> law(gains<double>(0.0), kH);
+  DOUBLES_EQUAL(2.0 * 0.5, law.update({0, 0, 0}, {1, 0, 0}, 0.0), 1e-12);  // inside the limit
+  law.reset();
+  DOUBLES_EQUAL(2.0 * 1.0, law.update({0, 0, 0}, {10, 0, 0}, 0.0), 1e-12);  // demand 5 -> 1
+  law.reset();
+  DOUBLES_EQUAL(-2.0 * 1.0, law.update({0, 0, 0}, {-10, 0, 0}, 0.0), 1e-12);
+  law.reset();
+  // The limit is on the position loop's demand only: the reference rate adds beyond it.
+  DOUBLES_EQUAL(2.0 * (1.0 + 3.0), law.update({0, 0, 0}, {10, 3, 0}, 0.0), 1e-12);
+}
+
 TEST(PidLaw, TheAllocationsRoundingIsNotALimit) {
   // The applied control back through B^-1 and B differs from the output by rounding only:
   // the integrator must still remove the disturbance.

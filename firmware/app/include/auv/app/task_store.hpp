@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 // The control task's cold storage (TaskStore): what a control step reads at most through a
 // pointer and never keeps in its own state. The configuration in force, the parameter server's
-// staged sets, the fixed reference and the mission link with its transfer buffers and its
-// planned trajectory: 8280 B on the MCU targets, 80 % of what the task held before the split.
+// staged sets, the fixed reference, the mission link with its transfer buffers and its planned
+// trajectory, and the thruster stage built from the configuration (allocator, curves, command
+// scales): 8704 B on the MCU targets.
 //
 // Contract:
 //   * One store per ControlTask, given to the task's constructor and outliving it. The task
@@ -12,8 +13,9 @@
 //     changes it (parameters applied between two steps, missions loaded over the bus). Read it
 //     through the task's accessors (config(), mission(), parameters()), not here.
 //   * It is a separate object so that the board can place it apart from the task's hot state.
-//     On a part with tightly coupled or core-coupled memory, the task (about 2 KiB) can go into
-//     that memory and the store into ordinary SRAM: a step reads only a few words of the store.
+//     On a part with tightly coupled or core-coupled memory, the task (about 1.2 KiB) can go into
+//     that memory and the store into ordinary SRAM: a step reads the thruster stage (about
+//     420 B, mostly the allocator's two matrices) and a few words of the configuration.
 //
 // No heap, no exceptions; construction is O(sizeof).
 #pragma once

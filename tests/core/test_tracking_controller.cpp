@@ -430,3 +430,38 @@ TEST(TrackingController, ReconfigureIsANewControllerInPlaceFloat) {
   checkReconfigureEqualsNewController<float>(LawKind::kNtsm, LawKind::kLadrc);
   checkReconfigureEqualsNewController<float>(LawKind::kPid, LawKind::kNtsm);
 }
+
+// The controller holds the laws of one family: its gains accessors give the gains it was built
+// or updated with for the law in force and zero gains for the others; reconfigure() moves it to
+// another family, setLawGains() changes only the family in force.
+TEST(TrackingController, TheGainsAccessorsGiveTheLawInForceOnly) {
+  ControllerConfig<double> cfg = auv::paperControllerConfig<double>(LawKind::kLadrc);
+  TrackingController<double> c(cfg);
+  CHECK(LawKind::kLadrc == c.law());
+  DOUBLES_EQUAL(cfg.observer_bw_rad_s, c.observerBandwidth(), 0.0);
+  for (std::size_t i = 0; i < 5; ++i) {
+    DOUBLES_EQUAL(cfg.ladrc[i].wc_rad_s, c.ladrcGains(i).wc_rad_s, 0.0);
+    CHECK(cfg.ladrc[i].feed_rate == c.ladrcGains(i).feed_rate);
+    CHECK(cfg.ladrc[i].feed_accel == c.ladrcGains(i).feed_accel);
+    DOUBLES_EQUAL(0.0, c.ntsmGains(i).beta, 0.0);
+  }
+  cfg.law = LawKind::kNtsm;
+  c.reconfigure(cfg);
+  CHECK(LawKind::kNtsm == c.law());
+  cfg.ntsm[2].beta *= 2.0;
+  cfg.ntsm[2].sigma *= 0.5;
+  cfg.ladrc[2].wc_rad_s *= 3.0;
+  c.setLawGains(cfg);
+  for (std::size_t i = 0; i < 5; ++i) {
+    DOUBLES_EQUAL(cfg.ntsm[i].beta, c.ntsmGains(i).beta, 0.0);
+    DOUBLES_EQUAL(cfg.ntsm[i].lambda, c.ntsmGains(i).lambda, 0.0);
+    DOUBLES_EQUAL(cfg.ntsm[i].j, c.ntsmGains(i).j, 0.0);
+    DOUBLES_EQUAL(cfg.ntsm[i].sigma, c.ntsmGains(i).sigma, 0.0);
+    DOUBLES_EQUAL(0.0, c.ladrcGains(i).wc_rad_s, 0.0);
+  }
+  cfg.law = LawKind::kPid;
+  c.reconfigure(cfg);
+  CHECK_FALSE(c.hasSlidingVariable());
+  DOUBLES_EQUAL(0.0, c.ntsmGains(0).beta, 0.0);
+  DOUBLES_EQUAL(0.0, c.ladrcGains(0).wc_rad_s, 0.0);
+}

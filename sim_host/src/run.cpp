@@ -89,7 +89,7 @@ ControllerState controllerState(const TrackingController<T>& c) {
   ControllerState s{};
   for (std::size_t i = 0; i < 5; ++i) {
     const auto k = Eigen::Index(i);
-    const Leso<T>& o = c.observer(i);
+    const LesoState<T>& o = c.observer(i);
     s.z1[i] = Math<T>::toDouble(o.z1());
     s.z2[i] = Math<T>::toDouble(o.z2());
     s.z3[i] = Math<T>::toDouble(o.z3());

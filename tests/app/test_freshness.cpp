@@ -248,7 +248,7 @@ TEST(Freshness, LongOutageResumesFromMeasurementAndReferenceRate) {
   }
   rig->period(k);
   CHECK(proto::Mode::Running == rig->task.mode());
-  const Leso<double>& x = rig->task.controller().observer(0);
+  const LesoState<double>& x = rig->task.controller().observer(0);
   DOUBLES_EQUAL(sampleAt(k).x * 1e-4, x.z1(), 1e-12);
   const HelixTrajectory<double> helix(rig->cfg.reference, rig->cfg.reference_period_s);
   DOUBLES_EQUAL(helix.sampleStep(k).rd(0), x.z2(), 1e-12);

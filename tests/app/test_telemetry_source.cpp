@@ -54,7 +54,7 @@ void checkAfterSteps(LawKind law, long tol_lsb) {
   LONGS_EQUAL(4321, s.sample_index);
   for (std::size_t i = 0; i < 5; ++i) {
     const auto k = Eigen::Index(i);
-    const Leso<T>& o = c.observer(i);
+    const LesoState<T>& o = c.observer(i);
     const proto::tlm::ChannelRaw& ch = s.ch[i];
     CHECK(std::labs(wantRaw(d(ref.r(k)), 1e4, 2147483647L) - ch.ref) <= tol_lsb);
     CHECK(std::labs(wantRaw(d(o.z1()), 1e4, 2147483647L) - ch.z1) <= tol_lsb);

@@ -259,7 +259,7 @@ void checkAppliedThrustFeedsObserverPrediction(double rel_tol) {
   const T t1 = T(0.05) * T(30);
   a.update(measure<T>(plant.eta), traj.sample(t1));
   b.update(measure<T>(plant.eta), traj.sample(t1));
-  const auto& g = a.observer(0).gains();
+  const auto& g = a.observerGains();
   const double h = static_cast<double>(g.h_s), l1 = static_cast<double>(g.l1),
                l2 = static_cast<double>(g.l2), l3 = static_cast<double>(g.l3);
   for (std::size_t i = 0; i < 5; ++i) {

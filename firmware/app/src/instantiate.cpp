@@ -8,4 +8,8 @@ namespace auv::app {
 template class ControlTask<double>;
 template class ControlTask<float>;
 template class ControlTask<Q16_16>;
+
+static_assert(sizeof(void*) != 4 || (sizeof(ControlTask<float>) <= kControlTaskBudgetBytes &&
+                                     sizeof(ControlTask<Q16_16>) <= kControlTaskBudgetBytes),
+              "the task's hot state outgrew its RAM budget (kControlTaskBudgetBytes)");
 }  // namespace auv::app

@@ -76,11 +76,13 @@ LesoGains<T> lesoGainsZoh(T w0_rad_s, typename Math<T>::Coef h_s) {
   return g;
 }
 
+/// The state of one channel's observer, without its gains: a controller of five channels keeps
+/// one LesoGains for all of them (they share w0 and h) and passes it to every call. Each call
+/// takes the gains `g` the state was built with; passing other gains is allowed (the next
+/// prediction uses them) and is what a change of bandwidth does.
 template <class T>
-class Leso {
+class LesoState {
  public:
-  explicit Leso(const LesoGains<T>& gains) : g_(gains) {}
-
   /// Forget the state; the next update() initialises z = [y, 0, 0] from its measurement.
   void reset() { initialised_ = false; }
 
@@ -95,38 +97,38 @@ class Leso {
   /// One sample: y = measured output at t_k, u_applied = virtual control that was actually
   /// applied over [t_{k-1}, t_k) (after any saturation). On the first call after reset() the
   /// state is initialised from y and u_applied is ignored.
-  void update(T y, T u_applied) {
+  void update(const LesoGains<T>& g, T y, T u_applied) {
     if (!initialised_) {
       resetTo(y);
       return;
     }
     const T a = z3_ + u_applied;
-    const T p1 = z1_ + g_.h_s * z2_ + g_.half_h2_s2 * a;
-    const T p2 = z2_ + g_.h_s * a;
-    correct(y, p1, p2);
+    const T p1 = z1_ + g.h_s * z2_ + g.half_h2_s2 * a;
+    const T p2 = z2_ + g.h_s * a;
+    correct(g, y, p1, p2);
   }
 
   /// As update(), for a sample taken `periods` periods after the last one (periods >= 1; a
   /// sample was lost, or an outage was bridged): the exact ZOH prediction over periods * h with
   /// u_applied and z3 held, then the usual correction. periods == 1 is update() bit for bit;
   /// periods == 0 corrects without predicting (the state already refers to the sample's time).
-  void update(T y, T u_applied, std::uint32_t periods) {
+  void update(const LesoGains<T>& g, T y, T u_applied, std::uint32_t periods) {
     if (periods == 1U || !initialised_) {
-      update(y, u_applied);
+      update(g, y, u_applied);
       return;
     }
-    if (periods > 1U) predict(u_applied, periods);
-    correct(y, z1_, z2_);
+    if (periods > 1U) predict(g, u_applied, periods);
+    correct(g, y, z1_, z2_);
   }
 
   /// Prediction only, over `periods` periods with u_applied and z3 held (no measurement): the
   /// state then refers to `periods` periods later. No-op before the first update().
-  void predict(T u_applied, std::uint32_t periods) {
+  void predict(const LesoGains<T>& g, T u_applied, std::uint32_t periods) {
     if (!initialised_ || periods == 0U) return;
     const T n = T(static_cast<int>(periods));
-    const T dt = g_.h_s * n;
+    const T dt = g.h_s * n;
     const T a = z3_ + u_applied;
-    z1_ = z1_ + dt * z2_ + g_.half_h2_s2 * n * n * a;
+    z1_ = z1_ + dt * z2_ + g.half_h2_s2 * n * n * a;
     z2_ = z2_ + dt * a;
   }
 
@@ -143,20 +145,44 @@ class Leso {
   T z1() const { return z1_; }  ///< output estimate at t_k
   T z2() const { return z2_; }  ///< rate estimate at t_k
   T z3() const { return z3_; }  ///< total-disturbance estimate at t_k
-  const LesoGains<T>& gains() const { return g_; }
 
  private:
   /// Correction with the measurement y against the prediction (p1, p2).
-  void correct(T y, T p1, T p2) {
+  void correct(const LesoGains<T>& g, T y, T p1, T p2) {
     const T innovation = y - p1;
-    z1_ = p1 + g_.l1 * innovation;
-    z2_ = p2 + g_.l2 * innovation;
-    z3_ = z3_ + g_.l3 * innovation;
+    z1_ = p1 + g.l1 * innovation;
+    z2_ = p2 + g.l2 * innovation;
+    z3_ = z3_ + g.l3 * innovation;
   }
 
-  LesoGains<T> g_;
   T z1_{0}, z2_{0}, z3_{0};
   bool initialised_{false};
+};
+
+/// One channel's observer with its own gains: LesoState plus the LesoGains it runs with, for
+/// a channel used on its own. The calls are LesoState's, without the gains argument.
+template <class T>
+class Leso {
+ public:
+  explicit Leso(const LesoGains<T>& gains) : g_(gains) {}
+
+  void reset() { s_.reset(); }
+  void resetTo(T y) { s_.resetTo(y); }
+  void update(T y, T u_applied) { s_.update(g_, y, u_applied); }
+  void update(T y, T u_applied, std::uint32_t periods) { s_.update(g_, y, u_applied, periods); }
+  void predict(T u_applied, std::uint32_t periods) { s_.predict(g_, u_applied, periods); }
+  void resumeAt(T y, T rate) { s_.resumeAt(y, rate); }
+
+  bool initialised() const { return s_.initialised(); }
+  T z1() const { return s_.z1(); }
+  T z2() const { return s_.z2(); }
+  T z3() const { return s_.z3(); }
+  const LesoGains<T>& gains() const { return g_; }
+  const LesoState<T>& state() const { return s_; }
+
+ private:
+  LesoGains<T> g_;
+  LesoState<T> s_;
 };
 
 }  // namespace auv

@@ -48,9 +48,11 @@ class PidLaw {
   /// must satisfy valid(); otherwise a contract violation is reported and the law outputs 0.
   PidLaw(const PidGains<T>& g, Coef period_s)
       : ok_(g.valid() && period_s > Coef(0)),
-        g_(g),
+        kp_pos_(g.kp_pos),
+        v_max_(g.v_max),
+        kp_vel_(g.kp_vel),
         ki_h_(Math<T>::mulCoef(g.ki_vel, period_s)),
-        margin_(Math<T>::fromDouble(kLimitedMargin)) {
+        imax_(g.imax) {
     AUV_ASSERT(ok_);
   }
 
@@ -65,14 +67,16 @@ class PidLaw {
   T update(const ChannelEstimate<T>& z, const ChannelReference<T>& ref, T u_applied) {
     if (!ok_) return T(0);
     const T e = ref.r - z.z1;
-    const T v_demand = clamp(g_.kp_pos * e, -g_.v_max, g_.v_max);
+    const T v_demand = clamp(kp_pos_ * e, -v_max_, v_max_);
     const T ev = ref.rd + v_demand - z.z2;
     // The applied control comes back through the allocation (B^-1 then B): equal to the output
     // only to rounding, so "limited" needs a margin above it.
+    // Folded to a constant at compile time: a run-time double conversion is soft float on the M3.
+    constexpr T margin = Math<T>::fromDouble(kLimitedMargin);
     const T excess = last_out_ - u_applied;  // > 0: limited from above
-    const bool winding = (excess > margin_ && ev > T(0)) || (excess < -margin_ && ev < T(0));
-    if (!winding) integrator_ = clamp(integrator_ + ki_h_ * ev, -g_.imax, g_.imax);
-    last_out_ = ref.rdd + g_.kp_vel * ev + integrator_;
+    const bool winding = (excess > margin && ev > T(0)) || (excess < -margin && ev < T(0));
+    if (!winding) integrator_ = clamp(integrator_ + ki_h_ * ev, -imax_, imax_);
+    last_out_ = ref.rdd + kp_vel_ * ev + integrator_;
     return last_out_;
   }
 
@@ -81,10 +85,12 @@ class PidLaw {
  private:
   static T clamp(T v, T lo, T hi) { return v < lo ? lo : (hi < v ? hi : v); }
 
+  // The gains a step reads (ki_vel only as ki_vel h): the law is one of five in the
+  // controller's union, so every word counts five times.
   bool ok_;
-  PidGains<T> g_;
-  T ki_h_;
-  T margin_;  ///< kLimitedMargin in T, converted once (a run-time double conversion is soft float on the M3)
+  T kp_pos_, v_max_, kp_vel_;
+  T ki_h_;  ///< ki_vel h
+  T imax_;
   T integrator_{0};
   T last_out_{0};
 };

@@ -73,8 +73,7 @@ class TrackingController {
         observer_bw_rad_s_(cfg.observer_bw_rad_s),
         pitch_limit_rad_(cfg.pitch_limit_rad),
         inertia_(cfg.inertia),
-        gains_(lesoGainsZoh(cfg.observer_bw_rad_s, cfg.period_s)),
-        leso_{Leso<T>(gains_), Leso<T>(gains_), Leso<T>(gains_), Leso<T>(gains_), Leso<T>(gains_)} {
+        gains_(lesoGainsZoh(cfg.observer_bw_rad_s, cfg.period_s)) {
     buildLaws(cfg);
     reset();
   }
@@ -87,7 +86,6 @@ class TrackingController {
     pitch_limit_rad_ = cfg.pitch_limit_rad;
     inertia_ = cfg.inertia;
     gains_ = lesoGainsZoh(cfg.observer_bw_rad_s, cfg.period_s);
-    for (auto& l : leso_) l = Leso<T>(gains_);
     buildLaws(cfg);
     reset();
   }
@@ -132,7 +130,7 @@ class TrackingController {
   /// held (no measurement): for the part of an outage during which the thrusters kept the last
   /// command. Report the control applied after it with setAppliedThrust().
   void coast(std::uint32_t periods) {
-    for (std::size_t i = 0; i < kNumChannels; ++i) leso_[i].predict(u_applied_(Eigen::Index(i)), periods);
+    for (std::size_t i = 0; i < kNumChannels; ++i) leso_[i].predict(gains_, u_applied_(Eigen::Index(i)), periods);
   }
 
   /// After an outage too long to bridge: each observer restarts from its measurement with the
@@ -175,7 +173,7 @@ class TrackingController {
       if (restart) {
         leso_[i].resumeAt(y[i], ref.rd(k));
       } else {
-        leso_[i].update(y[i], u_applied_(k), periods);
+        leso_[i].update(gains_, y[i], u_applied_(k), periods);
       }
       const ChannelEstimate<T> z{leso_[i].z1(), leso_[i].z2(), leso_[i].z3()};
       const ChannelReference<T> r = ref.channel(i);
@@ -223,7 +221,9 @@ class TrackingController {
     }
   }
 
-  const Leso<T>& observer(std::size_t channel) const { return leso_[channel]; }
+  /// The observer state of a channel (0..4) and the gains all five share.
+  const LesoState<T>& observer(std::size_t channel) const { return leso_[channel]; }
+  const LesoGains<T>& observerGains() const { return gains_; }
   /// What the controller was built with (the parts of its ControllerConfig it keeps; the whole
   /// configuration is its owner's, e.g. the control task's TaskStore).
   LawKind law() const { return law_; }
@@ -247,7 +247,7 @@ class TrackingController {
   T pitch_limit_rad_;
   VehicleInertia<T> inertia_;
   LesoGains<T> gains_;
-  Leso<T> leso_[kNumChannels];
+  LesoState<T> leso_[kNumChannels];  ///< the five observers, which share gains_
   // One law family at a time, the one law_ names (the others would be dead weight in every
   // channel): built in place by buildLaws(); all three are trivially copyable and
   // destructible, so the union needs no more than its constructor.

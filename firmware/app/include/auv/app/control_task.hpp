@@ -59,6 +59,7 @@
 // No heap, no exceptions; every call is bounded.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 #include "auv/app/mission_link.hpp"
@@ -96,9 +97,9 @@ struct NavHealth {
 template <class T>
 struct StepInfo {
   std::uint16_t sample_index = 0;
+  std::uint16_t latency_periods = 0;  ///< how late the sample was on the controller's clock
   std::uint32_t step = 0;  ///< reference step: reference time = step * period from the first sample
   std::uint32_t gap_periods = 0;      ///< steps since the step before (1 when none was lost)
-  std::uint16_t latency_periods = 0;  ///< how late the sample was on the controller's clock
   ControlOutput<T> output{};
   Vec5<T> reference = Vec5<T>::Zero();  ///< r of the step (the held one in Hold)
   Vec5<T> tau_applied = Vec5<T>::Zero();
@@ -298,9 +299,7 @@ class ControlTask {
         if (t == Transition::kArm) stepped = arm(now_us);
         break;
       case proto::ArmState::Hold:
-        hold_ref_.r = last_ref_.r;
-        hold_ref_.rd = Vec5<T>::Zero();
-        hold_ref_.rdd = Vec5<T>::Zero();
+        hold_r_ = last_ref_.r;
         break;
       case proto::ArmState::Disarmed:
       case proto::ArmState::Stopped:
@@ -356,7 +355,9 @@ class ControlTask {
                            Io::fromTenThousandths(s.psi)};
     // The step's results are written where lastStep() reports them, not copied there.
     if (sup_.state() == proto::ArmState::Hold) {
-      last_ref_ = hold_ref_;
+      last_ref_.r = hold_r_;  // at rest on the held point: no rate, no acceleration
+      last_ref_.rd.setZero();
+      last_ref_.rdd.setZero();
     } else {
       referenceAt(d.ref_step, last_ref_);
     }
@@ -554,7 +555,8 @@ class ControlTask {
     // The "seen" flags are cleared only once a status frame carrying them has left.
     if (push(f, now_us)) {
       reported_ = assembler_.counters();
-      reported_health_ = health_;
+      reported_health_ = ReportedHealth{health_.stale_samples, health_.late_samples,
+                                        health_.restart_candidates, health_.frozen_samples};
     }
   }
 
@@ -611,14 +613,18 @@ class ControlTask {
   proto::NavSampleRaw last_raw_{};
   Supervisor sup_;
   TrackingController<T> ctl_;
-  NavHealth reported_health_{};
+  /// The NavHealth counters that raise a "seen" fault bit, as the last status frame left.
+  struct ReportedHealth {
+    std::uint32_t stale_samples, late_samples, restart_candidates, frozen_samples;
+  };
+  ReportedHealth reported_health_{};
   proto::StatusEncoder status_enc_;
   proto::ErrorCounters reported_{};
   proto::SupCmdReceiver sup_rx_;
   proto::CtrlArmEncoder arm_enc_;
   proto::NavSampleRaw pending_{};     ///< newest complete sample while not flying
   std::uint64_t pending_us_ = 0;
-  ReferenceSample<T> hold_ref_{};     ///< the held reference in Hold
+  Vec5<T> hold_r_ = Vec5<T>::Zero();  ///< the held position in Hold
   proto::tlm::TelemetryEncoder tlm_enc_;
   // The cold storage (task_store.hpp), through references: a step reads a few of its words.
   TaskConfig<T>& cfg_;
@@ -627,5 +633,11 @@ class ControlTask {
   MissionLink<T>& mission_;
   ParamServer<T>& params_;
 };
+
+/// The task's own RAM on a 32-bit target (float or Q16.16), in bytes: the hot state a step
+/// touches, meant to fit a small core-coupled RAM beside the stack (docs/architecture.md,
+/// porting); what is constant between two configurations lives in the TaskStore. Checked at
+/// compile time for every 32-bit build (instantiate.cpp); a 64-bit host's references are wider.
+inline constexpr std::size_t kControlTaskBudgetBytes = 1024;
 
 }  // namespace auv::app

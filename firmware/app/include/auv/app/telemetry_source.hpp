@@ -41,7 +41,7 @@ proto::tlm::SetRaw telemetrySet(const TrackingController<T>& c, const ReferenceS
   s.sample_index = sample_index;
   for (std::size_t i = 0; i < proto::tlm::kChannels; ++i) {
     const auto k = Eigen::Index(i);
-    const Leso<T>& o = c.observer(i);
+    const LesoState<T>& o = c.observer(i);
     proto::tlm::ChannelRaw& ch = s.ch[i];
     ch.ref = wide(ref.r(k));
     ch.z1 = wide(o.z1());

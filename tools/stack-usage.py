@@ -21,7 +21,13 @@ function's frame from the disassembly is cross-checked against the compiler's st
 differences are reported.
 
 --root names the functions to analyse by a regular expression on the demangled name (each match
-is reported). Exit status: 0, 1 if a root is unbounded or matches nothing, 2 on usage errors.
+is reported). --via REGEX restricts each root's figure to the paths that pass through a function
+matching it (the deepest such path, to the end of that function's own tree): "the control step
+below onFrame" is --root onFrame --via controlStep, which no root of its own can give when the
+caller inlines the code between them. --avoid REGEX leaves out every path through a matching
+function (the step of a completing frame, not of an accepted Arm: --avoid onSupervisorFrame). A
+root from which no path reaches --via is reported as such. Exit status: 0, 1 if a root is unbounded, matches nothing or cannot reach --via, 2 on
+usage errors.
 """
 import argparse
 import json
@@ -142,6 +148,20 @@ def read_ci(ci_dir):
     return sizes
 
 
+AVOID = set()  # functions no path enters (--avoid)
+
+
+def callees_of(f, indirect, state):
+    """The functions f may call: its direct and tail calls, and for an indirect call every vtable
+    target that is not already on the path (state: name -> "active" while on it); none of AVOID."""
+    callees = set(f["calls"]) | set(f["tail"])
+    if f["indirect"]:
+        # A virtual call back into a function already on the path is not followed: none of
+        # our interfaces calls itself through a vtable (the direct edges still are).
+        callees |= {t for t in indirect if state.get(t) != "active"}
+    return callees - AVOID
+
+
 def analyse(funcs, indirect):
     memo, state = {}, {}
 
@@ -155,13 +175,7 @@ def analyse(funcs, indirect):
             return (0, [name + " (not in image)"])
         state[name] = "active"
         best, path = 0, []
-        callees = set(f["calls"]) | set(f["tail"])
-        virtual = set()
-        if f["indirect"]:
-            # A virtual call back into a function already on the path is not followed: none of
-            # our interfaces calls itself through a vtable (the direct edges still are).
-            virtual = {t for t in indirect if state.get(t) != "active"} - callees
-            callees |= virtual
+        callees = callees_of(f, indirect, state)
         for c in sorted(callees):
             d, p = depth(c)
             if d is None:
@@ -179,11 +193,53 @@ def analyse(funcs, indirect):
     return depth
 
 
+UNREACHED = "unreached"
+
+
+def analyse_via(funcs, indirect, depth, via):
+    """depth_via(name): (bytes, path) of the deepest path from name through a function of the
+    set via, (None, path) if such a path is unbounded, (UNREACHED, []) if none reaches via."""
+    memo, state = {}, {}
+
+    def depth_via(name):
+        if name in via:
+            return depth(name)
+        if name in memo:
+            return memo[name]
+        f = funcs.get(name)
+        if f is None or state.get(name) == "active":
+            # A cycle that reaches via is already unbounded in depth(); not followed twice here.
+            return (UNREACHED, [])
+        state[name] = "active"
+        best, path = UNREACHED, []
+        for c in sorted(callees_of(f, indirect, state)):
+            d, p = depth_via(c)
+            if d is None:
+                best, path = None, p
+                break
+            if d != UNREACHED and (best == UNREACHED or d > best):
+                best, path = d, p
+        state[name] = "done"
+        if best == UNREACHED:
+            memo[name] = (UNREACHED, [])
+        elif best is None or f["dynamic"]:
+            memo[name] = (None, [name + (" (dynamic sp)" if f["dynamic"] else "")] + path)
+        else:
+            memo[name] = (f["frame"] + best, [name] + path)
+        return memo[name]
+
+    return depth_via
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("image", help="the firmware image (ELF)")
     ap.add_argument("--root", action="append", required=True, metavar="REGEX",
                     help="functions to analyse, by a regular expression on the demangled name (repeatable)")
+    ap.add_argument("--via", metavar="REGEX",
+                    help="only the paths through a function matching this (demangled name)")
+    ap.add_argument("--avoid", metavar="REGEX",
+                    help="leave out the paths through a function matching this (demangled name)")
     ap.add_argument("--ci-dir", metavar="DIR", help="folder searched for GCC's .ci files, to cross-check frames")
     ap.add_argument("--json", action="store_true", help="print the result as JSON")
     a = ap.parse_args()
@@ -194,7 +250,18 @@ def main():
     indirect = vtable_targets(a.image, funcs)
     names = sorted(funcs)
     dem = demangle(names)
+    if a.avoid:
+        arx = re.compile(a.avoid)
+        AVOID.update(n for n in names if arx.search(dem[n]))
     depth = analyse(funcs, indirect)
+    via = None
+    if a.via:
+        vrx = re.compile(a.via)
+        via = {n for n in names if vrx.search(dem[n])}
+        if not via:
+            print("stack-usage.py: no function matches --via %r" % a.via, file=sys.stderr)
+            return 1
+        depth = analyse_via(funcs, indirect, depth, via)
     results, status = [], 0
     for pattern in a.root:
         rx = re.compile(pattern)
@@ -204,9 +271,13 @@ def main():
             status = 1
         for n in matched:
             d, path = depth(n)
+            if d == UNREACHED:
+                print("stack-usage.py: no path from %s reaches --via %r" % (dem[n], a.via), file=sys.stderr)
+                status = 1
+                continue
             if d is None:
                 status = 1
-            results.append({"root": dem[n], "bytes": d,
+            results.append({"root": dem[n], "bytes": d, "via": a.via,
                             "path": [dict(name=dem.get(p, p), frame=funcs[p]["frame"])
                                      if p in funcs else dict(name=p, frame=None) for p in path]})
     check = None

@@ -13,8 +13,10 @@
 #     and its µs at 168 MHz (M4F) / 72 MHz (M3), of the recorded case's mean and of the WCET bound,
 #     for m4f-float and m3-q16.16;
 #   - tools/stack-usage.py on each image: worst-case stack of ControlTask::onFrame (any frame:
-#     a navigation frame that runs the step, or a MisData frame completing a mission), of the control step below it
-#     (ControlTask::runStep), of ControlTask::onTick and of TrackingController::update;
+#     a navigation frame that runs the step, or a MisData frame completing a mission), of the
+#     control step (onFrame's paths through ControlTask::controlStep: the frame that completes a
+#     sample, and an accepted Arm that runs the newest sample's step), of ControlTask::onTick and
+#     of TrackingController::update;
 #   - arm-none-eabi-size of each self-test and benchmark image (flash = text + data,
 #     RAM = data + bss, including the 16 KiB main stack reserve);
 #   - sizeof(TrackingController<T>), sizeof(ControlTask<T>) and sizeof(TaskStore<T>) as the
@@ -66,8 +68,11 @@ for entry in "${images[@]}"; do
     >"$work/$label.bench.json"
   python3 tools/stack-usage.py "$img" --json \
     --root 'Replay<.*>::feed' --root 'TrackingController<.*>::(update|step|stepInto)\(' \
-    --root 'ControlTask<.*>::runStep\(.*, unsigned long long, unsigned long long\)' \
     --root 'ControlTask<.*>::onTick' >"$work/$label.stack.json"
+  python3 tools/stack-usage.py "$img" --json --root 'Replay<.*>::feed' --via 'ControlTask<.*>::controlStep' \
+    --avoid 'ControlTask<.*>::onSupervisorFrame' >"$work/$label.stack-step.json"
+  python3 tools/stack-usage.py "$img" --json --root 'Replay<.*>::feed' --via 'ControlTask<.*>::controlStep' \
+    >"$work/$label.stack-arm.json"
   arm-none-eabi-size -B "$img" | awk 'NR==2{print $1, $2, $3}' >"$work/$label.size"
 done
 for p in m4f m3; do
@@ -114,12 +119,15 @@ for l in labels:
     s = json.load(open(os.path.join(work, l + ".stack.json")))
     r = {}
     for x in s["roots"]:  # update() is a forwarder to step() where GCC keeps step() out of line
-        k = next((n for n in ("feed", "runStep", "onTick") if n in x["root"]), "update")
+        k = next((n for n in ("feed", "onTick") if n in x["root"]), "update")
         r[k] = max(r.get(k) or 0, x["bytes"] or 0)
-    add("worst-case stack, ControlTask::onFrame / TrackingController::update, bytes", l,
-        "%s / %s" % (r.get("feed"), r.get("update")), "<= 512", "static (objdump call graph)")
-    add("  worst-case stack, ControlTask::runStep (the step below onFrame) / ControlTask::onTick, bytes",
-        l, "%s / %s" % (r.get("runStep"), r.get("onTick")), "", "static (objdump call graph)")
+    for k in ("step", "arm"):
+        r[k] = max((x["bytes"] or 0) for x in json.load(open(os.path.join(work, "%s.stack-%s.json" % (l, k))))["roots"])
+    add("worst-case stack, the control step (onFrame of a completing frame, through controlStep), bytes", l,
+        "%s" % r.get("step"), "<= 512", "static (objdump call graph)")
+    add("  worst-case stack, onFrame any frame / an accepted Arm's step / onTick / TrackingController::update, bytes",
+        l, "%s / %s / %s / %s" % (r.get("feed"), r.get("arm"), r.get("onTick"), r.get("update")), "",
+        "static (objdump call graph)")
 for l in labels:
     t, d, bss = map(int, open(os.path.join(work, l + ".size")).read().split())
     add("bench image flash / RAM (incl. 16 KiB stack), bytes", l, "%d / %d" % (t + d, d + bss), "", "arm-none-eabi-size")

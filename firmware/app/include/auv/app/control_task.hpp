@@ -61,6 +61,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <new>
+#include <type_traits>
 
 #include "auv/app/mission_link.hpp"
 #include "auv/app/param_server.hpp"
@@ -161,13 +163,8 @@ class ControlTask {
   /// while armed, or it was an accepted Arm that ran the newest sample's step at once.
   bool onFrame(const CanFrame& frame, std::uint64_t now_us) {
     if (frame.id == proto::info(proto::Message::SupCmd).can_id) return onSupervisorFrame(frame, now_us);
-    CanFrame ack;
-    if (MissionLink<T>::handles(frame.id)) {
-      if (mission_.onFrame(frame, sup_.flying(), now_us, ack)) (void)push(ack, now_us);
-      return false;
-    }
-    if (frame.id == proto::kParamReqCanId) {
-      if (params_.onFrame(frame, cfg_, sup_.flying(), now_us, ack)) (void)push(ack, now_us);
+    if (MissionLink<T>::handles(frame.id) || frame.id == proto::kParamReqCanId) {
+      onLinkFrame(frame, now_us);
       return false;
     }
     if (!config_valid_) return false;
@@ -276,8 +273,20 @@ class ControlTask {
   const TrackingController<T>& controller() const { return ctl_; }
 
  private:
+  /// A mission or parameter frame, answered when it asks for it. Kept out of line: its
+  /// handlers' locals (a mission's validation, a parameter's answer) would otherwise sit in
+  /// onFrame's frame under every control step.
+  [[gnu::noinline]] void onLinkFrame(const CanFrame& frame, std::uint64_t now_us) {
+    CanFrame ack;
+    if (MissionLink<T>::handles(frame.id)) {
+      if (mission_.onFrame(frame, sup_.flying(), now_us, ack)) (void)push(ack, now_us);
+    } else if (params_.onFrame(frame, cfg_, sup_.flying(), now_us, ack)) {
+      (void)push(ack, now_us);
+    }
+  }
+
   /// A SupCmd frame: the heartbeat, and a new command acted on and answered in CtrlArm.
-  bool onSupervisorFrame(const CanFrame& frame, std::uint64_t now_us) {
+  [[gnu::noinline]] bool onSupervisorFrame(const CanFrame& frame, std::uint64_t now_us) {
     if (sup_rx_.push(frame) != proto::FrameStatus::Accepted) return false;
     proto::SupervisorCommand c;
     (void)sup_rx_.pop(c);
@@ -342,6 +351,15 @@ class ControlTask {
   /// acted_us: the time the sample came (now_us, or earlier for the sample an Arm acts on).
   void runStep(const proto::NavSampleRaw& s, const SampleDecision& d, std::uint64_t now_us,
                std::uint64_t acted_us) {
+    const proto::Mode before = mode_;
+    controlStep(s, d, now_us, acted_us);
+    if (mode_ != before) sendStatus(now_us);
+  }
+
+  // Out of line, and sendStatus() after it rather than inside: the step's frame and the status
+  // frame's are then never on the stack together.
+  [[gnu::noinline]] void controlStep(const proto::NavSampleRaw& s, const SampleDecision& d,
+                                     std::uint64_t now_us, std::uint64_t acted_us) {
     using Io = ScalarIo<T>;
     const proto::Mode before = mode_;
     fresh_.accept(s.sample_index, d, acted_us);
@@ -396,9 +414,9 @@ class ControlTask {
       cmd.sample_index = static_cast<std::uint16_t>(last_sent_index_ + 1U);
     }
     cmd.count = static_cast<std::uint8_t>(kNumThrusters);
-    typename Allocator::Forces applied;
-    const bool curve_clamped = thr_.quantise(a.force_n, cmd, applied);
-    last_.tau_applied = thr_.produced(applied);
+    // In place (quantise() allows it): a.force_n becomes the forces the commands really give.
+    const bool curve_clamped = thr_.quantise(a.force_n, cmd, a.force_n);
+    last_.tau_applied = thr_.produced(a.force_n);
     if (cfg_.observe_applied_thrust) ctl_.setAppliedThrust(last_.tau_applied);
 
     std::uint16_t f = faults_ & static_cast<std::uint16_t>(
@@ -418,14 +436,17 @@ class ControlTask {
     ++steps_run_;
     last_sent_index_ = cmd.sample_index;
     sendCommands(cmd, now_us);
-    if (mode_ != before) sendStatus(now_us);
   }
 
+  /// Built in place from the returned sample (C++17's guaranteed copy elision): an assignment
+  /// would pass its 60 bytes through a temporary in the step's frame.
   void referenceAt(std::uint32_t step, ReferenceSample<T>& out) const {
+    static_assert(std::is_trivially_destructible<ReferenceSample<T>>::value,
+                  "a sample is overwritten in place without its destructor");
     if (cfg_.require_mission) {
-      out = mission_.reference(step);
+      ::new (&out) ReferenceSample<T>(mission_.reference(step));
     } else {
-      out = traj_.sampleStep(static_cast<std::int32_t>(step));
+      ::new (&out) ReferenceSample<T>(traj_.sampleStep(static_cast<std::int32_t>(step)));
     }
   }
 
@@ -463,7 +484,7 @@ class ControlTask {
     }
   }
 
-  void enterFailsafe(std::uint64_t now_us) {
+  [[gnu::noinline]] void enterFailsafe(std::uint64_t now_us) {
     mode_ = proto::Mode::Failsafe;
     faults_ |= proto::fault::kSensorTimeout;
     saturatingAdd(health_.failsafe_entries, 1U);
@@ -477,7 +498,7 @@ class ControlTask {
   }
 
   /// A stuck navigation source: failsafe now rather than after the timeout.
-  void stuckSource(std::uint64_t now_us) {
+  [[gnu::noinline]] void stuckSource(std::uint64_t now_us) {
     if (mode_ == proto::Mode::Running) enterFailsafe(now_us);
   }
 
@@ -495,7 +516,7 @@ class ControlTask {
   }
 
   /// One zero set (the numbering rule of onTick).
-  void sendZero(std::uint64_t now_us) {
+  [[gnu::noinline]] void sendZero(std::uint64_t now_us) {
     last_zero_us_ = now_us;
     proto::ThrusterCommandRaw zero{};
     // Numbered as the sample the navigation is at now on our clock (the last one acted on
@@ -512,7 +533,7 @@ class ControlTask {
     sendCommands(zero, now_us);
   }
 
-  void sendArm(std::uint64_t now_us) {
+  [[gnu::noinline]] void sendArm(std::uint64_t now_us) {
     if (!cfg_.supervision.require_arming) return;
     last_arm_us_ = now_us;
     proto::ArmReport r;
@@ -542,7 +563,9 @@ class ControlTask {
     }
   }
 
-  void sendStatus(std::uint64_t now_us) {
+  // Out of line: a step sends status only when the mode changes, and its locals would
+  // otherwise sit in runStep's frame on every step.
+  [[gnu::noinline]] void sendStatus(std::uint64_t now_us) {
     proto::ControllerStatus st;
     st.mode = mode_;
     st.faults = faults();

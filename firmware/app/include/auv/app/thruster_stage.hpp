@@ -59,7 +59,8 @@ class ThrusterStage {
   }
 
   /// Commands and applied forces of force_n; true if the curve clamped a command. See the file
-  /// comment.
+  /// comment. applied may be force_n itself: each thruster's force is read before its applied
+  /// force is written.
   bool quantise(const Forces& force_n, proto::ThrusterCommandRaw& cmd, Forces& applied) const {
     using Io = ScalarIo<T>;
     if (curve_.identity()) {

@@ -9,8 +9,10 @@ stack-pointer decrement in its body: push/stmdb sp!, vpush, str ... [sp, #-n]!, 
 Summing all of them (not only the prologue's) is an upper bound when a function adjusts sp on
 several exclusive paths. Calls are bl/blx to a symbol and tail calls (b/b.w to the start of
 another function); an indirect call (blx rN) may reach any function whose address is stored in
-a vtable (_ZTV* symbols, read from the image), which is exact for our code: the only function
-pointers on the control path are virtual calls (hal::ICanBus); a virtual call back into a
+a vtable (_ZTV* symbols, read from the image). That is an upper bound, not an exact target set:
+the only function pointers on the control path are virtual calls (hal::ICanBus, the clock, the
+trajectory), and a call through one interface is charged with the deepest virtual function of
+any (the in-memory bus's push with a mission trajectory's sampleStep). A virtual call back into a
 function already on the path is not followed (no interface of ours recurses). The depth of a function is its
 frame plus the deepest of its callees; a recursive cycle or a dynamic sp adjustment (sub sp, rN)
 makes the result unbounded and is reported.

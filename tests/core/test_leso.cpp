@@ -388,6 +388,18 @@ TEST(Leso, ErrorDynamicsHaveTriplePoleAtExpMinusW0hFloat) {
   checkErrorDynamicsHaveTriplePoleAtZohImage<float>(1.0, 0.1, 1e-6);
 }
 
+// From w0 h = kLesoPreciseWhMax on, the gains come from the other branch of lesoGainsZoh (beta
+// < 0.02, every term formed in T): its poles too, at the boundary itself and beyond it. Here
+// beta^3 is 6e-6 or less, so only an absolute tolerance well under beta^2 tells l1 = 1 - beta^3
+// from a nearby wrong formula.
+TEST(Leso, ErrorDynamicsHaveTriplePoleAtExpMinusW0hFromThePreciseRangesEnd) {
+  const double h = 0.05;
+  for (const double x : {double(auv::kLesoPreciseWhMax), 5.0, 10.0}) {
+    checkErrorDynamicsHaveTriplePoleAtZohImage<double>(x / h, h, 1e-12);
+    checkErrorDynamicsHaveTriplePoleAtZohImage<float>(x / h, h, 1e-6);
+  }
+}
+
 // (b) -------------------------------------------------------------------------------------------
 
 TEST(Leso, EstimatesAgreeWithContinuousObserverAtSamplingInstantsDouble) {

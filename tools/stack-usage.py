@@ -164,6 +164,14 @@ def callees_of(f, indirect, state):
     return callees - AVOID
 
 
+def with_frame(name, f, best, path):
+    """(bytes, path) of function f (named name) above its deepest callee path (best bytes or
+    None if unbounded): None as well when f moves sp by a run-time amount."""
+    if best is None or f["dynamic"]:
+        return (None, [name + (" (dynamic sp)" if f["dynamic"] else "")] + path)
+    return (f["frame"] + best, [name] + path)
+
+
 def analyse(funcs, indirect):
     memo, state = {}, {}
 
@@ -186,10 +194,7 @@ def analyse(funcs, indirect):
             if d > best:
                 best, path = d, p
         state[name] = "done"
-        if best is None or f["dynamic"]:
-            memo[name] = (None, [name + (" (dynamic sp)" if f["dynamic"] else "")] + path)
-        else:
-            memo[name] = (f["frame"] + best, [name] + path)
+        memo[name] = with_frame(name, f, best, path)
         return memo[name]
 
     return depth
@@ -222,12 +227,7 @@ def analyse_via(funcs, indirect, depth, via):
             if d != UNREACHED and (best == UNREACHED or d > best):
                 best, path = d, p
         state[name] = "done"
-        if best == UNREACHED:
-            memo[name] = (UNREACHED, [])
-        elif best is None or f["dynamic"]:
-            memo[name] = (None, [name + (" (dynamic sp)" if f["dynamic"] else "")] + path)
-        else:
-            memo[name] = (f["frame"] + best, [name] + path)
+        memo[name] = (UNREACHED, []) if best == UNREACHED else with_frame(name, f, best, path)
         return memo[name]
 
     return depth_via

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <random>
 
 #include "auv/core/fixed.hpp"
 #include "fixed_test_support.hpp"
@@ -268,6 +269,34 @@ TEST(FixedDiv, DivisionByZeroSaturatesBySignOfTheDividend) {
   CHECK(Q(-1) / Q(0) == Q::min());
   CHECK(Q::min() / Q(0) == Q::min());
   CHECK(Q(0) / Q(0) == Q(0));
+}
+
+// The wide division (tanh's quotient) against the compiler's 64-bit division: every divisor
+// width from 33 to 64 bits, the edges of each, and dividends of every width.
+TEST(FixedDiv, WideDivisionIsExactForEveryDivisorWidth) {
+  using auv::fixed_detail::divideWide;
+  std::mt19937_64 rng(7);
+  const uint64_t kMax = ~uint64_t{0};
+  for (int vbits = 33; vbits <= 64; ++vbits) {
+    const uint64_t lo = uint64_t{1} << (vbits - 1);
+    const uint64_t hi = vbits == 64 ? kMax : (uint64_t{1} << vbits) - 1U;
+    const uint64_t divisors[] = {lo, lo + 1U, hi - 1U, hi};
+    for (const uint64_t v : divisors) {
+      const uint64_t dividends[] = {0U, 1U, v - 1U, v, v + 1U, kMax, kMax - v, (kMax / v) * v,
+                                    (kMax / v) * v - 1U};
+      for (const uint64_t u : dividends) CHECK_TRUE(divideWide(u, v) == u / v);
+    }
+    for (int i = 0; i < 20000; ++i) {
+      const uint64_t v = lo | (rng() & (hi - lo));
+      const uint64_t u = rng() >> (rng() % 64U);
+      CHECK_TRUE(divideWide(u, v) == u / v);
+      const uint64_t q = u / v;  // an exact multiple and the one below it
+      if (q != 0U) {
+        CHECK_TRUE(divideWide(q * v, v) == q);
+        CHECK_TRUE(divideWide(q * v - 1U, v) == q - 1U);
+      }
+    }
+  }
 }
 
 TEST_GROUP(FixedCompare){};

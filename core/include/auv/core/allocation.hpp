@@ -133,6 +133,8 @@ class ThrustAllocator {
 
   /// The generalised force that given thruster forces produce (the plant's side).
   Vec5<T> produced(const Forces& f) const { return t_ * f; }
+  /// produced() written into out, without a temporary (out must not alias f).
+  void producedInto(const Forces& f, Vec5<T>& out) const { out.noalias() = t_ * f; }
 
   bool configured() const { return ok_; }
   const ConfigMatrix& configuration() const { return t_; }

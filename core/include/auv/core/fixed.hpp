@@ -33,6 +33,57 @@ namespace auv {
 // true on GCC/Clang for every target we build).
 static_assert((-int64_t{3} >> 1) == -2 && (-int32_t{3} >> 1) == -2, "arithmetic right shift of signed integers required");
 
+namespace fixed_detail {
+
+/// floor(n / d) for d != 0 when the quotient fits 32 bits, else any value >= 2^32 (every
+/// caller saturates it or rules it out). Hacker's Delight divlu: the normalised divisor's two
+/// 16-bit digits, two 32-by-16-bit quotient digits, each corrected at most twice; 32-bit
+/// divisions only (a 64-bit division is a libgcc call of about 280 instructions on Cortex-M3).
+constexpr uint64_t divideBy32(uint64_t n, uint32_t d) noexcept {
+  const uint32_t u1 = static_cast<uint32_t>(n >> 32);
+  const uint32_t u0 = static_cast<uint32_t>(n);
+  if (u1 >= d) return uint64_t{1} << 32;
+  if (u1 == 0U) return u0 / d;
+  const int sh = __builtin_clz(d);  // u1 != 0 and u1 < d: d >= 2, sh <= 30
+  const uint32_t v = d << sh;
+  const uint32_t vn1 = v >> 16;
+  const uint32_t vn0 = v & 0xFFFFU;
+  const uint32_t un32 = sh == 0 ? u1 : (u1 << sh) | (u0 >> (32 - sh));
+  const uint32_t un10 = u0 << sh;
+  const uint32_t un1 = un10 >> 16;
+  const uint32_t un0 = un10 & 0xFFFFU;
+  uint32_t q1 = un32 / vn1;
+  uint32_t rhat = un32 - q1 * vn1;
+  while (q1 > 0xFFFFU || q1 * vn0 > ((rhat << 16) | un1)) {
+    --q1;
+    rhat += vn1;
+    if (rhat > 0xFFFFU) break;
+  }
+  const uint32_t un21 = ((un32 << 16) | un1) - q1 * v;  // modulo 2^32, as in divlu
+  uint32_t q0 = un21 / vn1;
+  rhat = un21 - q0 * vn1;
+  while (q0 > 0xFFFFU || q0 * vn0 > ((rhat << 16) | un0)) {
+    --q0;
+    rhat += vn1;
+    if (rhat > 0xFFFFU) break;
+  }
+  return (uint64_t{q1} << 16) | q0;
+}
+
+/// floor(u / v) for v >= 2^32, exactly (the quotient is below 2^32). Hacker's Delight divdu:
+/// the divisor's top 32 bits give an estimate from one divideBy32() of the halved dividend
+/// that is exact or one too small after its decrement; one product and compare correct it.
+constexpr uint64_t divideWide(uint64_t u, uint64_t v) noexcept {
+  const int n = __builtin_clzll(v);  // v >= 2^32: n <= 31
+  const uint32_t v1 = static_cast<uint32_t>((v << n) >> 32);  // top bit set
+  uint64_t q = (divideBy32(u >> 1, v1) << n) >> 31;  // (u >> 1) >> 32 < 2^31 <= v1: fits
+  if (q != 0U) --q;
+  if (u - q * v >= v) ++q;
+  return q;
+}
+
+}  // namespace fixed_detail
+
 template <int FracBits>
 class Fixed {
   static_assert(FracBits >= 1 && FracBits <= 30, "Fixed<F>: F must be in [1, 30]");
@@ -133,13 +184,13 @@ class Fixed {
   }
   /// Saturating quotient, rounded to nearest (ties away from zero): error <= 0.5 LSB in range.
   /// Division by zero saturates: x / 0 is max() for x > 0, min() for x < 0, and 0 for x == 0.
-  /// Costs two 32-bit divisions (divideBy32(); a 64-bit division is a libgcc call on Cortex-M3).
+  /// Costs two 32-bit divisions (fixed_detail::divideBy32()).
   friend constexpr Fixed operator/(Fixed a, Fixed b) noexcept {
     if (b.raw_ == 0) return a.raw_ > 0 ? max() : (a.raw_ < 0 ? min() : Fixed());
     const bool negative = (a.raw_ < 0) != (b.raw_ < 0);
     const uint64_t num = magnitude(a.raw_) << FracBits;
     const uint32_t den = static_cast<uint32_t>(magnitude(b.raw_));  // <= 2^31
-    const uint64_t q = divideBy32(num + den / 2U, den);
+    const uint64_t q = fixed_detail::divideBy32(num + den / 2U, den);
     if (negative) return q >= uint64_t{1} << 31 ? min() : fromRaw(-static_cast<int32_t>(q));
     return q > uint64_t{INT32_MAX} ? max() : fromRaw(static_cast<int32_t>(q));
   }
@@ -180,39 +231,6 @@ class Fixed {
   static constexpr double kMaxAsDouble = (2147483648.0 - 0.5) / kScale;
   static constexpr double kMinAsDouble = (-2147483648.0 - 0.5) / kScale;
 
-  /// floor(n / d) for d != 0 when the quotient fits 32 bits, else any value >= 2^32 (every
-  /// caller saturates it). Hacker's Delight divlu: the normalised divisor's two 16-bit digits,
-  /// two 32-by-16-bit quotient digits, each corrected at most twice; 32-bit divisions only.
-  static constexpr uint64_t divideBy32(uint64_t n, uint32_t d) noexcept {
-    const uint32_t u1 = static_cast<uint32_t>(n >> 32);
-    const uint32_t u0 = static_cast<uint32_t>(n);
-    if (u1 >= d) return uint64_t{1} << 32;
-    if (u1 == 0U) return u0 / d;
-    const int sh = __builtin_clz(d);  // u1 != 0 and u1 < d: d >= 2, sh <= 30
-    const uint32_t v = d << sh;
-    const uint32_t vn1 = v >> 16;
-    const uint32_t vn0 = v & 0xFFFFU;
-    const uint32_t un32 = sh == 0 ? u1 : (u1 << sh) | (u0 >> (32 - sh));
-    const uint32_t un10 = u0 << sh;
-    const uint32_t un1 = un10 >> 16;
-    const uint32_t un0 = un10 & 0xFFFFU;
-    uint32_t q1 = un32 / vn1;
-    uint32_t rhat = un32 - q1 * vn1;
-    while (q1 > 0xFFFFU || q1 * vn0 > ((rhat << 16) | un1)) {
-      --q1;
-      rhat += vn1;
-      if (rhat > 0xFFFFU) break;
-    }
-    const uint32_t un21 = ((un32 << 16) | un1) - q1 * v;  // modulo 2^32, as in divlu
-    uint32_t q0 = un21 / vn1;
-    rhat = un21 - q0 * vn1;
-    while (q0 > 0xFFFFU || q0 * vn0 > ((rhat << 16) | un0)) {
-      --q0;
-      rhat += vn1;
-      if (rhat > 0xFFFFU) break;
-    }
-    return (uint64_t{q1} << 16) | q0;
-  }
   static constexpr uint64_t magnitude(int32_t v) noexcept {
     return v < 0 ? uint64_t{0} - static_cast<uint64_t>(int64_t{v}) : static_cast<uint64_t>(v);
   }

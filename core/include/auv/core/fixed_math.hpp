@@ -251,7 +251,8 @@ struct Math<Fixed<F>> {
   }
 
   /// tanh(x); exactly +-1 for |x| >= (F + 2) / 2 (9 in Q16.16), where the rounded value is 1.
-  /// Computed as (1 - e^-2|x|) / (1 + e^-2|x|) with e^-2|x| in Q32 and one 64-bit division.
+  /// Computed as (1 - e^-2|x|) / (1 + e^-2|x|) with e^-2|x| in Q32 and one exact 64-bit
+  /// division by 32-bit ones (fixed_detail::divideWide()).
   /// Bound (Q16.16): |tanh(x) - std::tanh(x)| <= 1 LSB for every input (measured 0.5000 LSB
   /// on every input in [-12, 12]).
   static constexpr T tanh(T x) {
@@ -262,9 +263,13 @@ struct Math<Fixed<F>> {
     const int sh = static_cast<int>(-(y >> 32));  // in [0, F + 4)
     const uint64_t e = sh == 0 ? m : (m + (uint64_t{1} << (sh - 1))) >> sh;  // e^-2|x| in Q32
     const uint64_t one = uint64_t{1} << 32;
+    // e^-2|x| rounds to 1: the quotient below would be 0. Returning first also bounds den
+    // below 2^33, which lets the compiler fold divideWide()'s normalisation (77 instructions
+    // a step on the M3).
+    if (e >= one) return T();
     const uint64_t num = (one - e) << F;
-    const uint64_t den = one + e;
-    const int32_t t = static_cast<int32_t>((num + den / 2U) / den);
+    const uint64_t den = one + e;  // in [2^32, 2^33)
+    const int32_t t = static_cast<int32_t>(fixed_detail::divideWide(num + den / 2U, den));
     return T::fromRaw(x.raw() < 0 ? -t : t);
   }
 

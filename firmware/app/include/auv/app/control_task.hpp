@@ -162,7 +162,11 @@ class ControlTask {
   /// Feeds one received frame. Returns true if a step ran: the frame completed a fresh sample
   /// while armed, or it was an accepted Arm that ran the newest sample's step at once.
   bool onFrame(const CanFrame& frame, std::uint64_t now_us) {
-    if (frame.id == proto::info(proto::Message::SupCmd).can_id) return onSupervisorFrame(frame, now_us);
+    if (frame.id == proto::info(proto::Message::SupCmd).can_id) {
+      if (!onSupervisorFrame(frame, now_us)) return false;
+      runArmStep(now_us);
+      return true;
+    }
     if (MissionLink<T>::handles(frame.id) || frame.id == proto::kParamReqCanId) {
       onLinkFrame(frame, now_us);
       return false;
@@ -222,7 +226,7 @@ class ControlTask {
     CanFrame ack;
     if (mission_.poll(now_us, ack)) (void)push(ack, now_us);
     const Transition t = sup_.update(now_us);
-    if (t != Transition::kNone) afterTransition(t, now_us);
+    if (t != Transition::kNone && afterTransition(t, now_us)) runArmStep(now_us);
     if (mode_ == proto::Mode::Running && fresh_.timedOut(now_us)) enterFailsafe(now_us);
     // Zero sets every period in failsafe and stop, and once disarmed after flying (the
     // thrusters would otherwise hold the last command).
@@ -286,26 +290,29 @@ class ControlTask {
   }
 
   /// A SupCmd frame: the heartbeat, and a new command acted on and answered in CtrlArm.
+  /// Returns true for an accepted Arm that owes the newest sample its step: the caller then
+  /// runs runArmStep(), which also sends the answer.
   [[gnu::noinline]] bool onSupervisorFrame(const CanFrame& frame, std::uint64_t now_us) {
     if (sup_rx_.push(frame) != proto::FrameStatus::Accepted) return false;
     proto::SupervisorCommand c;
     (void)sup_rx_.pop(c);
     const std::uint32_t answered = sup_.commandsAnswered();
     const Transition t = sup_.onFrame(c, preArmChecks(now_us), now_us);
-    const bool stepped = afterTransition(t, now_us);
+    const bool step_owed = afterTransition(t, now_us);
     if (sup_.commandsAnswered() != answered && t == Transition::kNone) sendArm(now_us);
-    return stepped;
+    return step_owed;
   }
 
   /// Carries out a transition of the supervisor: the mode, the outputs, the answer. Returns true
-  /// if a step ran (arming on a fresh sample).
+  /// if a step is owed (arming on a fresh sample): the answer is then left to runArmStep(),
+  /// which must follow, so that the bus sees the step's frames before the answer.
   bool afterTransition(Transition t, std::uint64_t now_us) {
     if (t == Transition::kNone) return false;
-    bool stepped = false;
+    bool step_owed = false;
     const proto::Mode before = mode_;
     switch (sup_.state()) {
       case proto::ArmState::Armed:
-        if (t == Transition::kArm) stepped = arm(now_us);
+        if (t == Transition::kArm) step_owed = arm(now_us);
         break;
       case proto::ArmState::Hold:
         hold_r_ = last_ref_.r;
@@ -324,13 +331,14 @@ class ControlTask {
         if (armed_once_) sendZero(now_us);
         break;
     }
+    if (step_owed) return true;
     sendArm(now_us);
-    if (mode_ != before && !stepped) sendStatus(now_us);
-    return stepped;
+    if (mode_ != before) sendStatus(now_us);
+    return false;
   }
 
-  /// Accepted Arm: the trajectory starts again from its beginning on the newest sample (run at
-  /// once when it is fresh and not yet acted on), the observers from a reset.
+  /// Accepted Arm: the trajectory starts again from its beginning on the newest sample (owed a
+  /// step at once when it is fresh and not yet acted on: true), the observers from a reset.
   bool arm(std::uint64_t now_us) {
     armed_once_ = true;
     fresh_.reset();
@@ -339,9 +347,16 @@ class ControlTask {
     mode_ = proto::Mode::Init;
     if (!preArmChecks(now_us).nav_fresh) return false;
     have_pending_ = false;
+    return true;
+  }
+
+  /// The step an accepted Arm owes the newest sample, then the CtrlArm answer. It runs in the
+  /// caller of the frame's handler, not inside it: the handler's frame is then never under the
+  /// step's, and an Arm's step needs no more stack than any other.
+  void runArmStep(std::uint64_t now_us) {
     const SampleDecision d = fresh_.classify(pending_.sample_index, pending_us_);
     runStep(pending_, d, now_us, pending_us_);
-    return true;
+    sendArm(now_us);
   }
 
   void runStep(const proto::NavSampleRaw& s, const SampleDecision& d, std::uint64_t now_us) {
@@ -352,16 +367,20 @@ class ControlTask {
   void runStep(const proto::NavSampleRaw& s, const SampleDecision& d, std::uint64_t now_us,
                std::uint64_t acted_us) {
     const proto::Mode before = mode_;
-    controlStep(s, d, now_us, acted_us);
+    controlStep(s, d, before, acted_us);
+    actuateStep(s, d, before);
+    sendCommands(last_.commands, now_us);
     if (mode_ != before) sendStatus(now_us);
   }
 
-  // Out of line, and sendStatus() after it rather than inside: the step's frame and the status
-  // frame's are then never on the stack together.
+  // The step in three parts out of line, and sendStatus() after them rather than inside: the
+  // observers' and the law's frames, the allocation's, the frames' encoding and sending, and
+  // the status frame's are then never on the stack together.
+
+  /// The first half: the sample taken, the reference, the controller (last_.output).
   [[gnu::noinline]] void controlStep(const proto::NavSampleRaw& s, const SampleDecision& d,
-                                     std::uint64_t now_us, std::uint64_t acted_us) {
+                                     proto::Mode before, std::uint64_t acted_us) {
     using Io = ScalarIo<T>;
-    const proto::Mode before = mode_;
     fresh_.accept(s.sample_index, d, acted_us);
     if (d.verdict == SampleVerdict::kRestarted) saturatingAdd(health_.restarts, 1U);
     if (!d.first && d.gap_periods > 1U && before == proto::Mode::Running) {
@@ -398,6 +417,12 @@ class ControlTask {
       faults_ &= static_cast<std::uint16_t>(~proto::fault::kSensorTimeout);
       mode_ = proto::Mode::Running;
     }
+  }
+
+  /// The second part: last_.output.tau allocated and quantised into last_.commands.
+  [[gnu::noinline]] void actuateStep(const proto::NavSampleRaw& s, const SampleDecision& d,
+                                     proto::Mode before) {
+    const ControlOutput<T>& out = last_.output;
     // tau_applied comes from the quantised commands below, not from the allocator's forces.
     typename Allocator::Result a;
     (void)thr_.allocate(out.tau, a);
@@ -416,7 +441,7 @@ class ControlTask {
     cmd.count = static_cast<std::uint8_t>(kNumThrusters);
     // In place (quantise() allows it): a.force_n becomes the forces the commands really give.
     const bool curve_clamped = thr_.quantise(a.force_n, cmd, a.force_n);
-    last_.tau_applied = thr_.produced(a.force_n);
+    thr_.producedInto(a.force_n, last_.tau_applied);
     if (cfg_.observe_applied_thrust) ctl_.setAppliedThrust(last_.tau_applied);
 
     std::uint16_t f = faults_ & static_cast<std::uint16_t>(
@@ -432,10 +457,9 @@ class ControlTask {
     last_.step = d.ref_step;
     last_.gap_periods = d.gap_periods;
     last_.latency_periods = d.latency_periods;
-    last_.reference = ref.r;
+    last_.reference = last_ref_.r;
     ++steps_run_;
     last_sent_index_ = cmd.sample_index;
-    sendCommands(cmd, now_us);
   }
 
   /// Built in place from the returned sample (C++17's guaranteed copy elision): an assignment
@@ -553,7 +577,8 @@ class ControlTask {
     (void)push(f, now_us);
   }
 
-  void sendCommands(const proto::ThrusterCommandRaw& cmd, std::uint64_t now_us) {
+  /// The third part: the commands as ThrCmd frames.
+  [[gnu::noinline]] void sendCommands(const proto::ThrusterCommandRaw& cmd, std::uint64_t now_us) {
     // Frame by frame, as telemetry: no whole set of frames on the step's stack.
     const std::size_t n = proto::ThrusterCommandEncoder::frameCount(cmd);
     for (std::size_t i = 0; i < n; ++i) {

@@ -90,6 +90,8 @@ class ThrusterStage {
 
   /// The generalised force that forces f produce (ThrustAllocator::produced).
   Vec5<T> produced(const Forces& f) const { return alloc_.produced(f); }
+  /// produced() written into out (ThrustAllocator::producedInto).
+  void producedInto(const Forces& f, Vec5<T>& out) const { alloc_.producedInto(f, out); }
 
   const Allocator& allocator() const { return alloc_; }
   const ThrustCurve<T>& curve() const { return curve_; }

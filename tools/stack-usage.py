@@ -27,8 +27,8 @@ is reported). --via REGEX restricts each root's figure to the paths that pass th
 matching it (the deepest such path, to the end of that function's own tree): "the control step
 below onFrame" is --root onFrame --via controlStep, which no root of its own can give when the
 caller inlines the code between them. --avoid REGEX leaves out every path through a matching
-function (the step of a completing frame, not of an accepted Arm: --avoid onSupervisorFrame). A
-root from which no path reaches --via is reported as such. Exit status: 0, 1 if a root is unbounded, matches nothing or cannot reach --via, 2 on
+function (the step's sending, not the zero sets of a failsafe that share it: --avoid sendZero).
+A root from which no path reaches --via is reported as such. Exit status: 0, 1 if a root is unbounded, matches nothing or cannot reach --via, 2 on
 usage errors.
 """
 import argparse

@@ -14,9 +14,9 @@
 #     for m4f-float and m3-q16.16;
 #   - tools/stack-usage.py on each image: worst-case stack of ControlTask::onFrame (any frame:
 #     a navigation frame that runs the step, or a MisData frame completing a mission), of the
-#     control step (onFrame's paths through ControlTask::controlStep: the frame that completes a
-#     sample, and an accepted Arm that runs the newest sample's step), of ControlTask::onTick and
-#     of TrackingController::update;
+#     control step (onFrame's paths through its three parts, ControlTask::controlStep,
+#     actuateStep and sendCommands: the frame that completes a sample, and an accepted Arm that
+#     runs the newest sample's step), of ControlTask::onTick and of TrackingController::update;
 #   - arm-none-eabi-size of each self-test and benchmark image (flash = text + data,
 #     RAM = data + bss, including the 16 KiB main stack reserve);
 #   - sizeof(TrackingController<T>), sizeof(ControlTask<T>) and sizeof(TaskStore<T>) as the
@@ -69,10 +69,11 @@ for entry in "${images[@]}"; do
   python3 tools/stack-usage.py "$img" --json \
     --root 'Replay<.*>::feed' --root 'TrackingController<.*>::(update|step|stepInto)\(' \
     --root 'ControlTask<.*>::onTick' >"$work/$label.stack.json"
-  python3 tools/stack-usage.py "$img" --json --root 'Replay<.*>::feed' --via 'ControlTask<.*>::controlStep' \
-    --avoid 'ControlTask<.*>::onSupervisorFrame' >"$work/$label.stack-step.json"
-  python3 tools/stack-usage.py "$img" --json --root 'Replay<.*>::feed' --via 'ControlTask<.*>::controlStep' \
-    >"$work/$label.stack-arm.json"
+  # The step's three out-of-line parts; the zero sets of a failsafe or a disarm also send
+  # through sendCommands, and are not the step.
+  python3 tools/stack-usage.py "$img" --json --root 'Replay<.*>::feed' \
+    --via 'ControlTask<.*>::(controlStep|actuateStep|sendCommands)' \
+    --avoid 'ControlTask<.*>::sendZero' >"$work/$label.stack-step.json"
   arm-none-eabi-size -B "$img" | awk 'NR==2{print $1, $2, $3}' >"$work/$label.size"
 done
 for p in m4f m3; do
@@ -121,12 +122,12 @@ for l in labels:
     for x in s["roots"]:  # update() is a forwarder to step() where GCC keeps step() out of line
         k = next((n for n in ("feed", "onTick") if n in x["root"]), "update")
         r[k] = max(r.get(k) or 0, x["bytes"] or 0)
-    for k in ("step", "arm"):
-        r[k] = max((x["bytes"] or 0) for x in json.load(open(os.path.join(work, "%s.stack-%s.json" % (l, k))))["roots"])
-    add("worst-case stack, the control step (onFrame of a completing frame, through controlStep), bytes", l,
-        "%s" % r.get("step"), "<= 512", "static (objdump call graph)")
-    add("  worst-case stack, onFrame any frame / an accepted Arm's step / onTick / TrackingController::update, bytes",
-        l, "%s / %s / %s / %s" % (r.get("feed"), r.get("arm"), r.get("onTick"), r.get("update")), "",
+    r["step"] = max((x["bytes"] or 0) for x in json.load(open(os.path.join(work, "%s.stack-step.json" % l)))["roots"])
+    add("worst-case stack, the control step (onFrame of a completing frame or an accepted Arm, through "
+        "controlStep, actuateStep, sendCommands), bytes", l, "%s" % r.get("step"), "<= 512",
+        "static (objdump call graph)")
+    add("  worst-case stack, onFrame any frame / onTick / TrackingController::update, bytes",
+        l, "%s / %s / %s" % (r.get("feed"), r.get("onTick"), r.get("update")), "",
         "static (objdump call graph)")
 for l in labels:
     t, d, bss = map(int, open(os.path.join(work, l + ".size")).read().split())

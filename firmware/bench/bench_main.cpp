@@ -19,15 +19,20 @@
 //   step.extreme_*      every field at its raw maximum / minimum
 //   tick.failsafe_*     the sensor timeout (entry) and the zero commands in failsafe
 //   step.reinit         the first sample after failsafe at sample index 65535 with the heading
-//                       at -pi: reset, and the longest first-sample heading unwrap (the
-//                       reference heading at t = 3276.75 s is 98 rad: 16 loop iterations)
-//   step.after_reinit   the sample after it (index wraps to 0)
+//                       at -pi: an index jump during the outage, so a restart candidate
+//                       (freshness.hpp), dropped without a step
+//   step.after_reinit   the sample after it (index wraps to 0): the second of the three
+//                       candidates a restart needs, dropped too. The first sample's heading
+//                       branch search is part.heading_first.
 // and per component over the recorded case (the same pieces TrackingController::update runs):
 //   part.reference      HelixTrajectory::sampleStep (sin, cos)
 //   part.observer       heading unwrap + the five LESO updates
 //   part.law            the five NTSM laws (signedPow twice, tanh once per channel)
 //   part.decoupling     makeAttitude (sin, cos twice) + tau = B^-1 U
 //   part.allocation     ThrustAllocator::allocate
+//   part.heading_first  the first sample's heading branch search (HeadingUnwrapper's first
+//                       update) for hints from the measurement's own branch to beyond the
+//                       +-1000 rad clamp: constant time
 //   tc.update           TrackingController::update alone (reference precomputed)
 //   tc.nonfinite        update() with a NaN measurement (float only; not reachable from the
 //                       bus, whose fields are integers)
@@ -238,6 +243,22 @@ void componentCases() {
   series("part.decoupling", first + 3, 6, n);
   series("part.allocation", first + 4, 6, n);
   series("tc.update", first + 5, 6, n);
+
+  // The first sample's branch search: the same cost for a hint on the measurement, at the
+  // helix's largest reference heading (98 rad), at the clamp (+-1000 rad) and beyond it.
+  {
+    static constexpr T kHints[] = {sc<T>(0.0),    sc<T>(98.0),    sc<T>(-98.0),
+                                   sc<T>(1000.0), sc<T>(-1000.0), sc<T>(5000.0)};
+    const std::uint32_t at = g_intervals;
+    for (const T near : kHints) {
+      HeadingUnwrapper<T> unwrapper;
+      mark.begin();
+      const T psi = unwrapper.update(sc<T>(-3.1), near);
+      mark.end();
+      if (!(Math<T>::abs(psi - Math<T>::clamp(near, sc<T>(-1000.0), sc<T>(1000.0))) <= sc<T>(3.2))) g_ok = false;
+    }
+    series("part.heading_first", at, 1, static_cast<std::uint32_t>(sizeof(kHints) / sizeof(kHints[0])));
+  }
 
   if constexpr (std::numeric_limits<T>::has_quiet_NaN) {
     const ReferenceSample<T> ref = traj.sampleStep(0);

@@ -2,8 +2,10 @@
 // Heading unwrapping (core/include/auv/core/heading.hpp). Oracle: the true
 // continuous heading in double, wrapped by std::remainder to produce the compass samples.
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
+#include "auv/core/fixed_math.hpp"
 #include "auv/core/heading.hpp"
 #include "scalar_tolerance.hpp"
 
@@ -129,6 +131,51 @@ TEST(Heading, FirstSamplePicksBranchNearestTheReference) {
   u.reset();
   u.update(0.1, 0.0);
   DOUBLES_EQUAL(0.2, u.update(0.2, 50.0), 1e-12);
+}
+
+// The first sample's branch over the whole range the hint is clamped to (+-1000 rad, 159
+// turns) and beyond it: within pi of the clamped hint, whole turns from the measurement.
+template <class T>
+void checkFirstSampleOverTheWholeRange(double tol) {
+  using M = auv::Math<T>;
+  const double lim = HeadingUnwrapper<T>::kNearLimitRad;
+  for (double psi : {-3.1, -1.0, 0.0, 0.7, 3.1}) {
+    for (double near = -1010.0; near <= 1010.0; near += 0.37) {
+      HeadingUnwrapper<T> u;
+      const double out = M::toDouble(u.update(M::fromDouble(psi), M::fromDouble(near)));
+      const double hint = near > lim ? lim : (near < -lim ? -lim : near);
+      CHECK(std::fabs(out - hint) <= kPi + tol);
+      const double turns_k = (out - psi) / (2 * kPi);
+      DOUBLES_EQUAL(std::round(turns_k), turns_k, tol);
+    }
+  }
+}
+
+TEST(Heading, FirstSampleOverTheWholeClampRangeDouble) { checkFirstSampleOverTheWholeRange<double>(1e-9); }
+TEST(Heading, FirstSampleOverTheWholeClampRangeFloat) { checkFirstSampleOverTheWholeRange<float>(2e-4); }
+TEST(Heading, FirstSampleOverTheWholeClampRangeFixed) { checkFirstSampleOverTheWholeRange<auv::Q16_16>(2e-3); }
+
+// In fixed point the constant-time branch search gives, bit for bit, the measurement plus the
+// rounded 2 pi added turn by turn until the hint is within pi (the rule it replaced).
+TEST(Heading, FirstSampleInFixedPointIsTheTurnByTurnRuleBitForBit) {
+  using Q = auv::Q16_16;
+  const Q pi = auv::sc<Q>(kPi);
+  const Q two_pi = auv::sc<Q>(2 * kPi);
+  const Q lim = auv::sc<Q>(HeadingUnwrapper<Q>::kNearLimitRad);
+  std::int32_t psi_raw = -205887;  // -pi .. pi and hints over +-1010 rad, dense and at the ties
+  for (int i = 0; i < 200000; ++i) {
+    psi_raw = static_cast<std::int32_t>((psi_raw * 1103515245LL + 12345) % 205887);
+    const Q psi = Q::fromRaw(psi_raw);
+    const std::int32_t near_raw = static_cast<std::int32_t>((i * 331LL) % (2 * 66191360LL) - 66191360LL);
+    Q near = Q::fromRaw(near_raw);
+    if (i % 3 == 0) near = psi + two_pi * Q(i % 300 - 150) + ((i & 1) != 0 ? pi : -pi);  // exact ties
+    const Q target = near > lim ? lim : (near < -lim ? -lim : near);
+    Q expected = psi;
+    while (target - expected > pi) expected = expected + two_pi;
+    while (expected - target > pi) expected = expected - two_pi;
+    HeadingUnwrapper<Q> u;
+    LONGS_EQUAL(expected.raw(), u.update(psi, near).raw());
+  }
 }
 
 TEST(Heading, FirstSampleBranchChoiceFloat) {

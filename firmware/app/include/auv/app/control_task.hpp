@@ -57,6 +57,9 @@
 // Time: every call takes now_us from the caller's clock (the task reads none). In lockstep
 // simulation the caller passes the sample's own time, which makes a run deterministic.
 // No heap, no exceptions; every call is bounded.
+//
+// The class and its frame handlers are here; the control step's members are defined in
+// control_task_step.hpp and the sending in control_task_send.hpp, both included at the end.
 #pragma once
 
 #include <cstddef>
@@ -359,120 +362,27 @@ class ControlTask {
     sendArm(now_us);
   }
 
-  void runStep(const proto::NavSampleRaw& s, const SampleDecision& d, std::uint64_t now_us) {
-    runStep(s, d, now_us, now_us);
-  }
+  void runStep(const proto::NavSampleRaw& s, const SampleDecision& d, std::uint64_t now_us);
 
   /// acted_us: the time the sample came (now_us, or earlier for the sample an Arm acts on).
   void runStep(const proto::NavSampleRaw& s, const SampleDecision& d, std::uint64_t now_us,
-               std::uint64_t acted_us) {
-    const proto::Mode before = mode_;
-    controlStep(s, d, before, acted_us);
-    actuateStep(s, d, before);
-    sendCommands(last_.commands, now_us);
-    if (mode_ != before) sendStatus(now_us);
-  }
+               std::uint64_t acted_us);
 
   // The step in three parts out of line, and sendStatus() after them rather than inside: the
   // observers' and the law's frames, the allocation's, the frames' encoding and sending, and
   // the status frame's are then never on the stack together.
 
-  /// The first half: the sample taken, the reference, the controller (last_.output).
+  /// The first part: the sample taken, the reference, the controller (last_.output).
   [[gnu::noinline]] void controlStep(const proto::NavSampleRaw& s, const SampleDecision& d,
-                                     proto::Mode before, std::uint64_t acted_us) {
-    using Io = ScalarIo<T>;
-    fresh_.accept(s.sample_index, d, acted_us);
-    if (d.verdict == SampleVerdict::kRestarted) saturatingAdd(health_.restarts, 1U);
-    if (!d.first && d.gap_periods > 1U && before == proto::Mode::Running) {
-      saturatingAdd(health_.lost_samples, d.gap_periods - 1U);
-    }
-    noteLatency(d.latency_periods);
-    const Measurement<T> m{Io::fromTenThousandths(s.x), Io::fromTenThousandths(s.y),
-                           Io::fromTenThousandths(s.z), Io::fromTenThousandths(s.theta),
-                           Io::fromTenThousandths(s.psi)};
-    // The step's results are written where lastStep() reports them, not copied there.
-    if (sup_.state() == proto::ArmState::Hold) {
-      last_ref_.r = hold_r_;  // at rest on the held point: no rate, no acceleration
-      last_ref_.rd.setZero();
-      last_ref_.rdd.setZero();
-    } else {
-      referenceAt(d.ref_step, last_ref_);
-    }
-    const ReferenceSample<T>& ref = last_ref_;
-    ControlOutput<T>& out = last_.output;
-    if (d.first) {
-      ctl_.reset();
-      ctl_.updateInto(m, ref, 1U, out);
-    } else if (before == proto::Mode::Running) {
-      ctl_.updateInto(m, ref, d.gap_periods, out);
-    } else if (d.verdict == SampleVerdict::kRestarted || d.gap_periods > cfg_.coast_max_periods) {
-      ctl_.resumeInto(m, ref, out);
-    } else {
-      // The observers were predicted up to failsafe entry (held_periods_) with the last
-      // command; from there the thrusters had zero.
-      const std::uint32_t rest = d.gap_periods > held_periods_ ? d.gap_periods - held_periods_ : 0U;
-      ctl_.updateInto(m, ref, rest, out);
-    }
-    if (before != proto::Mode::Running) {
-      faults_ &= static_cast<std::uint16_t>(~proto::fault::kSensorTimeout);
-      mode_ = proto::Mode::Running;
-    }
-  }
+                                     proto::Mode before, std::uint64_t acted_us);
 
   /// The second part: last_.output.tau allocated and quantised into last_.commands.
   [[gnu::noinline]] void actuateStep(const proto::NavSampleRaw& s, const SampleDecision& d,
-                                     proto::Mode before) {
-    const ControlOutput<T>& out = last_.output;
-    // tau_applied comes from the quantised commands below, not from the allocator's forces.
-    typename Allocator::Result a;
-    (void)thr_.allocate(out.tau, a);
-
-    proto::ThrusterCommandRaw& cmd = last_.commands;
-    cmd = proto::ThrusterCommandRaw{};
-    // The sample it answers; right after a failsafe whose last zero set already carried that
-    // index (a recovery sample up to max_latency_periods late), the next index, so that the set
-    // supersedes the zero set at every receiver instead of being dropped as already completed;
-    // the same for the first step after a re-arm (the disarmed zero sets went on numbering).
-    cmd.sample_index = s.sample_index;
-    if (before != proto::Mode::Running && (!d.first || steps_run_ > 0U) &&
-        static_cast<std::int16_t>(static_cast<std::uint16_t>(s.sample_index - last_sent_index_)) <= 0) {
-      cmd.sample_index = static_cast<std::uint16_t>(last_sent_index_ + 1U);
-    }
-    cmd.count = static_cast<std::uint8_t>(kNumThrusters);
-    // In place (quantise() allows it): a.force_n becomes the forces the commands really give.
-    const bool curve_clamped = thr_.quantise(a.force_n, cmd, a.force_n);
-    thr_.producedInto(a.force_n, last_.tau_applied);
-    if (cfg_.observe_applied_thrust) ctl_.setAppliedThrust(last_.tau_applied);
-
-    std::uint16_t f = faults_ & static_cast<std::uint16_t>(
-                                    ~(proto::fault::kDecouplingGuard | proto::fault::kOutputSaturated |
-                                      proto::fault::kNonFiniteOutput));
-    if (out.status & kStatusPitchGuarded) f |= proto::fault::kDecouplingGuard;
-    if (out.status & kStatusNonFinite) f |= proto::fault::kNonFiniteOutput;
-    if (a.scale < T(1) || curve_clamped) f |= proto::fault::kOutputSaturated;
-    faults_ = f;
-
-    last_raw_ = s;
-    last_.sample_index = s.sample_index;
-    last_.step = d.ref_step;
-    last_.gap_periods = d.gap_periods;
-    last_.latency_periods = d.latency_periods;
-    last_.reference = last_ref_.r;
-    ++steps_run_;
-    last_sent_index_ = cmd.sample_index;
-  }
+                                     proto::Mode before);
 
   /// Built in place from the returned sample (C++17's guaranteed copy elision): an assignment
   /// would pass its 60 bytes through a temporary in the step's frame.
-  void referenceAt(std::uint32_t step, ReferenceSample<T>& out) const {
-    static_assert(std::is_trivially_destructible<ReferenceSample<T>>::value,
-                  "a sample is overwritten in place without its destructor");
-    if (cfg_.require_mission) {
-      ::new (&out) ReferenceSample<T>(mission_.reference(step));
-    } else {
-      ::new (&out) ReferenceSample<T>(traj_.sampleStep(static_cast<std::int32_t>(step)));
-    }
-  }
+  void referenceAt(std::uint32_t step, ReferenceSample<T>& out) const;
 
   /// A committed parameter set, between two steps: written into cfg_ whole (or refused whole)
   /// by the server, then every part of the task built from those fields follows.
@@ -496,17 +406,7 @@ class ControlTask {
   bool configureThrusters() { return thr_.configure(cfg_.thrusters, cfg_.thrust_curve); }
 
   /// The telemetry set of the last step (its reference, the observers and U after it).
-  void sendTelemetry(std::uint64_t now_us) {
-    last_tlm_us_ = now_us;
-    telemetry_steps_ = steps_run_;
-    // Frame by frame: a whole set of frames would be 240 bytes of this call's stack.
-    const proto::tlm::SetRaw set = telemetrySet(ctl_, last_ref_, last_.sample_index);
-    for (std::size_t slot = 0; slot < proto::tlm::kFrameCount; ++slot) {
-      CanFrame f;
-      tlm_enc_.encodeFrame(set, slot, f);
-      (void)push(f, now_us);
-    }
-  }
+  void sendTelemetry(std::uint64_t now_us);
 
   [[gnu::noinline]] void enterFailsafe(std::uint64_t now_us) {
     mode_ = proto::Mode::Failsafe;
@@ -540,98 +440,21 @@ class ControlTask {
   }
 
   /// One zero set (the numbering rule of onTick).
-  [[gnu::noinline]] void sendZero(std::uint64_t now_us) {
-    last_zero_us_ = now_us;
-    proto::ThrusterCommandRaw zero{};
-    // Numbered as the sample the navigation is at now on our clock (the last one acted on
-    // plus the periods since), so that a lockstep plant sees its sample answered; strictly
-    // after the last set sent, so that a receiver (which drops a set under an index it has
-    // already completed) takes every one. runStep() keeps real sets after these.
-    const auto now_index = static_cast<std::uint16_t>(fresh_.lastIndex() + fresh_.periodsSinceLast(now_us));
-    zero.sample_index = static_cast<std::int16_t>(static_cast<std::uint16_t>(now_index - last_sent_index_)) > 0
-                              ? now_index
-                              : static_cast<std::uint16_t>(last_sent_index_ + 1U);
-    last_sent_index_ = zero.sample_index;
-    zero.count = static_cast<std::uint8_t>(kNumThrusters);
-    if (mode_ == proto::Mode::Failsafe) saturatingAdd(health_.failsafe_periods, 1U);
-    sendCommands(zero, now_us);
-  }
+  [[gnu::noinline]] void sendZero(std::uint64_t now_us);
 
-  [[gnu::noinline]] void sendArm(std::uint64_t now_us) {
-    if (!cfg_.supervision.require_arming) return;
-    last_arm_us_ = now_us;
-    proto::ArmReport r;
-    r.state = sup_.state();
-    r.answered = sup_.answered();
-    r.refusal = sup_.refusal();
-    r.sequence = sup_.sequence();
-    const std::uint64_t hb_age = sup_.heartbeatAgeUs(now_us) / cfg_.period_us;
-    r.heartbeat_age = hb_age > 255U ? std::uint8_t{255} : static_cast<std::uint8_t>(hb_age);
-    const PreArmChecks c = preArmChecks(now_us);
-    r.flags = static_cast<std::uint8_t>((sup_.heartbeatLost() ? proto::armflag::kHeartbeatLost : 0U) |
-                                        (c.nav_fresh ? proto::armflag::kNavFresh : 0U) |
-                                        (c.config_valid ? proto::armflag::kConfigValid : 0U) |
-                                        (c.mission_valid ? proto::armflag::kMissionValid : 0U));
-    CanFrame f;
-    arm_enc_.encode(r, f);
-    (void)push(f, now_us);
-  }
+  [[gnu::noinline]] void sendArm(std::uint64_t now_us);
 
   /// The third part: the commands as ThrCmd frames.
-  [[gnu::noinline]] void sendCommands(const proto::ThrusterCommandRaw& cmd, std::uint64_t now_us) {
-    // Frame by frame, as telemetry: no whole set of frames on the step's stack.
-    const std::size_t n = proto::ThrusterCommandEncoder::frameCount(cmd);
-    for (std::size_t i = 0; i < n; ++i) {
-      CanFrame f;
-      thr_enc_.encodeFrame(cmd, i, f);
-      push(f, now_us);
-    }
-  }
+  [[gnu::noinline]] void sendCommands(const proto::ThrusterCommandRaw& cmd, std::uint64_t now_us);
 
   // Out of line: a step sends status only when the mode changes, and its locals would
   // otherwise sit in runStep's frame on every step.
-  [[gnu::noinline]] void sendStatus(std::uint64_t now_us) {
-    proto::ControllerStatus st;
-    st.mode = mode_;
-    st.faults = faults();
-    st.sample_index = last_.sample_index;
-    const std::uint32_t age = fresh_.periodsSinceLast(now_us);
-    st.sample_age = static_cast<std::uint8_t>(age > 255U ? 255U : age);
-    CanFrame f;
-    status_enc_.encodeStatus(st, f);
-    last_status_us_ = now_us;
-    // The "seen" flags are cleared only once a status frame carrying them has left.
-    if (push(f, now_us)) {
-      reported_ = assembler_.counters();
-      reported_health_ = ReportedHealth{health_.stale_samples, health_.late_samples,
-                                        health_.restart_candidates, health_.frozen_samples};
-    }
-  }
+  [[gnu::noinline]] void sendStatus(std::uint64_t now_us);
 
-  bool push(const CanFrame& f, std::uint64_t now_us) {
-    if (bus_.push(now_us + cfg_.period_us, f) == hal::PushResult::Accepted) return true;
-    ++tx_failures_;
-    faults_ |= proto::fault::kTxOverflow;
-    return false;
-  }
+  bool push(const CanFrame& f, std::uint64_t now_us);
 
   /// Error kinds whose counters moved since the last status frame.
-  std::uint16_t errorFaults() const {
-    const proto::ErrorCounters& c = assembler_.counters();
-    std::uint16_t f = 0;
-    if (c.crc != reported_.crc) f |= proto::fault::kCrcErrorSeen;
-    if (c.counter != reported_.counter) f |= proto::fault::kCounterErrorSeen;
-    if (c.length != reported_.length) f |= proto::fault::kLengthErrorSeen;
-    if (c.range != reported_.range) f |= proto::fault::kRangeErrorSeen;
-    if (c.mismatch != reported_.mismatch || c.incomplete != reported_.incomplete)
-      f |= proto::fault::kMismatchSeen;
-    if (c.stale != reported_.stale || health_.stale_samples != reported_health_.stale_samples ||
-        health_.restart_candidates != reported_health_.restart_candidates ||
-        health_.frozen_samples != reported_health_.frozen_samples || c.repeated_index != reported_.repeated_index)
-      f |= proto::fault::kStaleSampleSeen;
-    if (health_.late_samples != reported_health_.late_samples) f |= proto::fault::kLateSampleSeen;
-    return f;
-  }
+  std::uint16_t errorFaults() const;
 
   // Member order: what every step touches first, so that it lies within the short load/store
   // offsets of the target (Thumb-2 VLDR/VSTR reach 1020 bytes); the references into the
@@ -689,3 +512,7 @@ class ControlTask {
 inline constexpr std::size_t kControlTaskBudgetBytes = 1024;
 
 }  // namespace auv::app
+
+// The member definitions of the step and of the sending, one concern a file.
+#include "auv/app/control_task_send.hpp"
+#include "auv/app/control_task_step.hpp"

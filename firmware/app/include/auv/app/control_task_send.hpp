@@ -1,0 +1,121 @@
+// SPDX-License-Identifier: Apache-2.0
+// The frames ControlTask sends (control_task.hpp, which includes this file at its end; include
+// that one): thruster commands and zero sets, CtrlStatus with the "seen" fault bits,
+// CtrlArm, telemetry, and the one push every frame goes out through (a missed push raises
+// kTxOverflow).
+#pragma once
+
+#include "auv/app/control_task.hpp"
+
+namespace auv::app {
+
+template <class T>
+inline void ControlTask<T>::sendTelemetry(std::uint64_t now_us) {
+  last_tlm_us_ = now_us;
+  telemetry_steps_ = steps_run_;
+  // Frame by frame: a whole set of frames would be 240 bytes of this call's stack.
+  const proto::tlm::SetRaw set = telemetrySet(ctl_, last_ref_, last_.sample_index);
+  for (std::size_t slot = 0; slot < proto::tlm::kFrameCount; ++slot) {
+    CanFrame f;
+    tlm_enc_.encodeFrame(set, slot, f);
+    (void)push(f, now_us);
+  }
+}
+
+template <class T>
+void ControlTask<T>::sendZero(std::uint64_t now_us) {
+  last_zero_us_ = now_us;
+  proto::ThrusterCommandRaw zero{};
+  // Numbered as the sample the navigation is at now on our clock (the last one acted on
+  // plus the periods since), so that a lockstep plant sees its sample answered; strictly
+  // after the last set sent, so that a receiver (which drops a set under an index it has
+  // already completed) takes every one. runStep() keeps real sets after these.
+  const auto now_index = static_cast<std::uint16_t>(fresh_.lastIndex() + fresh_.periodsSinceLast(now_us));
+  zero.sample_index = static_cast<std::int16_t>(static_cast<std::uint16_t>(now_index - last_sent_index_)) > 0
+                            ? now_index
+                            : static_cast<std::uint16_t>(last_sent_index_ + 1U);
+  last_sent_index_ = zero.sample_index;
+  zero.count = static_cast<std::uint8_t>(kNumThrusters);
+  if (mode_ == proto::Mode::Failsafe) saturatingAdd(health_.failsafe_periods, 1U);
+  sendCommands(zero, now_us);
+}
+
+template <class T>
+void ControlTask<T>::sendArm(std::uint64_t now_us) {
+  if (!cfg_.supervision.require_arming) return;
+  last_arm_us_ = now_us;
+  proto::ArmReport r;
+  r.state = sup_.state();
+  r.answered = sup_.answered();
+  r.refusal = sup_.refusal();
+  r.sequence = sup_.sequence();
+  const std::uint64_t hb_age = sup_.heartbeatAgeUs(now_us) / cfg_.period_us;
+  r.heartbeat_age = hb_age > 255U ? std::uint8_t{255} : static_cast<std::uint8_t>(hb_age);
+  const PreArmChecks c = preArmChecks(now_us);
+  r.flags = static_cast<std::uint8_t>((sup_.heartbeatLost() ? proto::armflag::kHeartbeatLost : 0U) |
+                                      (c.nav_fresh ? proto::armflag::kNavFresh : 0U) |
+                                      (c.config_valid ? proto::armflag::kConfigValid : 0U) |
+                                      (c.mission_valid ? proto::armflag::kMissionValid : 0U));
+  CanFrame f;
+  arm_enc_.encode(r, f);
+  (void)push(f, now_us);
+}
+
+template <class T>
+void ControlTask<T>::sendCommands(const proto::ThrusterCommandRaw& cmd, std::uint64_t now_us) {
+  // Frame by frame, as telemetry: no whole set of frames on the step's stack.
+  const std::size_t n = proto::ThrusterCommandEncoder::frameCount(cmd);
+  for (std::size_t i = 0; i < n; ++i) {
+    CanFrame f;
+    thr_enc_.encodeFrame(cmd, i, f);
+    push(f, now_us);
+  }
+}
+
+template <class T>
+void ControlTask<T>::sendStatus(std::uint64_t now_us) {
+  proto::ControllerStatus st;
+  st.mode = mode_;
+  st.faults = faults();
+  st.sample_index = last_.sample_index;
+  const std::uint32_t age = fresh_.periodsSinceLast(now_us);
+  st.sample_age = static_cast<std::uint8_t>(age > 255U ? 255U : age);
+  CanFrame f;
+  status_enc_.encodeStatus(st, f);
+  last_status_us_ = now_us;
+  // The "seen" flags are cleared only once a status frame carrying them has left.
+  if (push(f, now_us)) {
+    reported_ = assembler_.counters();
+    reported_health_ = ReportedHealth{health_.stale_samples, health_.late_samples,
+                                      health_.restart_candidates, health_.frozen_samples};
+  }
+}
+
+template <class T>
+inline bool ControlTask<T>::push(const CanFrame& f, std::uint64_t now_us) {
+  if (bus_.push(now_us + cfg_.period_us, f) == hal::PushResult::Accepted) return true;
+  ++tx_failures_;
+  faults_ |= proto::fault::kTxOverflow;
+  return false;
+}
+
+template <class T>
+inline std::uint16_t ControlTask<T>::errorFaults() const {
+  const proto::ErrorCounters& c = assembler_.counters();
+  std::uint16_t f = 0;
+  if (c.crc != reported_.crc) f |= proto::fault::kCrcErrorSeen;
+  if (c.counter != reported_.counter) f |= proto::fault::kCounterErrorSeen;
+  if (c.length != reported_.length) f |= proto::fault::kLengthErrorSeen;
+  if (c.range != reported_.range) f |= proto::fault::kRangeErrorSeen;
+  if (c.mismatch != reported_.mismatch || c.incomplete != reported_.incomplete)
+    f |= proto::fault::kMismatchSeen;
+  if (c.stale != reported_.stale || health_.stale_samples != reported_health_.stale_samples ||
+      health_.restart_candidates != reported_health_.restart_candidates ||
+      health_.frozen_samples != reported_health_.frozen_samples ||
+      c.repeated_index != reported_.repeated_index)
+    f |= proto::fault::kStaleSampleSeen;
+  if (health_.late_samples != reported_health_.late_samples) f |= proto::fault::kLateSampleSeen;
+  return f;
+}
+
+}  // namespace auv::app

@@ -28,7 +28,7 @@ class HeadingUnwrapper {
   /// 2 pi k within (-pi, pi] of the clamped near_rad ([-pi, pi) when the heading lies above it).
   T update(T psi_wrapped_rad, T near_rad) {
     const T pi = sc<T>(3.14159265358979323846);
-    const T two_pi = sc<T>(6.28318530717958647692);
+    const T two_pi = kTurns.multiple[0];
     if (!initialised_) {
       T out = psi_wrapped_rad;
       const T lim = sc<T>(kNearLimitRad);

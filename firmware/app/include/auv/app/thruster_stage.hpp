@@ -88,9 +88,7 @@ class ThrusterStage {
     return curve_clamped;
   }
 
-  /// The generalised force that forces f produce (ThrustAllocator::produced).
-  Vec5<T> produced(const Forces& f) const { return alloc_.produced(f); }
-  /// produced() written into out (ThrustAllocator::producedInto).
+  /// The generalised force that forces f produce, written into out (ThrustAllocator::producedInto).
   void producedInto(const Forces& f, Vec5<T>& out) const { alloc_.producedInto(f, out); }
 
   const Allocator& allocator() const { return alloc_; }

@@ -82,6 +82,26 @@ constexpr uint64_t divideWide(uint64_t u, uint64_t v) noexcept {
   return q;
 }
 
+#if defined(__arm__) && defined(__GNUC__)
+/// The SMULL of a and b: GCC for 32-bit Arm emits a 64-by-64-bit product (MUL, MLA, UMULL, ADD)
+/// for int64_t{a} * b wherever inlining has left an operand in a register pair, so the widening
+/// product is spelt out. Not constexpr (an asm statement), hence behind mulWide().
+inline int64_t mulWideArm(int32_t a, int32_t b) noexcept {
+  uint32_t lo = 0;
+  int32_t hi = 0;
+  __asm__("smull %0, %1, %2, %3" : "=&r"(lo), "=&r"(hi) : "r"(a), "r"(b));
+  return static_cast<int64_t>((static_cast<uint64_t>(static_cast<uint32_t>(hi)) << 32) | lo);
+}
+#endif
+
+/// int64_t{a} * b, exactly (|a b| <= 2^62). One SMULL on 32-bit Arm outside constant evaluation.
+constexpr int64_t mulWide(int32_t a, int32_t b) noexcept {
+#if defined(__arm__) && defined(__GNUC__)
+  if (!__builtin_is_constant_evaluated()) return mulWideArm(a, b);
+#endif
+  return int64_t{a} * b;
+}
+
 }  // namespace fixed_detail
 
 template <int FracBits>
@@ -171,7 +191,7 @@ class Fixed {
   }
   /// Saturating product, rounded to nearest (ties away from zero): error <= 0.5 LSB in range.
   friend constexpr Fixed operator*(Fixed a, Fixed b) noexcept {
-    const int64_t p = int64_t{a.raw_} * b.raw_;  // |p| <= 2^62: the rounding cannot overflow
+    const int64_t p = fixed_detail::mulWide(a.raw_, b.raw_);  // |p| <= 2^62: the rounding cannot overflow
     // Ties away from zero: add half an LSB, one less for a negative product (then floor).
     const int64_t w = p + ((int64_t{1} << (FracBits - 1)) - (p < 0 ? 1 : 0));
     const auto hi = static_cast<int32_t>(w >> 32);
@@ -275,7 +295,7 @@ using Q3_28 = Fixed<28>;
 template <int F, int G>
 constexpr Fixed<F> mulMixed(Fixed<F> x, Fixed<G> c) noexcept {
   return Fixed<F>::fromRaw(
-      Fixed<F>::saturate(Fixed<F>::roundShift(int64_t{x.raw()} * c.raw(), G)));
+      Fixed<F>::saturate(Fixed<F>::roundShift(fixed_detail::mulWide(x.raw(), c.raw()), G)));
 }
 
 /// Saturating absolute value: abs(min()) is max(). Found by argument-dependent lookup (Eigen's

@@ -180,26 +180,28 @@ class Fixed {
   /// Saturating sum. Exact when in range.
   friend constexpr Fixed operator+(Fixed a, Fixed b) noexcept {
     int32_t r = 0;
-    if (__builtin_add_overflow(a.raw_, b.raw_, &r)) return fromRaw(a.raw_ < 0 ? kRawMin : kRawMax);
+    if (__builtin_expect(__builtin_add_overflow(a.raw_, b.raw_, &r), 0)) return fromRaw(a.raw_ < 0 ? kRawMin : kRawMax);
     return fromRaw(r);
   }
   /// Saturating difference. Exact when in range.
   friend constexpr Fixed operator-(Fixed a, Fixed b) noexcept {
     int32_t r = 0;
-    if (__builtin_sub_overflow(a.raw_, b.raw_, &r)) return fromRaw(a.raw_ < 0 ? kRawMin : kRawMax);
+    if (__builtin_expect(__builtin_sub_overflow(a.raw_, b.raw_, &r), 0)) return fromRaw(a.raw_ < 0 ? kRawMin : kRawMax);
     return fromRaw(r);
   }
   /// Saturating product, rounded to nearest (ties away from zero): error <= 0.5 LSB in range.
   friend constexpr Fixed operator*(Fixed a, Fixed b) noexcept {
     const int64_t p = fixed_detail::mulWide(a.raw_, b.raw_);  // |p| <= 2^62: the rounding cannot overflow
-    // Ties away from zero: add half an LSB, one less for a negative product (then floor).
-    const int64_t w = p + ((int64_t{1} << (FracBits - 1)) - (p < 0 ? 1 : 0));
+    // Ties away from zero: add half an LSB, one less for a negative product (then floor). The
+    // addend as a uint32 (it is in [2^(F-1) - 1, 2^(F-1)]): a 32-bit add with carry into p.
+    const uint32_t half = (uint32_t{1} << (FracBits - 1)) - static_cast<uint32_t>(static_cast<uint64_t>(p) >> 63);
+    const int64_t w = p + int64_t{half};
     const auto hi = static_cast<int32_t>(w >> 32);
     // w >> F fits 32 bits iff bits 63 .. 31 + F of w are all equal.
     // hi >> 31 is its sign (-1 or 0): an arithmetic shift, which the file's static_assert
     // requires; one compare with a shifted operand on the target.
     // cppcheck-suppress shiftTooManyBitsSigned
-    if ((hi >> (FracBits - 1)) != (hi >> 31)) return fromRaw(hi < 0 ? kRawMin : kRawMax);
+    if (__builtin_expect((hi >> (FracBits - 1)) != (hi >> 31), 0)) return fromRaw(hi < 0 ? kRawMin : kRawMax);
     return fromRaw(static_cast<int32_t>(static_cast<uint32_t>(static_cast<uint64_t>(w) >> FracBits)));
   }
   /// Saturating quotient, rounded to nearest (ties away from zero): error <= 0.5 LSB in range.

@@ -31,13 +31,6 @@ constexpr uint64_t constScaled(double v, int s) {
   return static_cast<uint64_t>(v + 0.5);  // NOLINT(bugprone-incorrect-roundings): constexpr, see fixed.hpp
 }
 
-/// ln(2)^k / k! in Q0.32: the Taylor coefficients of 2^f = sum (f ln 2)^k / k!.
-constexpr uint64_t exp2Coef(int k) {
-  double c = 1.0;
-  for (int i = 1; i <= k; ++i) c *= 0.693147180559945309417 / i;
-  return constScaled(c, 32);
-}
-
 /// 1 / k! in Q1.31.
 constexpr int64_t invFactorialQ31(int k) {
   double c = 1.0;
@@ -45,28 +38,66 @@ constexpr int64_t invFactorialQ31(int k) {
   return static_cast<int64_t>(constScaled(c, 31));
 }
 
-/// (a * b) / 2^31 rounded, for Q1.31 operands of magnitude < 1.
-constexpr int64_t mulQ31(int64_t a, int64_t b) { return (a * b + (int64_t{1} << 30)) >> 31; }
+/// (a * b) / 2^31 rounded, for Q1.31 operands of magnitude < 1 (so the result fits too):
+/// one 32x32 -> 64-bit product (SMULL on the target), not a 64-bit one.
+constexpr int32_t mulQ31(int32_t a, int32_t b) {
+  return static_cast<int32_t>((mulWide(a, b) + (int64_t{1} << 30)) >> 31);
+}
 
-/// (a * b) / 2^32 rounded, for Q0.32 / Q32 operands with a, b <= 2^32.
-constexpr uint64_t mulQ32(uint64_t a, uint64_t b) { return (a * b + (uint64_t{1} << 31)) >> 32; }
+/// 2^f for a constant f in [0, 1) in double, compile-time only: the Taylor series of
+/// e^(f ln 2) summed to the 30th term (truncation below 1e-30).
+constexpr double constExp2(double f) {
+  const double x = f * 0.693147180559945309417;
+  double term = 1.0;
+  double sum = 1.0;
+  for (int k = 1; k <= 30; ++k) {
+    term *= x / k;
+    sum += term;
+  }
+  return sum;
+}
 
-/// The Taylor coefficients of exp2FracQ32, at namespace scope: a function-local constexpr
-/// array is copied to the stack on every call (96 bytes, a memcpy on the target).
-struct Exp2Coefs {
-  uint64_t c[12];
+/// Table of exp2FracQ32: frac[j] = (2^(j/64) - 1) in Q0.32, rounded to nearest. 256 B of flash.
+struct Exp2Table {
+  uint32_t frac[64];
 };
-inline constexpr Exp2Coefs kExp2Coefs = {{0, exp2Coef(1), exp2Coef(2), exp2Coef(3), exp2Coef(4),
-                                          exp2Coef(5), exp2Coef(6), exp2Coef(7), exp2Coef(8),
-                                          exp2Coef(9), exp2Coef(10), exp2Coef(11)}};
 
-/// 2^f for f = fq / 2^32 in [0, 1), as Q32 in [2^32, 2^33). Degree-11 Taylor polynomial in f:
-/// truncation < 1e-10, rounding of the 11 Horner steps < 3e-10 relative.
+constexpr Exp2Table makeExp2Table() {
+  Exp2Table t{};
+  for (int j = 0; j < 64; ++j) {
+    t.frac[j] = static_cast<uint32_t>(constScaled(constExp2(j / 64.0) - 1.0, 32));
+  }
+  return t;
+}
+
+inline constexpr Exp2Table kExp2Table = makeExp2Table();
+static_assert(kExp2Table.frac[0] == 0U && kExp2Table.frac[32] == 1779033704U,
+              "exp2 table: 2^0 - 1 = 0, 2^(1/2) - 1 = 0.41421356237 (Q0.32)");
+
+/// 2^f for f = fq / 2^32 in [0, 1), as Q32 in [2^32, 2^33). f = j/64 + t with j the top six
+/// bits and 0 <= t < 2^-6: 2^f = 2^(j/64) (1 + d), 2^(j/64) from a 64-entry table and
+/// d = 2^t - 1 from its Taylor polynomial to t^4 (truncation < 1.3e-12) in 32-bit words
+/// (t in Q(-6).38, coefficients in Q0.32): five 32x32 -> 64-bit products, none of 64 bits.
+/// Error below 5e-10 relative (the table's rounding, the four Horner roundings and the last
+/// product's, each at most half of 2^-32).
 constexpr uint64_t exp2FracQ32(uint32_t fq) {
-  const uint64_t f = fq;
-  uint64_t q = kExp2Coefs.c[11];
-  for (int k = 10; k >= 1; --k) q = kExp2Coefs.c[k] + mulQ32(f, q);
-  return (uint64_t{1} << 32) + mulQ32(f, q);
+  const uint32_t j = fq >> 26;
+  const uint32_t t = fq << 6;  // t in Q(-6).38: the low 26 bits of fq
+  const auto mulT = [t](uint32_t q) {
+    return static_cast<uint32_t>((uint64_t{t} * q + (uint64_t{1} << 37)) >> 38);
+  };
+  constexpr auto coef = [](int k) {  // ln(2)^k / k! in Q0.32: the Taylor coefficients of 2^t
+    double c = 1.0;
+    for (int i = 1; i <= k; ++i) c *= 0.693147180559945309417 / i;
+    return static_cast<uint32_t>(constScaled(c, 32));
+  };
+  uint32_t q = coef(3) + mulT(coef(4));
+  q = coef(2) + mulT(q);
+  q = coef(1) + mulT(q);
+  const uint32_t d = mulT(q);  // 2^t - 1 in Q0.32, below 2^26
+  const uint32_t c = kExp2Table.frac[j];
+  // 2^(j/64) (1 + d) = 1 + c + d + c d.
+  return (uint64_t{1} << 32) + c + d + ((uint64_t{c} * d + (uint64_t{1} << 31)) >> 32);
 }
 
 /// ln(y) for 0.5 <= y <= 1 in double, compile-time only: 2 atanh(s), s = (y - 1) / (y + 1),
@@ -176,20 +207,23 @@ constexpr SinCosQ31 sinCos(int32_t x_raw) {
   const uint32_t phase = static_cast<uint32_t>((prod + (uint64_t{1} << 31)) >> 32);
   const uint32_t quadrant = ((phase + (uint32_t{1} << 29)) >> 30) & 3U;
   const int32_t r = static_cast<int32_t>(phase - (quadrant << 30));  // [-2^29, 2^29]
-  const int64_t th = (int64_t{r} * kPiQ32 + (int64_t{1} << 31)) >> 32;  // theta in Q1.31
-  const int64_t u = mulQ31(th, th);
-  int64_t g = invFactorialQ31(11);
-  g = invFactorialQ31(9) - mulQ31(u, g);
-  g = invFactorialQ31(7) - mulQ31(u, g);
-  g = invFactorialQ31(5) - mulQ31(u, g);
-  g = invFactorialQ31(3) - mulQ31(u, g);
+  // theta in Q1.31, |theta| <= pi/4: every operand and partial sum below is under 1 in
+  // magnitude, so the polynomials run on int32 words.
+  const auto th = static_cast<int32_t>((int64_t{r} * kPiQ32 + (int64_t{1} << 31)) >> 32);
+  const int32_t u = mulQ31(th, th);
+  constexpr auto q31 = [](int k) { return static_cast<int32_t>(invFactorialQ31(k)); };
+  int32_t g = q31(11);
+  g = q31(9) - mulQ31(u, g);
+  g = q31(7) - mulQ31(u, g);
+  g = q31(5) - mulQ31(u, g);
+  g = q31(3) - mulQ31(u, g);
   const int64_t s = th - mulQ31(th, mulQ31(u, g));
-  int64_t h = invFactorialQ31(12);
-  h = invFactorialQ31(10) - mulQ31(u, h);
-  h = invFactorialQ31(8) - mulQ31(u, h);
-  h = invFactorialQ31(6) - mulQ31(u, h);
-  h = invFactorialQ31(4) - mulQ31(u, h);
-  h = invFactorialQ31(2) - mulQ31(u, h);
+  int32_t h = q31(12);
+  h = q31(10) - mulQ31(u, h);
+  h = q31(8) - mulQ31(u, h);
+  h = q31(6) - mulQ31(u, h);
+  h = q31(4) - mulQ31(u, h);
+  h = q31(2) - mulQ31(u, h);
   const int64_t c = (int64_t{1} << 31) - mulQ31(u, h);
   switch (quadrant) {
     case 0U: return {s, c};
@@ -276,9 +310,10 @@ struct Math<Fixed<F>> {
   /// e^x, saturating to max() above ln(max()) (10.397 in Q16.16) and 0 below half an LSB.
   /// Meant for start-up (observer gains). Computed as 2^(x log2 e), 2^frac by polynomial.
   /// Bound (Q16.16): |exp(x) - std::exp(x)| <= 1 LSB + 2e-9 e^x (e^x clipped to max()), for
-  /// every input (measured 0.5 LSB + 4.6e-10 e^x on every input in [-12, 11]: 1.41 LSB at the
-  /// top of the range, x = 10.39, below 0.51 LSB for x <= 3). The relative part is the Q0.32
-  /// polynomial for 2^frac; for F = 20 it reaches 1.05 LSB near e^7.6.
+  /// every input (measured 0.5 LSB + 3.6e-10 e^x on every input in [-12, 11]: 1.03 LSB near the
+  /// top of the range, x = 10.26, below 0.51 LSB for x <= 3; 4.6e-10 and 1.41 LSB with the
+  /// former degree-11 polynomial). The relative part is the Q0.32 table and polynomial for
+  /// 2^frac; for F = 20 it reaches 0.89 LSB near the top of that format's range.
   static constexpr T exp(T x) {
     const int64_t r = x.raw();
     if (r >= (int64_t{32} << F)) return T::max();
@@ -309,10 +344,11 @@ struct Math<Fixed<F>> {
   /// saturate to +-max(). Defined for every a (a <= 0 included); the bound is for 0 < a < 2.
   /// Bound (Q16.16), against std::pow(|x|, a.toDouble()) clipped to the range:
   ///   |err| <= 1 LSB + 2e-9 |x|^a
-  /// (measured 0.5 LSB + 5.5e-10 |x|^a for the 8 NTSM exponents of docs/design.md section 4 and a = 0.01, 0.5,
-  /// 1, 1.5, 1.99: at most 0.51 LSB for |x| <= 20, 1.66 LSB where |x|^a is near 32768;
-  /// with the former bit-by-bit log2, 4.9e-10 and 1.51 LSB).
-  /// Cost: a table step and 5 multiplies for log2, 11 for exp2; signedPowPair shares the log2.
+  /// (measured 0.5 LSB + 4.9e-10 |x|^a for the 8 NTSM exponents of docs/design.md section 4 and a = 0.01, 0.5,
+  /// 1, 1.5, 1.99: at most 0.51 LSB for |x| <= 20, 1.29 LSB where |x|^a is near 32768;
+  /// with the former degree-11 exp2 polynomial, 5.5e-10 and 1.66 LSB).
+  /// Cost: a table step and 5 multiplies for log2, a table step and 5 for exp2; signedPowPair
+  /// shares the log2.
   static constexpr T signedPow(T x, T a) {
     const int32_t xr = x.raw();
     if (xr == 0) return T();
@@ -368,10 +404,13 @@ struct Math<Fixed<F>> {
   /// sgn(x) 2^(a l) for l = log2|x| in Q32 (signedPow's second half).
   static constexpr T powFromLog2(int32_t xr, int64_t l, T a) {
     // y = a * l in Q32. l is split so that the product cannot overflow for any a.
-    const int64_t l_hi = l >> 32;                                    // |l_hi| <= 32
-    const int64_t l_lo = static_cast<int64_t>(l & 0xFFFFFFFF);       // [0, 2^32)
-    const int64_t ar = a.raw();
-    const int64_t y = ar * l_hi * (int64_t{1} << (32 - F)) + T::roundShift(ar * l_lo, F);
+    // Both halves are 32x32 -> 64-bit products (no 64-bit multiply on the target).
+    const auto l_hi = static_cast<int32_t>(l >> 32);   // |l_hi| <= 32
+    const auto l_lo = static_cast<uint32_t>(l);        // [0, 2^32)
+    const int32_t ar = a.raw();
+    const int64_t lo = static_cast<int64_t>(uint64_t{static_cast<uint32_t>(ar)} * l_lo) -
+                       (ar < 0 ? static_cast<int64_t>(uint64_t{l_lo} << 32) : int64_t{0});  // ar l_lo
+    const int64_t y = fixed_detail::mulWide(ar, l_hi) * (int64_t{1} << (32 - F)) + T::roundShift(lo, F);
     const int32_t m = fixed_detail::exp2ToRaw<F>(y);
     return T::fromRaw(xr < 0 ? -m : m);
   }

@@ -145,3 +145,21 @@ TEST(ThrustAllocation, TheUnitLengthAndRankChecksAtTheirTolerances) {
   spec[5].pos_x_m = 0.1;
   CHECK_TRUE(a.configure(spec) == AllocStatus::kOk);
 }
+
+TEST(ThrustAllocation, RefusesLeverArmsBeyondTheExactProductBound) {
+  // A moment arm of 4096 m (kMatVecEntryLimit) or more would break the fixed-point step's exact
+  // row sums: refused as a bad spec, in every scalar (without the check the rank test would
+  // refuse it too, as kNotFullRank: its pitch row dwarfs the force rows). 100 m is accepted.
+  ThrusterSpec<double> spec[kNumThrusters];
+  Alloc a;
+  defaultThrusterLayout(spec, 100.0);
+  spec[4].pos_x_m = -4096.0;
+  CHECK_TRUE(a.configure(spec) == AllocStatus::kBadSpec);
+  spec[4].pos_x_m = -100.0;
+  CHECK_TRUE(a.configure(spec) == AllocStatus::kOk);
+  ThrusterSpec<float> specf[kNumThrusters];
+  defaultThrusterLayout(specf, 100.0f);
+  specf[4].pos_x_m = -5000.0f;
+  ThrustAllocator<float, kNumThrusters> af;
+  CHECK_TRUE(af.configure(specf) == AllocStatus::kBadSpec);
+}

@@ -8,6 +8,7 @@
 
 #include "auv/core/fixed_eigen.hpp"
 #include "auv/core/fixed_math.hpp"
+#include "auv/core/mat_vec.hpp"
 #include "fixed_test_support.hpp"
 
 #include <CppUTest/TestHarness.h>
@@ -107,4 +108,90 @@ TEST(FixedEigen, NormUsesTheFixedSqrt) {
   CHECK(v.dot(Vec3(Q(1), Q(1), Q(1))) == Q(7));
   CHECK(v.isApprox(Vec3(Q(3), Q(4), Q(0))));
   CHECK(v.cwiseAbs().maxCoeff() == Q(4));
+}
+
+namespace {
+/// The exact row sum of m v rounded to nearest (ties away from zero) and clamped: the oracle
+/// of matVecInto, in 128-bit integers.
+template <int R, int C>
+int32_t exactRow(const Eigen::Matrix<Q, R, C>& m, const Eigen::Matrix<Q, C, 1>& v, int i) {
+  __int128 acc = 0;
+  for (int j = 0; j < C; ++j) acc += static_cast<__int128>(m(i, j).raw()) * v(j).raw();
+  const __int128 half = __int128{1} << 15;
+  const __int128 r = acc >= 0 ? (acc + half) >> 16 : -((-acc + half) >> 16);
+  if (r > INT32_MAX) return INT32_MAX;
+  if (r < INT32_MIN) return INT32_MIN;
+  return static_cast<int32_t>(r);
+}
+}  // namespace
+
+TEST(FixedEigen, MatVecRowsAreOneExactSumRoundedOnce) {
+  // Entries below 4096 (kMatVecEntryLimit), vectors over the whole range: every row is the
+  // correctly rounded (or saturated) exact sum.
+  auv_test::RawGen g(23);
+  using M65 = Eigen::Matrix<Q, 6, 5>;
+  using V6 = Eigen::Matrix<Q, 6, 1>;
+  long saturated = 0;
+  long differs_from_eigen = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    M65 m;
+    Vec5 v;
+    for (int j = 0; j < 5; ++j) {
+      v(j) = Q::fromRaw(g.next());
+      for (int i = 0; i < 6; ++i) m(i, j) = Q::fromRaw(g.next() % (int32_t{1} << 28));
+    }
+    V6 out;
+    auv::matVecInto(m, v, out);
+    const V6 eig = m * v;
+    for (int i = 0; i < 6; ++i) {
+      LONGS_EQUAL(exactRow(m, v, i), out(i).raw());
+      if (out(i).isSaturated()) ++saturated;
+      if (!(out(i) == eig(i))) ++differs_from_eigen;
+    }
+  }
+  // Both kinds of row occur: the oracle is exercised in range and at the ends.
+  CHECK(saturated > 1000);
+  CHECK(differs_from_eigen > 1000);
+}
+
+TEST(FixedEigen, MatVecSaturatesOnlyTheWholeRow) {
+  // Partial sums far out of range that come back: the exact rows, not a saturated one.
+  Eigen::Matrix<Q, 2, 4> m;
+  m << Q(1), Q(1), Q(-1), Q(-1),  //
+      Q(2), Q(2), Q(-2), Q(-1);
+  Eigen::Matrix<Q, 4, 1> v;
+  v << Q::max(), Q::max(), Q::max(), Q::max();
+  Eigen::Matrix<Q, 2, 1> two;
+  auv::matVecInto(m, v, two);
+  CHECK(two(0) == Q(0));
+  CHECK(two(1) == Q::max());
+  v(3) = Q::min();  // 2 max + 2 max - 2 max - min: above the range, saturated once
+  auv::matVecInto(m, v, two);
+  CHECK(two(1) == Q::max());
+  v << Q::min(), Q::min(), Q::max(), Q::max();
+  auv::matVecInto(m, v, two);
+  CHECK(two(0) == Q::min());
+  Eigen::Matrix<Q, 1, 1> out;
+  // Ties round away from zero in both directions.
+  Eigen::Matrix<Q, 1, 1> h;
+  h << Q::fromRaw(1);
+  const Eigen::Matrix<Q, 1, 1> x(Q::fromRaw(32768));
+  const Eigen::Matrix<Q, 1, 1> nx(Q::fromRaw(-32768));
+  auv::matVecInto(h, x, out);
+  LONGS_EQUAL(1, out(0).raw());
+  auv::matVecInto(h, nx, out);
+  LONGS_EQUAL(-1, out(0).raw());
+}
+
+TEST(FixedEigen, MatVecOfFloatIsEigensProduct) {
+  Eigen::Matrix<float, 5, 6> m;
+  Eigen::Matrix<float, 6, 1> v;
+  for (int j = 0; j < 6; ++j) {
+    v(j) = 0.37f * static_cast<float>(j) - 1.1f;
+    for (int i = 0; i < 5; ++i) m(i, j) = 0.013f * static_cast<float>(i * 7 + j * 3) - 0.2f;
+  }
+  Eigen::Matrix<float, 5, 1> out;
+  auv::matVecInto(m, v, out);
+  const Eigen::Matrix<float, 5, 1> eig = m * v;
+  for (int i = 0; i < 5; ++i) CHECK(out(i) == eig(i));
 }

@@ -20,6 +20,7 @@
 
 #include <Eigen/Core>
 
+#include "auv/core/mat_vec.hpp"
 #include "auv/core/scalar.hpp"
 #include "auv/core/types.hpp"
 
@@ -34,8 +35,11 @@ struct ThrusterSpec {
 
 enum class AllocStatus : std::uint8_t {
   kOk = 0,
-  kBadSpec,        ///< a limit <= 0 or a direction not unit length (within 1e-3)
-  kNotFullRank,    ///< T T^T singular: the layout cannot produce every tau
+  kBadSpec,        ///< a limit <= 0, a direction not unit length (within 1e-3), or a lever arm
+                   ///< of kMatVecEntryLimit (4096 m) or more
+  kNotFullRank,    ///< T T^T singular, or so near it that an entry of T^+ reaches
+                   ///< kMatVecEntryLimit (1 N of demand asking 4 kN of a thruster): the
+                   ///< layout cannot produce every tau
 };
 
 template <class T, std::size_t N>
@@ -67,6 +71,9 @@ class ThrustAllocator {
       t_(3, c) = s.pos_z_m * s.dir_x - s.pos_x_m * s.dir_z;  // (r x d)_y
       t_(4, c) = s.pos_x_m * s.dir_y - s.pos_y_m * s.dir_x;  // (r x d)_z
       limit_(c) = s.max_force_n;
+      // The step's products (matVecInto) sum each row exactly only below this bound.
+      for (Eigen::Index r = 3; r < 5; ++r)
+        if (!(Math<T>::abs(t_(r, c)) < sc<T>(kMatVecEntryLimit))) return AllocStatus::kBadSpec;
     }
     // noalias(): the products are written in place, not through a temporary on the stack.
     Eigen::Matrix<T, 5, 5> a;
@@ -92,6 +99,12 @@ class ThrustAllocator {
       }
     }
     pinv_.noalias() = t_.transpose() * inv;
+    // The same bound for T^+. The rank tolerance above keeps every entry far below it for
+    // unit directions (an entry is at most about 1 / sqrt(1e-6) = 1000); kept as the product's
+    // precondition, not left to that estimate.
+    for (Eigen::Index r = 0; r < 5; ++r)
+      for (Eigen::Index c = 0; c < Eigen::Index(N); ++c)
+        if (!(Math<T>::abs(pinv_(c, r)) < sc<T>(kMatVecEntryLimit))) return AllocStatus::kNotFullRank;
     ok_ = true;
     return AllocStatus::kOk;
   }
@@ -99,7 +112,7 @@ class ThrustAllocator {
   /// Allocates tau; saturates keeping its direction. Non-finite input gives zero force.
   Result allocate(const Vec5<T>& tau) const {
     Result out;
-    if (allocateForces(tau, out)) out.tau_applied = t_ * out.force_n;
+    if (allocateForces(tau, out)) matVecInto(t_, out.force_n, out.tau_applied);
     return out;
   }
 
@@ -114,7 +127,7 @@ class ThrustAllocator {
     if (!ok_) return false;
     for (Eigen::Index k = 0; k < 5; ++k)
       if (!Math<T>::isFinite(tau(k))) return false;
-    out.force_n = pinv_ * tau;
+    matVecInto(pinv_, tau, out.force_n);
     T worst = T(1);
     // A ratio at or below 1 cannot raise worst: divide only for the forces over their limit.
     for (Eigen::Index i = 0; i < Eigen::Index(N); ++i) {
@@ -132,9 +145,13 @@ class ThrustAllocator {
   }
 
   /// The generalised force that given thruster forces produce (the plant's side).
-  Vec5<T> produced(const Forces& f) const { return t_ * f; }
+  Vec5<T> produced(const Forces& f) const {
+    Vec5<T> out;
+    matVecInto(t_, f, out);
+    return out;
+  }
   /// produced() written into out, without a temporary (out must not alias f).
-  void producedInto(const Forces& f, Vec5<T>& out) const { out.noalias() = t_ * f; }
+  void producedInto(const Forces& f, Vec5<T>& out) const { matVecInto(t_, f, out); }
 
   bool configured() const { return ok_; }
   const ConfigMatrix& configuration() const { return t_; }

@@ -285,13 +285,35 @@ struct Math<Fixed<F>> {
   }
 
   /// tanh(x); exactly +-1 for |x| >= (F + 2) / 2 (9 in Q16.16), where the rounded value is 1.
-  /// Computed as (1 - e^-2|x|) / (1 + e^-2|x|) with e^-2|x| in Q32 and one exact 64-bit
+  /// For |x| < 0.625 (and F <= 20) an odd polynomial, x + x z P(z) with z = x^2 and P of
+  /// degree 4 (the Cephes tanhf coefficients, relative error about 1e-8 there), in Q1.31: no
+  /// division. Above, (1 - e^-2|x|) / (1 + e^-2|x|) with e^-2|x| in Q32 and one exact 64-bit
   /// division by 32-bit ones (fixed_detail::divideWide()).
   /// Bound (Q16.16): |tanh(x) - std::tanh(x)| <= 1 LSB for every input (measured 0.5000 LSB
   /// on every input in [-12, 12]).
   static constexpr T tanh(T x) {
     const uint64_t a = fixed_detail::magnitude32(x.raw());
     if (a >= (uint64_t{F + 2} << (F - 1))) return x.raw() < 0 ? -T(1) : T(1);
+    // The polynomial's own error (about 6e-9 absolute) is under 0.01 LSB only up to F = 20.
+    if constexpr (F <= 20) {
+      if (a < (uint64_t{5} << (F - 3))) {  // |x| < 0.625
+        using fixed_detail::mulQ31;
+        constexpr auto q31 = [](double c) {  // a coefficient of magnitude < 1 in Q1.31
+          return static_cast<int32_t>(c < 0.0 ? -static_cast<int64_t>(fixed_detail::constScaled(-c, 31))
+                                              : static_cast<int64_t>(fixed_detail::constScaled(c, 31)));
+        };
+        const auto a31 = static_cast<int32_t>(a << (31 - F));  // |x| in Q1.31, < 0.625
+        const int32_t z = mulQ31(a31, a31);
+        int32_t p = q31(-5.70498872745e-3);
+        p = q31(2.06390887954e-2) + mulQ31(z, p);
+        p = q31(-5.37397155531e-2) + mulQ31(z, p);
+        p = q31(1.33314422036e-1) + mulQ31(z, p);
+        p = q31(-3.33332819422e-1) + mulQ31(z, p);
+        const int32_t t31 = a31 + mulQ31(mulQ31(a31, z), p);  // tanh|x| in Q1.31, >= 0
+        const auto t = static_cast<int32_t>((t31 + (int32_t{1} << (30 - F))) >> (31 - F));
+        return T::fromRaw(x.raw() < 0 ? -t : t);
+      }
+    }
     const int64_t y = -fixed_detail::mulLog2e<F>(static_cast<int64_t>(2 * a));  // Q32, <= 0
     const uint64_t m = fixed_detail::exp2FracQ32(static_cast<uint32_t>(y & 0xFFFFFFFF));
     const int sh = static_cast<int>(-(y >> 32));  // in [0, F + 4)

@@ -195,3 +195,25 @@ TEST(FixedEigen, MatVecOfFloatIsEigensProduct) {
   const Eigen::Matrix<float, 5, 1> eig = m * v;
   for (int i = 0; i < 5; ++i) CHECK(out(i) == eig(i));
 }
+
+TEST(FixedEigen, DotUnitIsTheExactSumRoundedOnce) {
+  // Unit factors (|c| <= 1, as sines and cosines) and any vector entries: the exact sum of two
+  // or three products, correctly rounded or saturated, as matVecInto's rows.
+  auv_test::RawGen g(24);
+  for (int trial = 0; trial < 100000; ++trial) {
+    Eigen::Matrix<Q, 1, 3> c;
+    Vec3 x;
+    for (int k = 0; k < 3; ++k) {
+      c(k) = Q::fromRaw(g.next() % 65537);
+      x(k) = Q::fromRaw(g.next());
+    }
+    LONGS_EQUAL(exactRow(c, x, 0), auv::dotUnit(c(0), x(0), c(1), x(1), c(2), x(2)).raw());
+    Eigen::Matrix<Q, 1, 2> c2 = c.head<2>();
+    Eigen::Matrix<Q, 2, 1> x2 = x.head<2>();
+    LONGS_EQUAL(exactRow(c2, x2, 0), auv::dotUnit(c(0), x(0), c(1), x(1)).raw());
+  }
+  // float: the expression as written, bit for bit.
+  const float a = 0.3f, b = -1.7f, d = 0.9f, e = 2.3f, f = -0.4f, h = 11.0f;
+  CHECK(auv::dotUnit(a, b, d, e, f, h) == a * b + d * e + f * h);
+  CHECK(auv::dotUnit(a, b, d, e) == a * b + d * e);
+}

@@ -11,6 +11,7 @@
 // is finite for finite input.
 #pragma once
 
+#include "auv/core/mat_vec.hpp"
 #include "auv/core/scalar.hpp"
 #include "auv/core/types.hpp"
 
@@ -40,17 +41,19 @@ Attitude<T> makeAttitude(T theta_rad, T psi_rad, T pitch_limit_rad) {
   return a;
 }
 
-/// tau = B^-1 U.
+/// tau = B^-1 U. Always inlined: with dotUnit's calls GCC left it out of line in the float
+/// step, which cost the M4F 29 instructions a step (the call, the result's copy, reloads).
 template <class T>
-Vec5<T> thrustFromVirtual(const Vec5<T>& u, const Attitude<T>& a, const VehicleInertia<T>& m) {
+[[gnu::always_inline]] inline Vec5<T> thrustFromVirtual(const Vec5<T>& u, const Attitude<T>& a, const VehicleInertia<T>& m) {
   const T cc = a.cos_psi * a.cos_theta;
   const T sc = a.sin_psi * a.cos_theta;
   const T cs = a.cos_psi * a.sin_theta;
   const T ss = a.sin_psi * a.sin_theta;
   Vec5<T> tau;
-  tau(0) = m.m11 * (cc * u(0) + sc * u(1) - a.sin_theta * u(2));
-  tau(1) = m.m22 * (a.cos_psi * u(1) - a.sin_psi * u(0));
-  tau(2) = m.m33 * (cs * u(0) + ss * u(1) + a.cos_theta * u(2));
+  // Each rotated component is one sum (dotUnit: exact in fixed point, rounded once).
+  tau(0) = m.m11 * dotUnit(cc, u(0), sc, u(1), -a.sin_theta, u(2));
+  tau(1) = m.m22 * dotUnit(a.cos_psi, u(1), -a.sin_psi, u(0));
+  tau(2) = m.m33 * dotUnit(cs, u(0), ss, u(1), a.cos_theta, u(2));
   tau(3) = m.m55 * u(3);
   tau(4) = m.m66 * a.cos_theta * u(4);
   return tau;
@@ -64,9 +67,9 @@ Vec5<T> virtualFromThrust(const Vec5<T>& tau, const Attitude<T>& a, const Vehicl
   const T fv = tau(1) / m.m22;
   const T fw = tau(2) / m.m33;
   Vec5<T> u;
-  u(0) = a.cos_psi * a.cos_theta * fu - a.sin_psi * fv + a.cos_psi * a.sin_theta * fw;
-  u(1) = a.sin_psi * a.cos_theta * fu + a.cos_psi * fv + a.sin_psi * a.sin_theta * fw;
-  u(2) = -a.sin_theta * fu + a.cos_theta * fw;
+  u(0) = dotUnit(a.cos_psi * a.cos_theta, fu, -a.sin_psi, fv, a.cos_psi * a.sin_theta, fw);
+  u(1) = dotUnit(a.sin_psi * a.cos_theta, fu, a.cos_psi, fv, a.sin_psi * a.sin_theta, fw);
+  u(2) = dotUnit(-a.sin_theta, fu, a.cos_theta, fw);
   u(3) = tau(3) / m.m55;
   u(4) = tau(4) / (m.m66 * a.cos_theta);
   return u;

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// out = m v for the fixed-size matrices of the step (the thrust allocation's T^+ tau and T f).
+// out = m v for the fixed-size matrices of the step (the thrust allocation's T^+ tau and T f),
+// and the short sums of trigonometric factors of the decoupling (dotUnit).
 //
 // For float and double this is Eigen's product, bit for bit. For Fixed<F> every row is one
 // exact sum of products in int64 (SMLAL on 32-bit Arm), rounded once (to nearest, ties away
@@ -54,6 +55,33 @@ inline int64_t mulAdd(int64_t acc, int32_t a, int32_t b) noexcept {
 }
 
 }  // namespace fixed_detail
+
+/// c0 x0 + c1 x1 and c0 x0 + c1 x1 + c2 x2 for factors c_k of magnitude at most 1 (products
+/// of sines and cosines): for float and double that expression, evaluated left to right; for
+/// Fixed<F> the exact sum, rounded and saturated once (no overflow: |c_k x_k| <= 2^(31 + F)).
+template <class T>
+T dotUnit(T c0, T x0, T c1, T x1) {
+  return c0 * x0 + c1 * x1;
+}
+template <class T>
+T dotUnit(T c0, T x0, T c1, T x1, T c2, T x2) {
+  return c0 * x0 + c1 * x1 + c2 * x2;
+}
+
+template <int F>
+Fixed<F> dotUnit(Fixed<F> c0, Fixed<F> x0, Fixed<F> c1, Fixed<F> x1) {
+  using T = Fixed<F>;
+  const int64_t acc = fixed_detail::mulAdd(fixed_detail::mulWide(c0.raw(), x0.raw()), c1.raw(), x1.raw());
+  return T::fromRaw(T::saturate(T::roundShift(acc, F)));
+}
+template <int F>
+Fixed<F> dotUnit(Fixed<F> c0, Fixed<F> x0, Fixed<F> c1, Fixed<F> x1, Fixed<F> c2, Fixed<F> x2) {
+  using T = Fixed<F>;
+  int64_t acc = fixed_detail::mulWide(c0.raw(), x0.raw());
+  acc = fixed_detail::mulAdd(acc, c1.raw(), x1.raw());
+  acc = fixed_detail::mulAdd(acc, c2.raw(), x2.raw());
+  return T::fromRaw(T::saturate(T::roundShift(acc, F)));
+}
 
 template <int F, int R, int C>
 void matVecInto(const Eigen::Matrix<Fixed<F>, R, C>& m, const Eigen::Matrix<Fixed<F>, C, 1>& v,

@@ -141,6 +141,11 @@ TEST(ThrustAllocation, TheUnitLengthAndRankChecksAtTheirTolerances) {
   spec[4].pos_x_m = 0;
   spec[5].pos_x_m = 1e-5;
   CHECK_TRUE(a.configure(spec) == AllocStatus::kNotFullRank);
+  // A 1 mm arm: the pivot is 2.5e-7 of the largest diagonal, below the tolerance, while T^+'s
+  // entries (about 1000) stay inside the product bound (kMatVecEntryLimit): the rank test alone
+  // refuses it.
+  spec[5].pos_x_m = 1e-3;
+  CHECK_TRUE(a.configure(spec) == AllocStatus::kNotFullRank);
   // A 10 cm arm is a real layout.
   spec[5].pos_x_m = 0.1;
   CHECK_TRUE(a.configure(spec) == AllocStatus::kOk);

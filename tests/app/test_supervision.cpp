@@ -488,3 +488,17 @@ TEST(SupervisedTask, TheFirstSupCmdAfterLostOnesIsTakenAndAReplayedOneIsNotActed
   UNSIGNED_LONGS_EQUAL(3, s.task.supervisor().commandsAnswered());
   CHECK(ArmState::Armed == s.task.supervisor().state());
 }
+
+TEST(SupervisedTask, AModeChangeBySupCmdIsReportedInTheSameCall) {
+  // Stop between two periods: the status frame saying Stopped leaves with the CtrlArm answer,
+  // not at the next periodic status.
+  Supervised s;
+  s.flyTo(10);
+  CHECK(proto::Mode::Running == s.task.mode());
+  const std::size_t statuses = s.n_statuses;
+  s.command(SupCommand::Stop, 9 * kPeriodUs + 1);
+  CHECK(proto::Mode::Stopped == s.task.mode());
+  CHECK(ArmState::Stopped == s.report.state);
+  UNSIGNED_LONGS_EQUAL(statuses + 1, s.n_statuses);
+  CHECK(proto::Mode::Stopped == s.statuses[s.n_statuses - 1].mode);
+}

@@ -5,6 +5,7 @@
 
 #include "auv/core/control_laws.hpp"
 #include "auv/core/paper_params.hpp"
+#include "heap_probe.hpp"
 #include "scalar_tolerance.hpp"
 
 #include <CppUTest/TestHarness.h>
@@ -234,6 +235,20 @@ TEST(ControlLaws, NtsmGainsValidOnlyInsideSpecConstraints) {
   CHECK_TRUE((LadrcGains<double>{0.3, true, false}.valid()));
   CHECK_FALSE((LadrcGains<double>{0.0, true, false}.valid()));
   CHECK_FALSE((LadrcGains<double>{-1.0, true, true}.valid()));
+}
+
+TEST(ControlLaws, InvalidGainsAreAContractViolationAndGiveZero) {
+  // The constructor reports the broken precondition through the contract hook (once), and the
+  // law then outputs 0, never a NaN.
+  auv::test::ExpectContractViolations expect;
+  const NtsmLaw<double> ntsm(NtsmGains<double>{0.6, 2.0, 0.6, 1.0});  // lambda = 2
+  UNSIGNED_LONGS_EQUAL(1, expect.count());
+  const auv::LadrcLaw<double> ladrc(LadrcGains<double>{0.0, true, true});
+  UNSIGNED_LONGS_EQUAL(2, expect.count());
+  const auv::ChannelEstimate<double> z{0.3, -0.2, 0.1};
+  const auv::ChannelReference<double> r{1.0, 0.5, 0.2};
+  CHECK_EQUAL(0.0, ntsm.update(z, r));
+  CHECK_EQUAL(0.0, ladrc.update(z, r));
 }
 
 TEST(ControlLaws, PaperGainsOfEveryChannelAreValid) {

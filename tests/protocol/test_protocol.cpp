@@ -98,6 +98,21 @@ TEST(ProtocolLayout, NavFramesCarryFieldsAtTheirDbcBytes) {
   LONGS_EQUAL(31000, auv::le::loadI16(&f[3].data[4]));
 }
 
+TEST(ProtocolLayout, OnlyClassicStandardDataFramesAreStandardDataFrames) {
+  CanFrame f;
+  f.id = 0x123U;
+  CHECK_TRUE(auv::isStandardDataFrame(f));
+  f.flags = auv::kCanFlagRemote;
+  CHECK_FALSE(auv::isStandardDataFrame(f));
+  f.flags = auv::kCanFlagExtended;
+  CHECK_FALSE(auv::isStandardDataFrame(f));
+  f.flags = auv::kCanFlagError;
+  CHECK_FALSE(auv::isStandardDataFrame(f));
+  f.flags = 0U;
+  f.id = auv::kCanStdIdMask + 1U;
+  CHECK_FALSE(auv::isStandardDataFrame(f));
+}
+
 TEST_GROUP(NavScaling){};
 
 TEST(NavScaling, DoubleRoundTripIsWithinHalfAnLsb) {

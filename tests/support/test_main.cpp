@@ -22,11 +22,29 @@
 #include <CppUTestExt/IEEE754ExceptionsPlugin.h>
 
 namespace auv {
+namespace test {
+namespace {
+bool g_expecting_violations = false;
+unsigned g_violations = 0;
+}  // namespace
+}  // namespace test
+
 void auvAssertFailed(const char* file, int line, const char* expr) noexcept {
+  if (test::g_expecting_violations) {
+    ++test::g_violations;
+    return;
+  }
   FAIL_TEST_LOCATION(expr, file, static_cast<size_t>(line));
 }
 
 namespace test {
+
+ExpectContractViolations::ExpectContractViolations() {
+  g_expecting_violations = true;
+  g_violations = 0;
+}
+ExpectContractViolations::~ExpectContractViolations() { g_expecting_violations = false; }
+unsigned ExpectContractViolations::count() const { return g_violations; }
 
 unsigned heapAllocationCount() {
   // Every operator new / new[] and every malloc of CppUTest's leak detector takes a number.

@@ -54,6 +54,12 @@ inline int64_t mulAdd(int64_t acc, int32_t a, int32_t b) noexcept {
 #endif
 }
 
+/// An exact sum of Q.F products (Q.2F in int64) as Q.F: rounded once, saturated once.
+template <int F>
+Fixed<F> fromProductSum(int64_t acc) noexcept {
+  return Fixed<F>::fromRaw(Fixed<F>::saturate(Fixed<F>::roundShift(acc, F)));
+}
+
 }  // namespace fixed_detail
 
 /// c0 x0 + c1 x1 and c0 x0 + c1 x1 + c2 x2 for factors c_k of magnitude at most 1 (products
@@ -70,28 +76,25 @@ T dotUnit(T c0, T x0, T c1, T x1, T c2, T x2) {
 
 template <int F>
 Fixed<F> dotUnit(Fixed<F> c0, Fixed<F> x0, Fixed<F> c1, Fixed<F> x1) {
-  using T = Fixed<F>;
-  const int64_t acc = fixed_detail::mulAdd(fixed_detail::mulWide(c0.raw(), x0.raw()), c1.raw(), x1.raw());
-  return T::fromRaw(T::saturate(T::roundShift(acc, F)));
+  return fixed_detail::fromProductSum<F>(
+      fixed_detail::mulAdd(fixed_detail::mulWide(c0.raw(), x0.raw()), c1.raw(), x1.raw()));
 }
 template <int F>
 Fixed<F> dotUnit(Fixed<F> c0, Fixed<F> x0, Fixed<F> c1, Fixed<F> x1, Fixed<F> c2, Fixed<F> x2) {
-  using T = Fixed<F>;
   int64_t acc = fixed_detail::mulWide(c0.raw(), x0.raw());
   acc = fixed_detail::mulAdd(acc, c1.raw(), x1.raw());
   acc = fixed_detail::mulAdd(acc, c2.raw(), x2.raw());
-  return T::fromRaw(T::saturate(T::roundShift(acc, F)));
+  return fixed_detail::fromProductSum<F>(acc);
 }
 
 template <int F, int R, int C>
 void matVecInto(const Eigen::Matrix<Fixed<F>, R, C>& m, const Eigen::Matrix<Fixed<F>, C, 1>& v,
                 Eigen::Matrix<Fixed<F>, R, 1>& out) {
   static_assert(C >= 1 && C <= 8, "matVecInto: at most 8 terms a row keep the int64 sum exact");
-  using T = Fixed<F>;
   for (int i = 0; i < R; ++i) {
     int64_t acc = 0;
     for (int j = 0; j < C; ++j) acc = fixed_detail::mulAdd(acc, m(i, j).raw(), v(j).raw());
-    out(i) = T::fromRaw(T::saturate(T::roundShift(acc, F)));
+    out(i) = fixed_detail::fromProductSum<F>(acc);
   }
 }
 

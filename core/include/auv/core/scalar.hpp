@@ -32,7 +32,9 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
+#include <type_traits>
 
 #include "auv/core/config.hpp"
 #include "auv/core/portable_math.hpp"
@@ -110,6 +112,23 @@ struct Math<float> : detail::IeeeMath<float> {
   }
 };
 #endif
+
+/// Math<T>::isFinite of every v[i], i < n. For an IEEE type one test: v[i] * 0 is 0 for a
+/// finite v[i] and NaN for an infinity or a NaN, and a NaN stays NaN through the sum (two
+/// operations a value, not a compare and a branch; an infinite or NaN v[i] raises the invalid
+/// flag, with the same result). Fixed point is always finite (the loop folds away).
+template <class T>
+bool allFinite(const T* v, std::size_t n) {
+  if constexpr (std::is_floating_point_v<T>) {
+    T acc = T(0);
+    for (std::size_t i = 0; i < n; ++i) acc = acc + v[i] * T(0);
+    return acc == T(0);
+  } else {
+    bool finite = true;
+    for (std::size_t i = 0; i < n; ++i) finite = finite && Math<T>::isFinite(v[i]);
+    return finite;
+  }
+}
 
 /// Shorthand for a compile-time constant in scalar T: kT<T>(0.6).
 template <class T>

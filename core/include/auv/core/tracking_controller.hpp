@@ -168,30 +168,40 @@ class TrackingController {
     const T psi = heading_.update(m.psi_rad, ref.r(kChPsi));
     const T y[kNumChannels] = {m.x_m, m.y_m, m.z_m, m.theta_rad, psi};
     out.status = 0;
-    for (std::size_t i = 0; i < kNumChannels; ++i) {
-      const auto k = Eigen::Index(i);
-      if (restart) {
-        leso_[i].resumeAt(y[i], ref.rd(k));
-      } else {
-        leso_[i].update(gains_, y[i], u_applied_(k), periods);
-      }
-      const ChannelEstimate<T> z{leso_[i].z1(), leso_[i].z2(), leso_[i].z3()};
-      const ChannelReference<T> r = ref.channel(i);
-      switch (law_) {
-        case LawKind::kNtsm: out.u_virtual(k) = laws_.ntsm[i].update(z, r, sliding_(k)); break;
-        case LawKind::kLadrc: out.u_virtual(k) = laws_.ladrc[i].update(z, r); break;
-        case LawKind::kPid: out.u_virtual(k) = laws_.pid[i].update(z, r, u_applied_(k)); break;
-        default: out.u_virtual(k) = T(0); break;
-      }
+    // One loop per stage, each with its branch outside: the restart test and the law's
+    // dispatch once a step, not once a channel.
+    if (restart) {
+      for (std::size_t i = 0; i < kNumChannels; ++i) leso_[i].resumeAt(y[i], ref.rd(Eigen::Index(i)));
+    } else {
+      // A local copy of the shared gains: the observers' stores cannot alias it, so it stays
+      // in registers across the five channels instead of being reloaded for each.
+      const LesoGains<T> g = gains_;
+      for (std::size_t i = 0; i < kNumChannels; ++i) leso_[i].update(g, y[i], u_applied_(Eigen::Index(i)), periods);
+    }
+    switch (law_) {
+      case LawKind::kNtsm:
+        for (std::size_t i = 0; i < kNumChannels; ++i) {
+          const auto k = Eigen::Index(i);
+          out.u_virtual(k) = laws_.ntsm[i].update(estimate(i), ref.channel(i), sliding_(k));
+        }
+        break;
+      case LawKind::kLadrc:
+        for (std::size_t i = 0; i < kNumChannels; ++i) {
+          out.u_virtual(Eigen::Index(i)) = laws_.ladrc[i].update(estimate(i), ref.channel(i));
+        }
+        break;
+      case LawKind::kPid:
+        for (std::size_t i = 0; i < kNumChannels; ++i) {
+          const auto k = Eigen::Index(i);
+          out.u_virtual(k) = laws_.pid[i].update(estimate(i), ref.channel(i), u_applied_(k));
+        }
+        break;
+      default: out.u_virtual.setZero(); break;
     }
     attitude_ = makeAttitude(m.theta_rad, m.psi_rad, pitch_limit_rad_);
     if (attitude_.pitch_guarded) out.status |= kStatusPitchGuarded;
     out.tau = thrustFromVirtual(out.u_virtual, attitude_, inertia_);
-    bool finite = true;
-    for (Eigen::Index k = 0; k < 5; ++k) {
-      finite = finite && Math<T>::isFinite(out.tau(k)) && Math<T>::isFinite(out.u_virtual(k));
-    }
-    if (!finite) {
+    if (!(allFinite(out.tau.data(), kNumChannels) && allFinite(out.u_virtual.data(), kNumChannels))) {
       out.tau.setZero();
       out.u_virtual.setZero();
       out.status |= kStatusNonFinite;
@@ -272,6 +282,9 @@ class TrackingController {
         default: break;
       }
     }
+  }
+  ChannelEstimate<T> estimate(std::size_t i) const {
+    return ChannelEstimate<T>{leso_[i].z1(), leso_[i].z2(), leso_[i].z3()};
   }
   HeadingUnwrapper<T> heading_;
   Vec5<T> u_applied_;

@@ -154,7 +154,9 @@ class TrackingController {
     return out;
   }
 
-  void stepInto(const Measurement<T>& m, const ReferenceSample<T>& ref, std::uint32_t periods, bool restart,
+  // Flattened: GCC for the M3 kept the Q16.16 law out of line, five calls a step with their
+  // saves and reloads (115 instructions a step); the float step was inlined already.
+  [[gnu::flatten]] void stepInto(const Measurement<T>& m, const ReferenceSample<T>& ref, std::uint32_t periods, bool restart,
                 ControlOutput<T>& out) {
     using M = Math<T>;
     if (!(M::isFinite(m.x_m) && M::isFinite(m.y_m) && M::isFinite(m.z_m) &&

@@ -154,9 +154,25 @@ class TrackingController {
     return out;
   }
 
-  // Flattened: GCC for the M3 kept the Q16.16 law out of line, five calls a step with their
-  // saves and reloads (115 instructions a step); the float step was inlined already.
-  [[gnu::flatten]] void stepInto(const Measurement<T>& m, const ReferenceSample<T>& ref, std::uint32_t periods, bool restart,
+  void stepInto(const Measurement<T>& m, const ReferenceSample<T>& ref, std::uint32_t periods, bool restart,
+                ControlOutput<T>& out) {
+    if constexpr (std::is_floating_point_v<T>) {
+      stepBody(m, ref, periods, restart, out);
+    } else {
+      stepFlattened(m, ref, periods, restart, out);
+    }
+  }
+
+  // Flattened in fixed point: GCC for the M3 kept the Q16.16 law out of line, five calls a step
+  // with their saves and reloads (115 instructions a step). Not in floating point: the M4F's
+  // float step is inlined already, and on a soft-float core the flattened step's frame more
+  // than doubles (the M3 float image's step stack 472 -> 1000 B).
+  [[gnu::flatten]] void stepFlattened(const Measurement<T>& m, const ReferenceSample<T>& ref,
+                                      std::uint32_t periods, bool restart, ControlOutput<T>& out) {
+    stepBody(m, ref, periods, restart, out);
+  }
+
+  void stepBody(const Measurement<T>& m, const ReferenceSample<T>& ref, std::uint32_t periods, bool restart,
                 ControlOutput<T>& out) {
     using M = Math<T>;
     if (!(M::isFinite(m.x_m) && M::isFinite(m.y_m) && M::isFinite(m.z_m) &&

@@ -67,7 +67,7 @@ for entry in "${images[@]}"; do
   python3 tests/target/bench_report.py "$work/$label.out" "$work/$label.insn" --core "$core" --check --json \
     >"$work/$label.bench.json"
   python3 tools/stack-usage.py "$img" --json \
-    --root 'Replay<.*>::feed' --root 'TrackingController<.*>::(update|step|stepInto)\(' \
+    --root 'Replay<.*>::feed' --root 'TrackingController<.*>::(update|step|stepInto|stepBody|stepFlattened)\(' \
     --root 'ControlTask<.*>::onTick' >"$work/$label.stack.json"
   # The step's three out-of-line parts; the zero sets of a failsafe or a disarm also send
   # through sendCommands, and are not the step.

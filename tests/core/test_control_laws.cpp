@@ -5,7 +5,7 @@
 
 #include "auv/core/control_laws.hpp"
 #include "auv/core/paper_params.hpp"
-#include "heap_probe.hpp"
+#include "contract_probe.hpp"
 #include "scalar_tolerance.hpp"
 
 #include <CppUTest/TestHarness.h>

@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // Heap probe of the unit tests (defined in test_main.cpp, on CppUTest's leak detector): proves
-// that firmware code under test never allocates. Also the scope in which a test expects the
-// contract hook (auvAssertFailed) to be called, instead of failing.
+// that firmware code under test never allocates.
 #pragma once
 
 namespace auv::test {
@@ -23,19 +22,6 @@ class NoHeapScope {
   const char* file_;
   int line_;
   unsigned start_;
-};
-
-/// While one exists, auvAssertFailed() counts the violation (and returns, as the host hook may)
-/// instead of failing the running test: for tests that check a contract is enforced. Not
-/// nestable.
-class ExpectContractViolations {
- public:
-  ExpectContractViolations();
-  ~ExpectContractViolations();
-  ExpectContractViolations(const ExpectContractViolations&) = delete;
-  ExpectContractViolations& operator=(const ExpectContractViolations&) = delete;
-  /// Violations reported since construction.
-  unsigned count() const;
 };
 
 }  // namespace auv::test

@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "auv/core/config.hpp"
+#include "contract_probe.hpp"
 #include "heap_probe.hpp"
 
 #if !defined(EIGEN_NO_MALLOC) || !defined(EIGEN_NO_IO)

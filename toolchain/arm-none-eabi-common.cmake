@@ -32,4 +32,12 @@ set(CMAKE_ASM_FLAGS_INIT "${AUV_ARM_CPU_FLAGS}")
 set(CMAKE_C_FLAGS_RELWITHDEBINFO "-O3 -g -DNDEBUG" CACHE STRING "C flags of RelWithDebInfo firmware builds")
 set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O3 -g -DNDEBUG" CACHE STRING "C++ flags of RelWithDebInfo firmware builds")
 set(CMAKE_EXE_LINKER_FLAGS_INIT "${AUV_ARM_CPU_FLAGS} -Wl,--gc-sections")
+# Link-time optimisation of every firmware target (CMake's -flto=auto -fno-fat-lto-objects, with
+# arm-none-eabi-gcc-ar for the archives): the step's calls into the core's own translation
+# units (the ThrCmd encoder, the E2E protection and check, the sample assembler) inline into the
+# task. The control step is 4 % shorter on the M4F and 2 % on the M3 (docs/timing.md); the
+# float results are the same bits. OFF builds each object as before, e.g. to step through one
+# in a debugger.
+option(AUV_FIRMWARE_LTO "Link-time optimisation of the firmware images" ON)
+set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ${AUV_FIRMWARE_LTO})
 unset(_auv_arm_common)

@@ -9,12 +9,15 @@ endif()
 include(FirmwareImage)
 
 set(_auv_bench_libs auv_selftest_data auv_app auv_hal_memory auv_core)
-# -fcallgraph-info=su: the .ci call graph of the bench's own translation unit (where every
-# template of the control step is instantiated) for tools/stack-usage.py's cross-check.
+# -fcallgraph-info=su: GCC's .ci call graph for tools/stack-usage.py's cross-check; of the bench's
+# own translation unit (where every template of the control step is instantiated), and with
+# link-time optimisation (AUV_FIRMWARE_LTO) of the link's partitions (IMAGE.ltransN.ltrans.ci),
+# where the code is generated.
 function(_auv_bench name)
   cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "DEFS")
   firmware_target_image(${name} SOURCES bench_main.cpp LIBS ${_auv_bench_libs})
   target_compile_options(${name} PRIVATE -fcallgraph-info=su)
+  target_link_options(${name} PRIVATE -fcallgraph-info=su)
   if(arg_DEFS)
     target_compile_definitions(${name} PRIVATE ${arg_DEFS})
   endif()

@@ -137,8 +137,10 @@ extern "C" void auv_board_exit(int code) { auv::hal::boardExit(code); }
 
 extern "C" void auv_board_systick(void) { systick_wraps = systick_wraps + 1u; }
 
-extern "C" void auv_board_fault(const std::uint32_t* frame, std::uint32_t exc_return,
-                                std::uint32_t ipsr) {
+// used: the fault handler reaches it only from inline asm (startup.c), which link-time
+// optimisation does not see.
+extern "C" [[gnu::used]] void auv_board_fault(const std::uint32_t* frame, std::uint32_t exc_return,
+                                              std::uint32_t ipsr) {
   using namespace auv::hal;
   // A fault while exiting means there is no semihosting host (the bkpt itself faulted).
   if (exiting) halt();

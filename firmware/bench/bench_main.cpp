@@ -195,6 +195,7 @@ void componentCases() {
                                                NtsmLaw<T>(cfg.ntsm[4])};
   static HeadingUnwrapper<T> heading;
   static TrackingController<T> ctl(cfg);
+  const InverseInertia<T> inv_inertia = inverseOf(cfg.inertia);
   Vec5<T> u_applied = Vec5<T>::Zero();
   const Mark mark;
   const std::uint32_t first = g_intervals;
@@ -229,7 +230,7 @@ void componentCases() {
     mark.begin();
     const auto a = alloc.allocate(tau);
     mark.end();
-    u_applied = virtualFromThrust(a.tau_applied, att, cfg.inertia);
+    u_applied = virtualFromThrust(a.tau_applied, att, inv_inertia);
 
     mark.begin();
     const ControlOutput<T> out = ctl.update(m, ref);

@@ -302,6 +302,38 @@ TEST(FixedSmallHelpers, AbsMinMaxClampAndFiniteness) {
   CHECK(M::toDouble(M::fromDouble(0.25)) == 0.25);
 }
 
+TEST_GROUP(FixedCoefReciprocal){};
+
+TEST(FixedCoefReciprocal, IsCorrectlyRoundedInQ3_28AndOddInX) {
+  // Every representable 1/x below 8 in magnitude: the nearest Q3.28 value (ties away from zero).
+  using C = M::Coef;
+  constexpr double kCoefLsb = 1.0 / 268435456.0;  // 2^-28
+  double worst = 0.0;
+  sweep(8193, INT32_MAX, 9973, [&](int32_t r) {
+    const double ref = 1.0 / val(r);
+    const C got = M::coefReciprocal(Q::fromRaw(r));
+    const double e = std::fabs(got.toDouble() - ref) / kCoefLsb;
+    if (e > worst) worst = e;
+    CHECK(M::coefReciprocal(Q::fromRaw(-r)) == -got);
+  });
+  CHECK(worst <= 0.5);
+  // The inertias of the paper's vehicle, as the decoupling's inverse map uses them.
+  CHECK(M::coefReciprocal(Q(215)).raw() == 1248537);  // round(2^28 / 215)
+  CHECK(M::coefReciprocal(Q(80)).raw() == 3355443);   // round(2^28 / 80)
+  CHECK(M::coefReciprocal(Q(1)).raw() == 268435456);
+}
+
+TEST(FixedCoefReciprocal, SaturatesAtAndBelowAnEighth) {
+  using C = M::Coef;
+  // 1/x >= 8 does not fit Q3.28: |x| <= 1/8 (raw 8192 in Q16.16) saturates, by sign.
+  CHECK(M::coefReciprocal(Q::fromRaw(8192)) == C::max());
+  CHECK(M::coefReciprocal(Q::fromRaw(-8192)) == -C::max());
+  CHECK(M::coefReciprocal(Q::fromRaw(1)) == C::max());
+  CHECK(M::coefReciprocal(Q::fromRaw(-1)) == -C::max());
+  CHECK(M::coefReciprocal(Q(0)) == C::max());
+  CHECK(M::coefReciprocal(Q::fromRaw(8193)) < C::max());
+}
+
 TEST_GROUP(FixedOtherFormats){};
 
 namespace {

@@ -23,6 +23,22 @@ struct VehicleInertia {
   T m11, m22, m33, m55, m66;
 };
 
+/// The reciprocals of VehicleInertia's entries, as coefficients (Math<T>::Coef): the inverse
+/// map's divisions become products. In fixed point (Q3.28) each inertia must exceed 1/8 (kg or
+/// kg m^2); a smaller one saturates its reciprocal.
+template <class T>
+struct InverseInertia {
+  typename Math<T>::Coef m11, m22, m33, m55, m66;
+};
+
+/// Computed once per configuration (one division an entry).
+template <class T>
+InverseInertia<T> inverseOf(const VehicleInertia<T>& m) {
+  using M = Math<T>;
+  return {M::coefReciprocal(m.m11), M::coefReciprocal(m.m22), M::coefReciprocal(m.m33),
+          M::coefReciprocal(m.m55), M::coefReciprocal(m.m66)};
+}
+
 template <class T>
 struct Attitude {
   T sin_theta, cos_theta, sin_psi, cos_psi;
@@ -59,20 +75,29 @@ template <class T>
   return tau;
 }
 
-/// U = B tau. With the pitch clamp, the yaw entry uses the clamped cos(theta) so that this is
-/// the exact inverse of thrustFromVirtual().
+/// U = B tau, with the reciprocals of inverseOf(): products instead of four of the five
+/// divisions (in Q16.16 a division is about 70 instructions on a Cortex-M3, a product about 10).
+/// With the pitch clamp, the yaw entry uses the clamped cos(theta) so that this is the inverse
+/// of thrustFromVirtual() (to the rounding of the reciprocals).
 template <class T>
-Vec5<T> virtualFromThrust(const Vec5<T>& tau, const Attitude<T>& a, const VehicleInertia<T>& m) {
-  const T fu = tau(0) / m.m11;
-  const T fv = tau(1) / m.m22;
-  const T fw = tau(2) / m.m33;
+Vec5<T> virtualFromThrust(const Vec5<T>& tau, const Attitude<T>& a, const InverseInertia<T>& inv) {
+  using M = Math<T>;
+  const T fu = M::mulCoef(tau(0), inv.m11);
+  const T fv = M::mulCoef(tau(1), inv.m22);
+  const T fw = M::mulCoef(tau(2), inv.m33);
   Vec5<T> u;
   u(0) = dotUnit(a.cos_psi * a.cos_theta, fu, -a.sin_psi, fv, a.cos_psi * a.sin_theta, fw);
   u(1) = dotUnit(a.sin_psi * a.cos_theta, fu, a.cos_psi, fv, a.sin_psi * a.sin_theta, fw);
   u(2) = dotUnit(-a.sin_theta, fu, a.cos_theta, fw);
-  u(3) = tau(3) / m.m55;
-  u(4) = tau(4) / (m.m66 * a.cos_theta);
+  u(3) = M::mulCoef(tau(3), inv.m55);
+  u(4) = M::mulCoef(tau(4), inv.m66) / a.cos_theta;
   return u;
+}
+
+/// virtualFromThrust() for an inertia given as such (its reciprocals computed on each call).
+template <class T>
+Vec5<T> virtualFromThrust(const Vec5<T>& tau, const Attitude<T>& a, const VehicleInertia<T>& m) {
+  return virtualFromThrust(tau, a, inverseOf(m));
 }
 
 }  // namespace auv

@@ -417,6 +417,18 @@ struct Math<Fixed<F>> {
   static constexpr T mulIntCoef(int32_t k, Coef c) {
     return T::fromRaw(T::saturate(T::roundShift(int64_t{k} * c.raw(), 28 - F)));
   }
+  /// 1 / x as a coefficient, rounded to nearest; saturates where |1 / x| >= 8 (|x| <= 1/8,
+  /// x = 0 included, gives the largest coefficient of x's sign, 0 counting as positive).
+  /// Start-up only: one 64-by-32-bit division.
+  static constexpr Coef coefReciprocal(T x) {
+    const int32_t r = x.raw();
+    const uint32_t d = fixed_detail::magnitude32(r);
+    if (d == 0U) return Coef::max();
+    // 2^(28 + F) / |raw|: the Q3.28 raw of 1 / |x|.
+    const uint64_t q = fixed_detail::divideBy32((uint64_t{1} << (28 + F)) + d / 2U, d);
+    const int32_t m = q > uint64_t{INT32_MAX} ? INT32_MAX : static_cast<int32_t>(q);
+    return Coef::fromRaw(r < 0 ? -m : m);
+  }
 
  private:
   /// log2(|x|) in Q32 for a raw Q.F value x != 0.

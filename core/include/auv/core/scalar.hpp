@@ -29,6 +29,7 @@
 //   Coef coefScale(Coef c, T x)  c * x as a coefficient, one rounding, saturating (start-up)
 //   T    mulCoef(T x, Coef c)    x * c with one rounding
 //   T    mulIntCoef(int32_t k, Coef c)  k * c, exact k (a step count times a per-step increment)
+//   Coef coefReciprocal(T x)     1 / x as a coefficient (start-up); fixed point: |x| > 1/8
 #pragma once
 
 #include <cmath>
@@ -83,6 +84,7 @@ struct IeeeMath {
   static constexpr Coef coefScale(Coef c, T x) { return c * x; }
   static constexpr T mulCoef(T x, Coef c) { return x * c; }
   static constexpr T mulIntCoef(std::int32_t k, Coef c) { return static_cast<T>(k) * c; }
+  static constexpr Coef coefReciprocal(T x) { return T(1) / x; }
 };
 }  // namespace detail
 

@@ -73,6 +73,7 @@ class TrackingController {
         observer_bw_rad_s_(cfg.observer_bw_rad_s),
         pitch_limit_rad_(cfg.pitch_limit_rad),
         inertia_(cfg.inertia),
+        inv_inertia_(inverseOf(cfg.inertia)),
         gains_(lesoGainsZoh(cfg.observer_bw_rad_s, cfg.period_s)) {
     buildLaws(cfg);
     reset();
@@ -85,6 +86,7 @@ class TrackingController {
     observer_bw_rad_s_ = cfg.observer_bw_rad_s;
     pitch_limit_rad_ = cfg.pitch_limit_rad;
     inertia_ = cfg.inertia;
+    inv_inertia_ = inverseOf(cfg.inertia);
     gains_ = lesoGainsZoh(cfg.observer_bw_rad_s, cfg.period_s);
     buildLaws(cfg);
     reset();
@@ -233,7 +235,7 @@ class TrackingController {
   /// allocation). The observers' next prediction uses B(theta, psi) tau_applied, with the
   /// attitude of the last update().
   void setAppliedThrust(const Vec5<T>& tau_applied) {
-    u_applied_ = virtualFromThrust(tau_applied, attitude_, inertia_);
+    u_applied_ = virtualFromThrust(tau_applied, attitude_, inv_inertia_);
   }
 
   /// New NTSM and LADRC gains from cfg (its ntsm and ladrc fields only), in force from the
@@ -274,6 +276,7 @@ class TrackingController {
   T observer_bw_rad_s_;
   T pitch_limit_rad_;
   VehicleInertia<T> inertia_;
+  InverseInertia<T> inv_inertia_;  ///< for setAppliedThrust(): products, not divisions
   LesoGains<T> gains_;
   LesoState<T> leso_[kNumChannels];  ///< the five observers, which share gains_
   // One law family at a time, the one law_ names (the others would be dead weight in every

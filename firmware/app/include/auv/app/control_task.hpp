@@ -122,13 +122,13 @@ class ControlTask {
       : bus_(bus),
         fresh_(freshnessOf(store.cfg)),
         assembler_(maxCounterStep(freshnessOf(store.cfg))),
+        params_(store.params),
         sup_(store.cfg.supervision),
         ctl_(store.cfg.controller),
         cfg_(store.cfg),
         thr_(store.thrusters),
         traj_(store.traj),
-        mission_(store.mission),
-        params_(store.params) {
+        mission_(store.mission) {
     last_ref_ = traj_.sampleStep(0);
   }
 
@@ -468,20 +468,26 @@ class ControlTask {
   bool have_pending_ = false;         ///< pending_ is there and not acted on
   bool config_valid_ = false;         ///< start() accepted the configuration
   bool armed_once_ = false;           ///< zero sets are due when not flying (the ESCs hold)
+  proto::CtrlArmEncoder arm_enc_;
   std::uint32_t steps_run_ = 0;
   std::uint32_t tx_failures_ = 0;
   std::uint32_t held_periods_ = 0;
+  std::uint32_t telemetry_steps_ = 0;  ///< steps_run_ at the last telemetry set
   std::uint64_t last_zero_us_ = 0;
   std::uint64_t last_status_us_ = 0;
   std::uint64_t last_errors_us_ = 0;
   std::uint64_t last_arm_us_ = 0;
   std::uint64_t last_tlm_us_ = 0;
-  std::uint32_t telemetry_steps_ = 0;  ///< steps_run_ at the last telemetry set
+  std::uint64_t pending_us_ = 0;
   SampleFreshness fresh_;
   proto::SensorSampleAssembler assembler_;
   proto::ThrusterCommandEncoder thr_enc_;
   NavHealth health_{};
   proto::NavSampleRaw last_raw_{};
+  // One word of the cold storage's references here, where the Supervisor's 8-byte alignment
+  // would leave four bytes of padding (the task is at its 1 KiB budget,
+  // kControlTaskBudgetBytes).
+  ParamServer<T>& params_;
   Supervisor sup_;
   TrackingController<T> ctl_;
   /// The NavHealth counters that raise a "seen" fault bit, as the last status frame left.
@@ -492,17 +498,15 @@ class ControlTask {
   proto::StatusEncoder status_enc_;
   proto::ErrorCounters reported_{};
   proto::SupCmdReceiver sup_rx_;
-  proto::CtrlArmEncoder arm_enc_;
-  proto::NavSampleRaw pending_{};     ///< newest complete sample while not flying
-  std::uint64_t pending_us_ = 0;
+  proto::tlm::TelemetryEncoder tlm_enc_;  // bytes beside bytes: no padding before pending_
+  proto::NavSampleRaw pending_{};     ///< newest complete sample while not flying (at pending_us_)
   Vec5<T> hold_r_ = Vec5<T>::Zero();  ///< the held position in Hold
-  proto::tlm::TelemetryEncoder tlm_enc_;
-  // The cold storage (task_store.hpp), through references: a step reads a few of its words.
+  // The cold storage (task_store.hpp), through references: a step reads a few of its words
+  // (the parameter server's reference is above, before sup_).
   TaskConfig<T>& cfg_;
   ThrusterStage<T>& thr_;
   const HelixTrajectory<T>& traj_;
   MissionLink<T>& mission_;
-  ParamServer<T>& params_;
 };
 
 /// The task's own RAM on a 32-bit target (float or Q16.16), in bytes: the hot state a step

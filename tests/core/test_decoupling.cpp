@@ -1,12 +1,15 @@
 // SPDX-License-Identifier: Apache-2.0
 // Decoupling (core/include/auv/core/decoupling.hpp) against the B matrix of docs/design.md section 2,
 // written out entry by entry in the test as a 5x5 matrix in double.
+#include <cfenv>
 #include <cmath>
 
 #include <Eigen/Dense>
 
 #include "auv/core/decoupling.hpp"
+#include "auv/core/fixed_math.hpp"
 #include "auv/core/paper_params.hpp"
+#include "contract_probe.hpp"
 #include "scalar_tolerance.hpp"
 
 #include <CppUTest/TestHarness.h>
@@ -184,4 +187,44 @@ TEST(Decoupling, OutputsStayFiniteAndInvertibleAtExactlyNinetyDegreesPitchDouble
 
 TEST(Decoupling, OutputsStayFiniteAndInvertibleAtExactlyNinetyDegreesPitchFloat) {
   checkOutputsFiniteAtExactlyNinetyDegrees<float>(1e-5);
+}
+
+TEST(Decoupling, TheInverseMapsReciprocalsNeedPositiveInertiasAboveAnEighthInFixedPoint) {
+  // The paper's vehicle passes in every scalar; each entry at zero, negative, or in fixed point
+  // at 1/8 (whose Q3.28 reciprocal would saturate) is a contract violation, one a call.
+  auv::test::ExpectContractViolations expect;
+  (void)auv::inverseOf(auv::paperInertia<double>());
+  (void)auv::inverseOf(auv::paperInertia<float>());
+  (void)auv::inverseOf(auv::paperInertia<auv::Q16_16>());
+  UNSIGNED_LONGS_EQUAL(0, expect.count());
+  double VehicleInertia<double>::*const entries[] = {
+      &VehicleInertia<double>::m11, &VehicleInertia<double>::m22, &VehicleInertia<double>::m33,
+      &VehicleInertia<double>::m55, &VehicleInertia<double>::m66};
+  unsigned want = 0;
+  for (auto e : entries) {
+    VehicleInertia<double> m = auv::paperInertia<double>();
+    m.*e = 0.0;
+    (void)auv::inverseOf(m);
+    ++want;
+    UNSIGNED_LONGS_EQUAL(want, expect.count());
+    m.*e = -1.0;
+    (void)auv::inverseOf(m);
+    ++want;
+    UNSIGNED_LONGS_EQUAL(want, expect.count());
+    m.*e = 0.01;  // small, but a floating-point reciprocal holds it
+    (void)auv::inverseOf(m);
+    UNSIGNED_LONGS_EQUAL(want, expect.count());
+  }
+  using Q = auv::Q16_16;
+  VehicleInertia<Q> q = auv::paperInertia<Q>();
+  q.m66 = Q::fromRaw(8192);  // exactly 1/8
+  (void)auv::inverseOf(q);
+  ++want;
+  UNSIGNED_LONGS_EQUAL(want, expect.count());
+  q.m66 = Q::fromRaw(8193);
+  (void)auv::inverseOf(q);
+  UNSIGNED_LONGS_EQUAL(want, expect.count());
+  // The zero inertias' reciprocals divided by zero on purpose: their flag is not this test's
+  // finding (the IEEE754 plugin would report it).
+  std::feclearexcept(FE_ALL_EXCEPT);
 }

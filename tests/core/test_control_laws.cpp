@@ -230,6 +230,11 @@ TEST(ControlLaws, NtsmGainsValidOnlyInsideSpecConstraints) {
   CHECK_FALSE((NtsmGains<double>{0.6, 1.5, 0.0, 1.0}.valid()));   // J = 0
   CHECK_FALSE((NtsmGains<double>{0.6, 1.5, 0.6, 0.0}.valid()));   // sigma = 0
   CHECK_FALSE((NtsmGains<double>{0.6, 1.5, 0.6, -1.0}.valid()));
+  // The exact fixed-point sums' coefficient bound (kMatVecEntryLimit), for every scalar.
+  CHECK_TRUE((NtsmGains<double>{4095.0, 1.5, 4095.0, 4095.0}.valid()));
+  CHECK_FALSE((NtsmGains<double>{4096.0, 1.5, 0.6, 1.0}.valid()));  // beta
+  CHECK_FALSE((NtsmGains<double>{0.6, 1.5, 4096.0, 1.0}.valid()));  // J
+  CHECK_FALSE((NtsmGains<double>{0.6, 1.5, 0.6, 4096.0}.valid()));  // sigma
   CHECK_TRUE((NtsmGains<float>{0.6f, 1.0001f, 0.6f, 1.0f}.valid()));
   CHECK_FALSE((NtsmGains<float>{0.6f, 2.0f, 0.6f, 1.0f}.valid()));
   CHECK_TRUE((LadrcGains<double>{0.3, true, false}.valid()));

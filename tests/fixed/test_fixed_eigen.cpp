@@ -113,15 +113,21 @@ TEST(FixedEigen, NormUsesTheFixedSqrt) {
 namespace {
 /// The exact row sum of m v rounded to nearest (ties away from zero) and clamped: the oracle
 /// of matVecInto, in 128-bit integers.
-template <int R, int C>
-int32_t exactRow(const Eigen::Matrix<Q, R, C>& m, const Eigen::Matrix<Q, C, 1>& v, int i) {
-  __int128 acc = 0;
-  for (int j = 0; j < C; ++j) acc += static_cast<__int128>(m(i, j).raw()) * v(j).raw();
+/// An exact Q32 sum (in 128 bits) as the raw Q16.16 value: rounded to nearest, ties away from
+/// zero, saturated.
+int32_t roundedSum(__int128 acc) {
   const __int128 half = __int128{1} << 15;
   const __int128 r = acc >= 0 ? (acc + half) >> 16 : -((-acc + half) >> 16);
   if (r > INT32_MAX) return INT32_MAX;
   if (r < INT32_MIN) return INT32_MIN;
   return static_cast<int32_t>(r);
+}
+
+template <int R, int C>
+int32_t exactRow(const Eigen::Matrix<Q, R, C>& m, const Eigen::Matrix<Q, C, 1>& v, int i) {
+  __int128 acc = 0;
+  for (int j = 0; j < C; ++j) acc += static_cast<__int128>(m(i, j).raw()) * v(j).raw();
+  return roundedSum(acc);
 }
 }  // namespace
 
@@ -216,4 +222,45 @@ TEST(FixedEigen, DotUnitIsTheExactSumRoundedOnce) {
   const float a = 0.3f, b = -1.7f, d = 0.9f, e = 2.3f, f = -0.4f, h = 11.0f;
   CHECK(auv::dotUnit(a, b, d, e, f, h) == a * b + d * e + f * h);
   CHECK(auv::dotUnit(a, b, d, e) == a * b + d * e);
+}
+
+TEST(FixedEigen, ProductSumsAreTheExactSumRoundedOnce) {
+  // The law's sums (product_sum.hpp): coefficients below 4096
+  // (kMatVecEntryLimit) where the precondition asks for it, everything else over the whole
+  // range; each is the correctly rounded (or saturated) exact sum.
+  auv_test::RawGen g(25);
+  long saturated = 0;
+  long differs_from_operators = 0;
+  const auto term = [](Q v) { return static_cast<__int128>(v.raw()) << 16; };
+  const auto prod = [](Q c, Q x) { return static_cast<__int128>(c.raw()) * x.raw(); };
+  for (int trial = 0; trial < 100000; ++trial) {
+    Q c[3], x[3];
+    for (int k = 0; k < 3; ++k) {
+      c[k] = Q::fromRaw(g.next() % (int32_t{1} << 28));
+      x[k] = Q::fromRaw(g.next());
+    }
+    const Q a = Q::fromRaw(g.next());
+    const Q b = Q::fromRaw(g.next());
+    const Q any_c = Q::fromRaw(g.next());  // addProduct needs no bound
+    const Q sum1 = auv::addProduct(a, any_c, x[0]);
+    LONGS_EQUAL(roundedSum(term(a) + prod(any_c, x[0])), sum1.raw());
+    const Q sum3 = auv::productsPlus(c[0], x[0], c[1], x[1], c[2], x[2], a, b);
+    LONGS_EQUAL(roundedSum(prod(c[0], x[0]) + prod(c[1], x[1]) + prod(c[2], x[2]) + term(a) - term(b)),
+                sum3.raw());
+    if (sum3.isSaturated()) ++saturated;
+    if (!(sum1 == a + any_c * x[0])) ++differs_from_operators;
+  }
+  // Both kinds of sum occur, and the operators' rounding differs: the oracle is exercised.
+  CHECK(saturated > 1000);
+  CHECK(differs_from_operators > 1000);
+  // Two half-LSB products: one LSB exactly, where the operators round each up to a whole LSB.
+  const Q half = Q::fromRaw(1 << 15);
+  const Q lsb = Q::fromRaw(1);
+  LONGS_EQUAL(1, auv::productsPlus(half, lsb, half, lsb, Q(), Q(), Q(), Q()).raw());
+  LONGS_EQUAL(2, (half * lsb + half * lsb).raw());
+  LONGS_EQUAL(-1, auv::productsPlus(half, -lsb, half, -lsb, Q(), Q(), Q(), Q()).raw());
+  // float: the expressions as written, bit for bit.
+  const float p = 0.3f, q = -1.7f, r = 0.9f, s = 2.3f, t = -0.4f, u = 11.0f, v = 0.01f, w = -5.0f;
+  CHECK(auv::addProduct(p, q, r) == p + q * r);
+  CHECK(auv::productsPlus(p, q, r, s, t, u, v, w) == p * q + r * s + t * u + v - w);
 }

@@ -12,6 +12,7 @@
 //   c1, c2 in {0, 1}: whether the reference's rate and acceleration are fed forward.
 #pragma once
 
+#include "auv/core/product_sum.hpp"
 #include "auv/core/scalar.hpp"
 
 namespace auv {
@@ -28,15 +29,21 @@ struct ChannelEstimate {
   T z1{0}, z2{0}, z3{0};
 };
 
+/// beta, J and sigma lie in (0, kMatVecEntryLimit): the fixed-point law sums its terms exactly
+/// (product_sum.hpp), which bounds its coefficients (beta / lambda < beta, J, sigma); the same
+/// bound for every scalar, so that one configuration is valid for all of them (the parameter
+/// server allows at most 1000).
 template <class T>
 struct NtsmGains {
-  T beta;    ///< > 0
+  T beta;    ///< in (0, kMatVecEntryLimit)
   T lambda;  ///< in (1, 2)
-  T j;       ///< reaching-law linear gain J > 0
-  T sigma;   ///< reaching-law tanh gain > 0 (bound of the observer's error)
+  T j;       ///< reaching-law linear gain J, in (0, kMatVecEntryLimit)
+  T sigma;   ///< reaching-law tanh gain (bound of the observer's error), in (0, kMatVecEntryLimit)
 
   constexpr bool valid() const {
-    return beta > T(0) && lambda > T(1) && lambda < T(2) && j > T(0) && sigma > T(0);
+    const T limit = sc<T>(kMatVecEntryLimit);
+    return beta > T(0) && beta < limit && lambda > T(1) && lambda < T(2) && j > T(0) && j < limit &&
+           sigma > T(0) && sigma < limit;
   }
 };
 
@@ -61,7 +68,7 @@ class NtsmLaw {
 
   /// Sliding variable S for the given errors.
   T slidingSurface(T e, T edot) const {
-    return e + inv_beta_ * Math<T>::signedPow(edot, lambda_);
+    return addProduct(e, inv_beta_, Math<T>::signedPow(edot, lambda_));
   }
 
   T update(const ChannelEstimate<T>& z, const ChannelReference<T>& ref) const {
@@ -80,10 +87,11 @@ class NtsmLaw {
     // signedPow's bits, so s is slidingSurface(e, edot) exactly.
     T p_lambda{}, p_two_minus_lambda{};
     Math<T>::signedPowComplement(edot, lambda_, p_lambda, p_two_minus_lambda);
-    const T s = e + inv_beta_ * p_lambda;
+    // Each sum exact, rounded once in fixed point (product_sum.hpp); in float the same order.
+    const T s = addProduct(e, inv_beta_, p_lambda);
     sliding = s;
-    return -(beta_over_lambda_ * p_two_minus_lambda + j_ * s + sigma_ * Math<T>::tanh(s) + z.z3 -
-             ref.rdd);
+    return -productsPlus(beta_over_lambda_, p_two_minus_lambda, j_, s, sigma_, Math<T>::tanh(s), z.z3,
+                         ref.rdd);
   }
 
  private:

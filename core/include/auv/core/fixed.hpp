@@ -191,7 +191,12 @@ class Fixed {
   }
   /// Saturating product, rounded to nearest (ties away from zero): error <= 0.5 LSB in range.
   friend constexpr Fixed operator*(Fixed a, Fixed b) noexcept {
-    const int64_t p = fixed_detail::mulWide(a.raw_, b.raw_);  // |p| <= 2^62: the rounding cannot overflow
+    return fromProduct(fixed_detail::mulWide(a.raw_, b.raw_));  // |p| <= 2^62
+  }
+  /// A Q.2F value p (a product of two raw values, or an exact sum of such products) as Q.F:
+  /// rounded to nearest (ties away from zero), saturated; the same as
+  /// saturate(roundShift(p, F)) for |p| <= 2^63 - 2^F, on the 64-bit value's words.
+  static constexpr Fixed fromProduct(int64_t p) noexcept {
     // Ties away from zero: add half an LSB, one less for a negative product (then floor). The
     // addend as a uint32 (it is in [2^(F-1) - 1, 2^(F-1)]): a 32-bit add with carry into p.
     const uint32_t half = (uint32_t{1} << (FracBits - 1)) - static_cast<uint32_t>(static_cast<uint64_t>(p) >> 63);

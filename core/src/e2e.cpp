@@ -4,33 +4,15 @@
 namespace auv::e2e {
 namespace {
 
-constexpr std::uint8_t crcStep(std::uint8_t crc, std::uint8_t byte) {
-  crc = static_cast<std::uint8_t>(crc ^ byte);
-  for (int bit = 0; bit < 8; ++bit) {
-    crc = (crc & 0x80U) != 0U ? static_cast<std::uint8_t>((crc << 1U) ^ kCrcPoly)
-                              : static_cast<std::uint8_t>(crc << 1U);
+using detail::crcUpdate;
+
+/// The frame's CRC from the register after the data id (detail::crcSeedOf()).
+std::uint8_t frameCrcFrom(std::uint8_t seed, const CanFrame& frame) noexcept {
+  std::uint8_t crc = seed;
+  for (std::size_t i = 1; i < kProtectedLen; ++i) {
+    crc = crcUpdate(crc, frame.data[i]);
   }
-  return crc;
-}
-
-struct CrcTable {
-  std::uint8_t v[256];
-};
-
-constexpr CrcTable makeTable() {
-  CrcTable t{};
-  for (unsigned i = 0; i < 256U; ++i) {
-    t.v[i] = crcStep(0U, static_cast<std::uint8_t>(i));
-  }
-  return t;
-}
-
-// 256 bytes of flash; a table step costs one load per byte instead of eight shifts.
-constexpr CrcTable kTable = makeTable();
-static_assert(kTable.v[1] == kCrcPoly, "table generator");
-
-constexpr std::uint8_t crcUpdate(std::uint8_t crc, std::uint8_t byte) {
-  return kTable.v[static_cast<std::uint8_t>(crc ^ byte)];
+  return static_cast<std::uint8_t>(crc ^ kCrcXorOut);
 }
 
 }  // namespace
@@ -44,13 +26,7 @@ std::uint8_t crc8SaeJ1850(const std::uint8_t* data, std::size_t n) noexcept {
 }
 
 std::uint8_t frameCrc(std::uint16_t data_id, const CanFrame& frame) noexcept {
-  std::uint8_t crc = kCrcInit;
-  crc = crcUpdate(crc, static_cast<std::uint8_t>(data_id & 0xFFU));
-  crc = crcUpdate(crc, static_cast<std::uint8_t>(data_id >> 8U));
-  for (std::size_t i = 1; i < kProtectedLen; ++i) {
-    crc = crcUpdate(crc, frame.data[i]);
-  }
-  return static_cast<std::uint8_t>(crc ^ kCrcXorOut);
+  return frameCrcFrom(detail::crcSeedOf(data_id), frame);
 }
 
 namespace {
@@ -64,7 +40,7 @@ void protect(const Config& config, ProtectState& state, CanFrame& frame) noexcep
   const std::uint8_t counter = state.counter <= kCounterMax ? state.counter : 0U;
   frame.len = static_cast<std::uint8_t>(kProtectedLen);
   frame.data[1] = static_cast<std::uint8_t>((frame.data[1] & 0xF0U) | counter);
-  frame.data[0] = frameCrc(config.data_id, frame);
+  frame.data[0] = frameCrcFrom(config.crcSeed(), frame);
   // counter <= kCounterMax here: one compare instead of a division by the modulo.
   state.counter = counter < kCounterMax ? static_cast<std::uint8_t>(counter + 1U) : std::uint8_t{0};
 }
@@ -73,7 +49,7 @@ Status check(const Config& config, CheckState& state, const CanFrame& frame) noe
   if (frame.len != kProtectedLen || (frame.flags & (kCanFlagRemote | kCanFlagError)) != 0U) {
     return Status::WrongLength;
   }
-  if (frameCrc(config.data_id, frame) != frame.data[0]) {
+  if (frameCrcFrom(config.crcSeed(), frame) != frame.data[0]) {
     return Status::BadCrc;
   }
   const std::uint8_t counter = static_cast<std::uint8_t>(frame.data[1] & 0x0FU);

@@ -33,9 +33,22 @@ CanFrame blankFrame(Message m) {
   return f;
 }
 
+/// Every message's send-side protection, with its data id's CRC seed computed at compile time
+/// (a sender's counter step is always 1).
+struct SendConfigs {
+  e2e::Config of[kMessageCount];
+};
+
+constexpr SendConfigs makeSendConfigs() {
+  SendConfigs t{};
+  for (std::size_t i = 0; i < kMessageCount; ++i) t.of[i] = e2e::Config{kMessages[i].data_id, 1U};
+  return t;
+}
+
+constexpr SendConfigs kSendConfigs = makeSendConfigs();
+
 void protectAs(Message m, e2e::ProtectState& st, CanFrame& f) {
-  const e2e::Config cfg{info(m).data_id, 1U};
-  e2e::protect(cfg, st, f);
+  e2e::protect(kSendConfigs.of[static_cast<std::size_t>(m)], st, f);
 }
 
 /// Common receive path: id lookup in [first, first + n), extended/error frames not ours.

@@ -142,9 +142,9 @@ void fuzzE2e(Input& in) {
     const ModelState before{synced, last, have_candidate, candidate};
     ModelState ms = before;
     const e2e::Status got = e2e::check(cfg, st, f);
-    const e2e::Status want = modelCheck(cfg.data_id, cfg.max_delta_counter, ms, f);
+    const e2e::Status want = modelCheck(cfg.dataId(), cfg.max_delta_counter, ms, f);
     AUV_FUZZ_CHECK(got == want, "e2e-model", "check() gave %u, the model %u (data id 0x%04x, max delta %u, len %u)",
-                   static_cast<unsigned>(got), static_cast<unsigned>(want), cfg.data_id,
+                   static_cast<unsigned>(got), static_cast<unsigned>(want), cfg.dataId(),
                    static_cast<unsigned>(cfg.max_delta_counter), static_cast<unsigned>(f.len));
     const bool may_change = e2e::accepted(got) || got == e2e::Status::Skipped;
     const ModelState& want_st = may_change ? ms : before;
@@ -160,7 +160,7 @@ void fuzzE2e(Input& in) {
     const std::uint8_t sent = protect_counter <= e2e::kCounterMax ? protect_counter : 0U;
     e2e::protect(cfg, ps, f);
     AUV_FUZZ_CHECK(f.len == 8U && (f.data[1] & 0x0FU) == sent && ps.counter == (sent + 1U) % 15U &&
-                       f.data[0] == modelFrameCrc(cfg.data_id, f),
+                       f.data[0] == modelFrameCrc(cfg.dataId(), f),
                    "e2e-model", "protect() with counter %u wrote counter %u, next %u, len %u",
                    static_cast<unsigned>(protect_counter), static_cast<unsigned>(f.data[1] & 0x0FU),
                    static_cast<unsigned>(ps.counter), static_cast<unsigned>(f.len));

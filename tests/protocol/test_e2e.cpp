@@ -120,7 +120,7 @@ TEST(E2eProtectCheck, ShortLongAndRemoteFramesAreWrongLength) {
 TEST(E2eProtectCheck, CounterFifteenWithValidCrcIsBadCounter) {
   CanFrame f = payloadFrame(2);
   f.data[1] = 0x0F;
-  f.data[0] = e2e::frameCrc(kCfg.data_id, f);
+  f.data[0] = e2e::frameCrc(kCfg.dataId(), f);
   CHECK(e2e::Status::BadCounter == e2e::check(kCfg, rx, f));
 }
 
@@ -175,7 +175,7 @@ TEST(E2eProtectCheck, RejectedFramesLeaveTheStateUntouched) {
 }
 
 TEST(E2eProtectCheck, MaxDeltaOneAcceptsNoLoss) {
-  const e2e::Config strict{kCfg.data_id, 1U};
+  const e2e::Config strict{kCfg.dataId(), 1U};
   CHECK(e2e::Status::Initial == e2e::check(strict, rx, next()));
   (void)next();
   CHECK(e2e::Status::Skipped == e2e::check(strict, rx, next()));

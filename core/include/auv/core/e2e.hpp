@@ -31,18 +31,74 @@ inline constexpr std::uint8_t kCounterMax = 14U;      ///< largest counter value
 inline constexpr std::uint8_t kCounterModulo = 15U;   ///< counters wrap 14 -> 0
 inline constexpr std::size_t kProtectedLen = 8U;      ///< protected frames are always 8 bytes
 
+namespace detail {
+
+constexpr std::uint8_t crcStepBitwise(std::uint8_t crc, std::uint8_t byte) {
+  crc = static_cast<std::uint8_t>(crc ^ byte);
+  for (int bit = 0; bit < 8; ++bit) {
+    crc = (crc & 0x80U) != 0U ? static_cast<std::uint8_t>((crc << 1U) ^ kCrcPoly)
+                              : static_cast<std::uint8_t>(crc << 1U);
+  }
+  return crc;
+}
+
+struct CrcTable {
+  std::uint8_t v[256];
+};
+
+constexpr CrcTable makeCrcTable() {
+  CrcTable t{};
+  for (unsigned i = 0; i < 256U; ++i) {
+    t.v[i] = crcStepBitwise(0U, static_cast<std::uint8_t>(i));
+  }
+  return t;
+}
+
+// 256 bytes of flash, one copy (an inline variable); a table step costs one load per byte
+// instead of eight shifts. In the header so that a constant data id's seed folds at compile time.
+inline constexpr CrcTable kCrcTable = makeCrcTable();
+static_assert(kCrcTable.v[1] == kCrcPoly, "table generator");
+
+constexpr std::uint8_t crcUpdate(std::uint8_t crc, std::uint8_t byte) {
+  return kCrcTable.v[static_cast<std::uint8_t>(crc ^ byte)];
+}
+
+/// The CRC register after the data id's two bytes (low, high), before the frame's.
+constexpr std::uint8_t crcSeedOf(std::uint16_t data_id) {
+  return crcUpdate(crcUpdate(kCrcInit, static_cast<std::uint8_t>(data_id & 0xFFU)),
+                   static_cast<std::uint8_t>(data_id >> 8U));
+}
+
+}  // namespace detail
+
 /// CRC-8 SAE J1850 of n bytes (init 0xFF, xor-out 0xFF). data may be null when n == 0.
 [[nodiscard]] std::uint8_t crc8SaeJ1850(const std::uint8_t* data, std::size_t n) noexcept;
 
 /// The E2E CRC of a frame: over data id (low, high byte) and data[1..7]. Ignores data[0].
 [[nodiscard]] std::uint8_t frameCrc(std::uint16_t data_id, const CanFrame& frame) noexcept;
 
-struct Config {
-  std::uint16_t data_id = 0;
+/// One message's protection: its data id, with the CRC over the id's two bytes computed once
+/// here (every frame's CRC goes on from it), and the counter step a receiver accepts.
+class Config {
+ public:
+  /// max_delta: the largest accepted counter step (max_delta_counter, below).
+  constexpr Config(std::uint16_t data_id = 0, std::uint8_t max_delta = 2) noexcept
+      : max_delta_counter(max_delta), crc_seed_(detail::crcSeedOf(data_id)), data_id_(data_id) {}
+
+  constexpr std::uint16_t dataId() const noexcept { return data_id_; }
+  /// detail::crcSeedOf(dataId()).
+  constexpr std::uint8_t crcSeed() const noexcept { return crc_seed_; }
+
   /// Largest accepted counter step: 1 accepts no lost frame in between, 2 one lost frame, ...
   /// Meaningful range 1..14; 0 is taken as 1 and anything above 14 as 14.
-  std::uint8_t max_delta_counter = 2;
+  std::uint8_t max_delta_counter;
+
+ private:
+  // The id only with its seed: set together, by the constructor. 4 bytes in all.
+  std::uint8_t crc_seed_;
+  std::uint16_t data_id_;
 };
+static_assert(sizeof(Config) == 4, "Config: four bytes, as the id and counter step alone");
 
 struct ProtectState {
   std::uint8_t counter = 0;  ///< counter of the next frame sent

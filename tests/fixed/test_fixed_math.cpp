@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "auv/core/fixed_math.hpp"
+#include "contract_probe.hpp"
 #include "fixed_test_support.hpp"
 
 #include <CppUTest/TestHarness.h>
@@ -323,15 +324,20 @@ TEST(FixedCoefReciprocal, IsCorrectlyRoundedInQ3_28AndOddInX) {
   CHECK(M::coefReciprocal(Q(1)).raw() == 268435456);
 }
 
-TEST(FixedCoefReciprocal, SaturatesAtAndBelowAnEighth) {
+TEST(FixedCoefReciprocal, SaturatesAtAndBelowAnEighthAndReportsIt) {
   using C = M::Coef;
-  // 1/x >= 8 does not fit Q3.28: |x| <= 1/8 (raw 8192 in Q16.16) saturates, by sign.
+  // 1/x >= 8 does not fit Q3.28: |x| <= 1/8 (raw 8192 in Q16.16) saturates, by sign, and each
+  // such call is a contract violation; just above 1/8 neither.
+  auv::test::ExpectContractViolations expect;
+  CHECK(M::coefReciprocal(Q::fromRaw(8193)) < C::max());
+  CHECK(M::coefReciprocal(Q::fromRaw(-8193)) > -C::max());
+  UNSIGNED_LONGS_EQUAL(0, expect.count());
   CHECK(M::coefReciprocal(Q::fromRaw(8192)) == C::max());
   CHECK(M::coefReciprocal(Q::fromRaw(-8192)) == -C::max());
   CHECK(M::coefReciprocal(Q::fromRaw(1)) == C::max());
   CHECK(M::coefReciprocal(Q::fromRaw(-1)) == -C::max());
   CHECK(M::coefReciprocal(Q(0)) == C::max());
-  CHECK(M::coefReciprocal(Q::fromRaw(8193)) < C::max());
+  UNSIGNED_LONGS_EQUAL(5, expect.count());
 }
 
 TEST_GROUP(FixedOtherFormats){};

@@ -11,7 +11,6 @@
 // is finite for finite input.
 #pragma once
 
-#include <type_traits>
 
 #include "auv/core/mat_vec.hpp"
 #include "auv/core/scalar.hpp"
@@ -32,16 +31,14 @@ struct InverseInertia {
   typename Math<T>::Coef m11, m22, m33, m55, m66;
 };
 
-/// Computed once per configuration (one division an entry). Every inertia must be positive
-/// and, in fixed point, above 1/8 kg (kg m^2): a Q3.28 reciprocal is below 8. Otherwise a
-/// contract violation is reported, and the reciprocal is what coefReciprocal() gives
-/// (saturated in fixed point, infinite or negative in floating point).
+/// Computed once per configuration (one division an entry). Every inertia must be positive;
+/// otherwise a contract violation is reported, and the reciprocal is what coefReciprocal()
+/// gives (infinite or negative in floating point). In fixed point coefReciprocal() itself
+/// reports an inertia at or below 1/8 kg (kg m^2), whose Q3.28 reciprocal saturates.
 template <class T>
 InverseInertia<T> inverseOf(const VehicleInertia<T>& m) {
   using M = Math<T>;
-  T lowest(0);
-  if constexpr (!std::is_floating_point<T>::value) lowest = T(1) / T(8);
-  AUV_ASSERT(m.m11 > lowest && m.m22 > lowest && m.m33 > lowest && m.m55 > lowest && m.m66 > lowest);
+  AUV_ASSERT(m.m11 > T(0) && m.m22 > T(0) && m.m33 > T(0) && m.m55 > T(0) && m.m66 > T(0));
   return {M::coefReciprocal(m.m11), M::coefReciprocal(m.m22), M::coefReciprocal(m.m33),
           M::coefReciprocal(m.m55), M::coefReciprocal(m.m66)};
 }

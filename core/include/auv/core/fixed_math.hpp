@@ -417,12 +417,15 @@ struct Math<Fixed<F>> {
   static constexpr T mulIntCoef(int32_t k, Coef c) {
     return T::fromRaw(T::saturate(T::roundShift(int64_t{k} * c.raw(), 28 - F)));
   }
-  /// 1 / x as a coefficient, rounded to nearest; saturates where |1 / x| >= 8 (|x| <= 1/8,
-  /// x = 0 included, gives the largest coefficient of x's sign, 0 counting as positive).
+  /// 1 / x as a coefficient, rounded to nearest. |x| must be above 1/8: 1 / x must fit Q3.28.
+  /// At or below (x = 0 included) a contract violation is reported, and the result saturates to
+  /// the largest coefficient of x's sign (0 counting as positive).
   /// Start-up only: one 64-by-32-bit division.
   static constexpr Coef coefReciprocal(T x) {
     const int32_t r = x.raw();
     const uint32_t d = fixed_detail::magnitude32(r);
+    // 2^(F - 3) is 1/8: above it, round(2^(28 + F) / d) < 2^31 (for d = 2^(F - 3) + 1 too).
+    AUV_ASSERT(d > (uint32_t{1} << (F - 3)));
     if (d == 0U) return Coef::max();
     // 2^(28 + F) / |raw|: the Q3.28 raw of 1 / |x|.
     const uint64_t q = fixed_detail::divideBy32((uint64_t{1} << (28 + F)) + d / 2U, d);

@@ -29,7 +29,8 @@
 //   Coef coefScale(Coef c, T x)  c * x as a coefficient, one rounding, saturating (start-up)
 //   T    mulCoef(T x, Coef c)    x * c with one rounding
 //   T    mulIntCoef(int32_t k, Coef c)  k * c, exact k (a step count times a per-step increment)
-//   Coef coefReciprocal(T x)     1 / x as a coefficient (start-up); fixed point: |x| > 1/8
+//   Coef coefReciprocal(T x)     1 / x as a coefficient (start-up); fixed point: |x| > 1/8,
+//                                 otherwise a contract violation and a saturated result
 #pragma once
 
 #include <cmath>

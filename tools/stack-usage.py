@@ -20,7 +20,9 @@ makes the result unbounded and is reported.
 Library code (newlib, libgcc) is covered the same way, which the compiler's own -fstack-usage
 files cannot do. Where GCC's -fcallgraph-info=su files (.ci) are found under --ci-dir, each
 function's frame from the disassembly is cross-checked against the compiler's static size, and
-differences are reported.
+differences are reported. With link-time optimisation the files are the link's partitions,
+IMAGE.ltransN.ltrans.ci beside the image: only the given image's are read, so a folder that holds
+two images' files gives each its own (without, every .ci file under DIR).
 
 --root names the functions to analyse by a regular expression on the demangled name (each match
 is reported). --via REGEX restricts each root's figure to the paths that pass through a function
@@ -136,17 +138,27 @@ def demangle(names):
     return dict(zip(names, out))
 
 
-def read_ci(ci_dir):
-    """{mangled name: static frame bytes} from every .ci file under ci_dir."""
+def ci_files(ci_dir, image):
+    """The .ci files under ci_dir that describe image: the link-time partitions named after it
+    (IMAGE.ltransN.ltrans.ci, a build with link-time optimisation) where there are any, so that
+    two images in one folder are not mixed; otherwise every .ci file (per object, without)."""
+    found = []
+    for root, _, files in os.walk(ci_dir):
+        found += [os.path.join(root, fn) for fn in files if fn.endswith(".ci")]
+    prefix = os.path.basename(image) + ".ltrans"
+    own = [p for p in found if os.path.basename(p).startswith(prefix)]
+    return sorted(own or found)
+
+
+def read_ci(ci_dir, image):
+    """{mangled name: static frame bytes} from image's .ci files under ci_dir (ci_files())."""
     sizes = {}
     node = re.compile(r'node: \{ title: "([^"]+)" label: "[^"]*\\n(\d+) bytes \((\w+)[^"]*"')
-    for root, _, files in os.walk(ci_dir):
-        for fn in files:
-            if fn.endswith(".ci"):
-                with open(os.path.join(root, fn), errors="replace") as f:
-                    for m in node.finditer(f.read()):
-                        # Functions defined in the unit are titled "file:mangled".
-                        sizes[m.group(1).rsplit(":", 1)[-1]] = (int(m.group(2)), m.group(3))
+    for path in ci_files(ci_dir, image):
+        with open(path, errors="replace") as f:
+            for m in node.finditer(f.read()):
+                # Functions defined in the unit are titled "file:mangled".
+                sizes[m.group(1).rsplit(":", 1)[-1]] = (int(m.group(2)), m.group(3))
     return sizes
 
 
@@ -284,7 +296,7 @@ def main():
                                      if p in funcs else dict(name=p, frame=None) for p in path]})
     check = None
     if a.ci_dir:
-        ci = read_ci(a.ci_dir)
+        ci = read_ci(a.ci_dir, a.image)
         compared, diffs = 0, []
         for n, f in funcs.items():
             if n in ci:

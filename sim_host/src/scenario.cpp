@@ -16,6 +16,7 @@
 #include "auv/app/freshness.hpp"
 #include "auv/sim/task_config.hpp"
 #include "auv/core/paper_params.hpp"
+#include "auv/core/product_sum.hpp"
 #include "auv/sim/input_file.hpp"
 #include "auv/sim/mission_plan.hpp"
 #include "auv/sim/model_keys.hpp"
@@ -43,7 +44,7 @@ bool parseNumber(const std::string& v, double& out) {
   return true;
 }
 
-enum class Range { kAny, kPositive, kNonNegative, kPitch, kLambda, kBool, kCount, kCountOrZero };
+enum class Range { kAny, kPositive, kNonNegative, kPitch, kLambda, kNtsmGain, kBool, kCount, kCountOrZero };
 
 // A static table (no allocation: the parser also runs inside leak-checked tests).
 struct Key {
@@ -81,26 +82,26 @@ constexpr Key kKeys[] = {
     {"current.north_m_s", Range::kAny, [](Scenario& s) -> double& { return s.environment.current_north_m_s; }},
     {"current.east_m_s", Range::kAny, [](Scenario& s) -> double& { return s.environment.current_east_m_s; }},
     {"disturbance.scale", Range::kNonNegative, [](Scenario& s) -> double& { return s.environment.disturbance_scale; }},
-    {"ntsm.x.beta", Range::kPositive, [](Scenario& s) -> double& { return s.tuning.ntsm[0].beta; }},
+    {"ntsm.x.beta", Range::kNtsmGain, [](Scenario& s) -> double& { return s.tuning.ntsm[0].beta; }},
     {"ntsm.x.lambda", Range::kLambda, [](Scenario& s) -> double& { return s.tuning.ntsm[0].lambda; }},
-    {"ntsm.x.j", Range::kPositive, [](Scenario& s) -> double& { return s.tuning.ntsm[0].j; }},
-    {"ntsm.x.sigma", Range::kPositive, [](Scenario& s) -> double& { return s.tuning.ntsm[0].sigma; }},
-    {"ntsm.y.beta", Range::kPositive, [](Scenario& s) -> double& { return s.tuning.ntsm[1].beta; }},
+    {"ntsm.x.j", Range::kNtsmGain, [](Scenario& s) -> double& { return s.tuning.ntsm[0].j; }},
+    {"ntsm.x.sigma", Range::kNtsmGain, [](Scenario& s) -> double& { return s.tuning.ntsm[0].sigma; }},
+    {"ntsm.y.beta", Range::kNtsmGain, [](Scenario& s) -> double& { return s.tuning.ntsm[1].beta; }},
     {"ntsm.y.lambda", Range::kLambda, [](Scenario& s) -> double& { return s.tuning.ntsm[1].lambda; }},
-    {"ntsm.y.j", Range::kPositive, [](Scenario& s) -> double& { return s.tuning.ntsm[1].j; }},
-    {"ntsm.y.sigma", Range::kPositive, [](Scenario& s) -> double& { return s.tuning.ntsm[1].sigma; }},
-    {"ntsm.z.beta", Range::kPositive, [](Scenario& s) -> double& { return s.tuning.ntsm[2].beta; }},
+    {"ntsm.y.j", Range::kNtsmGain, [](Scenario& s) -> double& { return s.tuning.ntsm[1].j; }},
+    {"ntsm.y.sigma", Range::kNtsmGain, [](Scenario& s) -> double& { return s.tuning.ntsm[1].sigma; }},
+    {"ntsm.z.beta", Range::kNtsmGain, [](Scenario& s) -> double& { return s.tuning.ntsm[2].beta; }},
     {"ntsm.z.lambda", Range::kLambda, [](Scenario& s) -> double& { return s.tuning.ntsm[2].lambda; }},
-    {"ntsm.z.j", Range::kPositive, [](Scenario& s) -> double& { return s.tuning.ntsm[2].j; }},
-    {"ntsm.z.sigma", Range::kPositive, [](Scenario& s) -> double& { return s.tuning.ntsm[2].sigma; }},
-    {"ntsm.theta.beta", Range::kPositive, [](Scenario& s) -> double& { return s.tuning.ntsm[3].beta; }},
+    {"ntsm.z.j", Range::kNtsmGain, [](Scenario& s) -> double& { return s.tuning.ntsm[2].j; }},
+    {"ntsm.z.sigma", Range::kNtsmGain, [](Scenario& s) -> double& { return s.tuning.ntsm[2].sigma; }},
+    {"ntsm.theta.beta", Range::kNtsmGain, [](Scenario& s) -> double& { return s.tuning.ntsm[3].beta; }},
     {"ntsm.theta.lambda", Range::kLambda, [](Scenario& s) -> double& { return s.tuning.ntsm[3].lambda; }},
-    {"ntsm.theta.j", Range::kPositive, [](Scenario& s) -> double& { return s.tuning.ntsm[3].j; }},
-    {"ntsm.theta.sigma", Range::kPositive, [](Scenario& s) -> double& { return s.tuning.ntsm[3].sigma; }},
-    {"ntsm.psi.beta", Range::kPositive, [](Scenario& s) -> double& { return s.tuning.ntsm[4].beta; }},
+    {"ntsm.theta.j", Range::kNtsmGain, [](Scenario& s) -> double& { return s.tuning.ntsm[3].j; }},
+    {"ntsm.theta.sigma", Range::kNtsmGain, [](Scenario& s) -> double& { return s.tuning.ntsm[3].sigma; }},
+    {"ntsm.psi.beta", Range::kNtsmGain, [](Scenario& s) -> double& { return s.tuning.ntsm[4].beta; }},
     {"ntsm.psi.lambda", Range::kLambda, [](Scenario& s) -> double& { return s.tuning.ntsm[4].lambda; }},
-    {"ntsm.psi.j", Range::kPositive, [](Scenario& s) -> double& { return s.tuning.ntsm[4].j; }},
-    {"ntsm.psi.sigma", Range::kPositive, [](Scenario& s) -> double& { return s.tuning.ntsm[4].sigma; }},
+    {"ntsm.psi.j", Range::kNtsmGain, [](Scenario& s) -> double& { return s.tuning.ntsm[4].j; }},
+    {"ntsm.psi.sigma", Range::kNtsmGain, [](Scenario& s) -> double& { return s.tuning.ntsm[4].sigma; }},
     {"thrusters.max_force_n", Range::kPositive, [](Scenario& s) -> double& { return s.thruster_max_force_n; }},
     {"controller.sensor_timeout_periods", Range::kCount, [](Scenario& s) -> double& { return s.sensor_timeout_periods; }},
     {"controller.max_latency_periods", Range::kCountOrZero, [](Scenario& s) -> double& { return s.max_latency_periods; }},
@@ -143,6 +144,10 @@ const char* rangeText(Range r) {
     case Range::kNonNegative: return "must be >= 0";
     case Range::kPitch: return "must be within (-1.3963, 1.3963) rad, open (the decoupling's pitch guard, 80 deg)";
     case Range::kLambda: return "must be in (1, 2)";
+    case Range::kNtsmGain:
+      static_assert(kMatVecEntryLimit == 4096.0, "the bound this message names");
+      return "must be in (0, 4096), open (the fixed-point law sums its terms exactly, which bounds its "
+             "gains; the same range for every scalar)";
     case Range::kBool: return "must be 0 or 1";
     case Range::kCount: return "must be a whole number in [1, 1000]";
     case Range::kCountOrZero: return "must be a whole number in [0, 1000]";
@@ -157,6 +162,7 @@ bool inRange(Range r, double v) {
     case Range::kNonNegative: return v >= 0;
     case Range::kPitch: return std::fabs(v) < OpenChoices::kPitchLimitRad;
     case Range::kLambda: return v > 1 && v < 2;
+    case Range::kNtsmGain: return v > 0 && v < kMatVecEntryLimit;
     case Range::kBool: return v == 0 || v == 1;
     case Range::kCount: return v >= 1 && v <= 1000 && v == std::floor(v);
     case Range::kCountOrZero: return v >= 0 && v <= 1000 && v == std::floor(v);

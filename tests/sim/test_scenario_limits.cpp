@@ -11,6 +11,7 @@
 #include <string>
 #include <unistd.h>
 
+#include "auv/core/control_laws.hpp"
 #include "auv/core/fixed_math.hpp"
 #include "auv/core/leso.hpp"
 #include "auv/core/paper_params.hpp"
@@ -136,6 +137,22 @@ TEST(ScenarioBounds, LambdaIsOpenAtOneAndTwo) {
   refused("ntsm.psi.lambda = 1\n");
   CHECK_TRUE(accepted("ntsm.x.lambda = 1.999\n"));
   CHECK_TRUE(accepted("ntsm.psi.lambda = 1.001\n"));
+}
+
+TEST(ScenarioBounds, NtsmGainsAreBelowTheExactSumsBoundInEveryScalar) {
+  // beta, J and sigma in (0, 4096) (kMatVecEntryLimit, NtsmGains::valid()): refused at the bound
+  // and at zero, naming the key, in double too (never a contract violation in the run).
+  for (const char* ch : {"x", "y", "z", "theta", "psi"}) {
+    for (const char* g : {"beta", "j", "sigma"}) {
+      const std::string key = std::string("ntsm.") + ch + "." + g;
+      const std::string err = refused(key + " = 4096\n");
+      STRCMP_CONTAINS(key.c_str(), err.c_str());
+      STRCMP_CONTAINS("(0, 4096)", err.c_str());
+      refused(key + " = 0\n");
+      CHECK_TRUE(accepted(key + " = 4095.5\n"));
+    }
+  }
+  CHECK_TRUE((auv::NtsmGains<double>{4095.5, 1.5, 4095.5, 4095.5}.valid()));
 }
 
 TEST(ScenarioBounds, SensorTimeoutIsAWholeCountUpToAThousandThatAgreesWithTheLatencyBound) {

@@ -14,6 +14,7 @@
 
 #include <string>
 
+#include "auv/core/tuning_limits.hpp"
 #include "auv/sim/run.hpp"
 #include "auv/sim/scenario.hpp"
 
@@ -55,13 +56,14 @@ inline constexpr double kFixedMaxForceMaxN = 16000.0;
 /// and 10 ms: 3x, 1.9x, 1.5x; 60 rad/s at 4 and 10 ms: 7x, 2.2x).
 inline constexpr double kFixedControlPeriodMinS = 0.004;
 inline constexpr double kFixedObserverBw2PerPeriodMax = 15.0 * 15.0 / 0.004;  // rad^2/s^3
-/// Observer bandwidth: l3 <= 0.21 w0^2 and the observer's states stay in range.
-inline constexpr double kFixedObserverBwMaxRadS = 100.0;
+/// Observer bandwidth: l3 <= 0.21 w0^2 and the observer's states stay in range
+/// (core/include/auv/core/tuning_limits.hpp, as the parameter service's).
+inline constexpr double kFixedObserverBwMaxRadS = tuning::kBandwidthMaxRadS;
 /// LADRC bandwidth: kp = wc^2 must stay well inside Q16.16.
-inline constexpr double kFixedLadrcBwMaxRadS = 100.0;
+inline constexpr double kFixedLadrcBwMaxRadS = tuning::kBandwidthMaxRadS;
 /// NTSM gains beta, J, sigma: at least 65 LSB (1.5 % resolution), at most 1000.
-inline constexpr double kFixedGainMin = 1e-3;
-inline constexpr double kFixedGainMax = 1000.0;
+inline constexpr double kFixedGainMin = tuning::kNtsmGainMin;
+inline constexpr double kFixedGainMax = tuning::kNtsmGainMax;
 /// Positions (reference and initial, over the whole run) and the unwrapped heading.
 inline constexpr double kFixedPositionMaxM = 1000.0;
 inline constexpr double kFixedHeadingMaxRad = 100.0;

@@ -27,6 +27,7 @@
 #include "auv/app/task_config.hpp"
 #include "auv/core/fixed.hpp"
 #include "auv/core/param_protocol.hpp"
+#include "auv/core/tuning_limits.hpp"
 
 namespace auv::app {
 
@@ -41,17 +42,15 @@ struct ParamDefaults {
   /// No request for this long: the request sequence restarts (a restarted host tool counts its
   /// alive counter from 0 again, and its first frame would otherwise be a Repeated one).
   static constexpr std::uint64_t kRequestIdleResetUs = 1000000;
-  /// NTSM beta, J, sigma: at least 65 Q16.16 LSB (1.5 % resolution), at most 1000 (a 1000 1/s
-  /// reaching law at 20 Hz is already far beyond anything stable); the same bounds as the Q16.16
-  /// scenario limits (docs/configuration.md).
-  static constexpr float kGainMin = 1e-3F;
-  static constexpr float kGainMax = 1000.0F;
+  /// NTSM beta, J, sigma (core/include/auv/core/tuning_limits.hpp, as the Q16.16 scenario
+  /// limits; docs/configuration.md).
+  static constexpr float kGainMin = static_cast<float>(tuning::kNtsmGainMin);
+  static constexpr float kGainMax = static_cast<float>(tuning::kNtsmGainMax);
   /// lambda in the open interval (1, 2): the law's |edot|^(2 - lambda) and 1/lambda.
   static constexpr float kLambdaMin = 1.0F;
   static constexpr float kLambdaMax = 2.0F;
-  /// Bandwidths (observer w0, LADRC wc), open at 0: Q16.16 holds kp = wc^2 and l3 ~ 0.21 w0^2
-  /// up to 100 rad/s; above pi / h (63 rad/s at 20 Hz) no sampled design makes sense anyway.
-  static constexpr float kBandwidthMaxRadS = 100.0F;
+  /// Bandwidths (observer w0, LADRC wc), open at 0 (tuning_limits.hpp).
+  static constexpr float kBandwidthMaxRadS = static_cast<float>(tuning::kBandwidthMaxRadS);
   /// Freshness counts (freshness.hpp): N >= 2 (one lost sample ridden out), L <= N - 2 (checked
   /// as a rule between parameters), K in 2..16; N and the coast bound at most 1000 periods (50 s
   /// at 20 Hz, the scenario limit of the timeout).

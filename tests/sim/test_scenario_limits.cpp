@@ -208,6 +208,20 @@ TEST(ScalarLimits, FixedRefusesPositionsAndHeadingsOutOfRange) {
   CHECK_TRUE(acceptedFor("initial.x_m = 1001\n", ScalarKind::kDouble));
 }
 
+TEST(ScalarLimits, FixedGainsAndBandwidthsHaveTheDocumentedRanges) {
+  // docs/configuration.md and docs/parameters.md: NTSM gains 0.001 .. 1000, bandwidths up to
+  // 100 rad/s (tuning_limits.hpp, the parameter service's ranges too).
+  refusedFor("ntsm.y.j = 1000.5\n", ScalarKind::kFixed, "ntsm.y.j");
+  CHECK_TRUE(acceptedFor("ntsm.y.j = 1000\n", ScalarKind::kFixed));
+  CHECK_TRUE(acceptedFor("ntsm.y.j = 0.001\n", ScalarKind::kFixed));
+  refusedFor("observer_bandwidth_rad_s = 100.5\ncontrol_period_s = 1\n", ScalarKind::kFixed,
+             "observer_bandwidth_rad_s");
+  refusedFor("ladrc.bandwidth_rad_s = 100.5\n", ScalarKind::kFixed, "ladrc.bandwidth_rad_s");
+  CHECK_TRUE(acceptedFor("ladrc.bandwidth_rad_s = 100\n", ScalarKind::kFixed));
+  CHECK_EQUAL(1000.0, auv::tuning::kNtsmGainMax);
+  CHECK_EQUAL(100.0, auv::tuning::kBandwidthMaxRadS);
+}
+
 TEST(ScalarLimits, FloatRefusesValuesBeyondFloat) {
   refusedFor("thrusters.max_force_n = 1e39\n", ScalarKind::kFloat, "thrusters.max_force_n");
   refusedFor("reference.radius_m = 1e-40\n", ScalarKind::kFloat, "reference.radius_m");

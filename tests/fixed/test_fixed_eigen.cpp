@@ -231,7 +231,7 @@ TEST(FixedEigen, ProductSumsAreTheExactSumRoundedOnce) {
   auv_test::RawGen g(25);
   long saturated = 0;
   long differs_from_operators = 0;
-  const auto term = [](Q v) { return static_cast<__int128>(v.raw()) << 16; };
+  const auto term = [](Q v) { return static_cast<__int128>(v.raw()) * (__int128{1} << 16); };
   const auto prod = [](Q c, Q x) { return static_cast<__int128>(c.raw()) * x.raw(); };
   for (int trial = 0; trial < 100000; ++trial) {
     Q c[3], x[3];

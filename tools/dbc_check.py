@@ -37,6 +37,8 @@ import zlib
 from decimal import Decimal
 from pathlib import Path
 
+from e2e_ref import e2e_crc
+
 HEADERS = Path(__file__).resolve().parent.parent / "core" / "include" / "auv" / "core"
 # (message, signal, header, enum[, enum merged in]): the value table must be the enum's values.
 ENUM_TABLES = [
@@ -71,19 +73,6 @@ FAILURES = []
 def fail(msg):
     FAILURES.append(msg)
     print("FAIL:", msg)
-
-
-def crc8_sae_j1850(data):
-    crc = 0xFF
-    for b in data:
-        crc ^= b
-        for _ in range(8):
-            crc = ((crc << 1) ^ 0x1D) & 0xFF if crc & 0x80 else (crc << 1) & 0xFF
-    return crc ^ 0xFF
-
-
-def e2e_crc(data_id, frame_bytes):
-    return crc8_sae_j1850(bytes([data_id & 0xFF, data_id >> 8]) + bytes(frame_bytes[1:8]))
 
 
 def load_db(path):

@@ -33,6 +33,8 @@ import subprocess
 import sys
 import time
 
+from e2e_ref import e2e_crc
+
 # canmatrix logs a warning for every optional format whose module is missing (ldf, xls,
 # ...) while it is imported; this tool reads only DBC, so those lines are noise.
 _CANMATRIX_LOG = logging.getLogger("canmatrix.formats")
@@ -56,20 +58,6 @@ def check(ok, what):
     if not ok:
         failures.append(what)
     return ok
-
-
-def crc8_sae_j1850(data):
-    crc = 0xFF
-    for b in data:
-        crc ^= b
-        for _ in range(8):
-            crc = ((crc << 1) ^ 0x1D) & 0xFF if crc & 0x80 else (crc << 1) & 0xFF
-    return crc ^ 0xFF
-
-
-def e2e_crc(data_id, payload):
-    """CRC over [data id low, data id high, bytes 1..7] (the DBC's bus comment)."""
-    return crc8_sae_j1850(bytes([data_id & 0xFF, data_id >> 8]) + bytes(payload[1:8]))
 
 
 class Dbc:

@@ -39,3 +39,9 @@ auv_add_cpputest(NAME test_app_thrust_curve
   SOURCES test_thrust_curve_task.cpp
   LIBS auv_app auv_hal_memory
   LABELS app)
+
+# Lockstep time (lockstep.hpp): which frames move it, the index's unwrap, the feeder's ticks.
+auv_add_cpputest(NAME test_app_lockstep
+  SOURCES test_lockstep.cpp
+  LIBS auv_app auv_hal_memory
+  LABELS app)

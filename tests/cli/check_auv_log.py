@@ -29,13 +29,8 @@ def rows(path):
         return list(csv.DictReader(f))
 
 
-def crc8(data):
-    crc = 0xFF
-    for b in data:
-        crc ^= b
-        for _ in range(8):
-            crc = ((crc << 1) ^ 0x1D) & 0xFF if crc & 0x80 else (crc << 1) & 0xFF
-    return crc ^ 0xFF
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "tools"))
+from e2e_ref import e2e_crc  # noqa: E402 (the tools' own reference, beside auv-log)
 
 
 def main(argv):
@@ -96,7 +91,7 @@ def main(argv):
             out.append(line)
         elif ident == "100" and k == 9:
             b[1] = (b[1] & 0xF0) | 0x0F
-            b[0] = crc8(bytes([0x00, 0xA1]) + bytes(b[1:8]))
+            b[0] = e2e_crc(0xA100, b)  # NavPosX's data id
         elif ident == "121" and k == 2:
             b = b[:7]
         out.append(f"{ts} {iface} {ident}#{b.hex().upper()}")

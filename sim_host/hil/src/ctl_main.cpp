@@ -19,7 +19,7 @@
 #include "auv/core/fixed_math.hpp"
 #include "auv/hal/posix_clock.hpp"
 #include "auv/hal/socketcan.hpp"
-#include "auv/host/lockstep.hpp"
+#include "auv/app/lockstep.hpp"
 #include "auv/host/scenario_cli.hpp"
 #include "auv/sim/run.hpp"
 #include "auv/sim/task_config.hpp"
@@ -179,7 +179,7 @@ int run(const Options& o, const sim::Scenario& sc) {
                          "bus filters rejected)\n");
     return kExitFailed;
   }
-  host::LockstepFeeder<T> feeder(task, cfg.period_us);
+  app::LockstepFeeder<T> feeder(task, cfg.period_us);
   lockstep_bus.setTaskNow(&feeder.callTimeUs());
 
   const std::uint64_t end_us = o.duration_s > 0 ? t0 + secondsToUs(o.duration_s) : ~0ULL;

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // auv-replay: feeds a recorded candump log to the controller offline and reproduces its
 // thruster commands. The firmware's ControlTask runs over the in-memory bus on lockstep time
-// taken from the frames (auv/host/lockstep.hpp, the rules auv-ctl --mode lockstep follows), so
+// taken from the frames (auv/app/lockstep.hpp, the rules auv-ctl --mode lockstep follows), so
 // a lockstep run's commands come out bit for bit, E2E counters and CRCs included.
 //
 // Host-only wiring (reads a log file; links the host scenario parser).
@@ -16,7 +16,7 @@
 #include "auv/core/fixed_math.hpp"
 #include "auv/hal/memory_can.hpp"
 #include "auv/host/candump.hpp"
-#include "auv/host/lockstep.hpp"
+#include "auv/app/lockstep.hpp"
 #include "auv/host/scenario_cli.hpp"
 #include "auv/sim/fault.hpp"
 #include "auv/sim/input_file.hpp"
@@ -111,7 +111,7 @@ int run(const Options& o, const sim::Scenario& sc, const std::vector<host::Candu
     std::fprintf(stderr, "auv-replay: error: the control task did not start with this scenario\n");
     return kExitMismatch;
   }
-  host::LockstepFeeder<T> feeder(task, cfg.period_us);
+  app::LockstepFeeder<T> feeder(task, cfg.period_us);
 
   std::vector<CanFrame> expected;
   std::vector<CanFrame> produced;
@@ -131,7 +131,7 @@ int run(const Options& o, const sim::Scenario& sc, const std::vector<host::Candu
     // command-side faults, as auv-sim --log records them; the faulted ones go to the
     // "replay-faulted" lines.
     sim::FaultInjector faults(sc.faults, cfg.period_us);
-    host::LockstepTime time(cfg.period_us);
+    app::LockstepTime time(cfg.period_us);
     std::vector<std::vector<CanFrame>> periods;
     for (const host::CandumpLine& l : lines) {
       if (fromController(l.frame)) {

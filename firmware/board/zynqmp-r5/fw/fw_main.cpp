@@ -8,7 +8,7 @@
 //
 // Main loop: poll the bus (waitReadable up to the next deadline), feed every frame, and
 //   - lockstep (AUV_FW_LOCKSTEP=1, the default): time is each navigation sample's own index times
-//     the period (auv/host/lockstep.hpp, as auv-ctl --mode lockstep), so the commands do not
+//     the period (auv/app/lockstep.hpp, as auv-ctl --mode lockstep), so the commands do not
 //     depend on the emulator's speed; the task's push deadlines are decided on that time too
 //     (LockstepDeadlineBus);
 //   - realtime (AUV_FW_LOCKSTEP=0): frames on the board clock, onTick() every period.
@@ -23,7 +23,7 @@
 #include "auv/hal/board.hpp"
 #include "auv/hal/canps.hpp"
 #include "auv/hal/console.hpp"
-#include "auv/host/lockstep.hpp"
+#include "auv/app/lockstep.hpp"
 
 #ifndef AUV_FW_LOCKSTEP
 #define AUV_FW_LOCKSTEP 1
@@ -87,7 +87,7 @@ hal::CanpsBus<hal::CanpsMmio> g_can(hal::CanpsMmio(board::kCan0Base), g_clock);
 LockstepDeadlineBus g_lockstep_bus(g_can);
 app::TaskStore<Scalar> g_store(fwConfig());
 app::ControlTask<Scalar> g_task(AUV_FW_LOCKSTEP != 0 ? static_cast<hal::ICanBus&>(g_lockstep_bus) : g_can, g_store);
-host::LockstepFeeder<Scalar> g_feeder(g_task, fwConfig().period_us);
+app::LockstepFeeder<Scalar> g_feeder(g_task, fwConfig().period_us);
 
 void printSummary(const char* why, std::uint64_t frames, std::uint64_t errors) {
   using namespace hal;

@@ -2,8 +2,9 @@
 // Lockstep time for the controller: the time of a navigation sample is its own index times the
 // control period, taken from the frames themselves, so that a run gives the same thruster
 // commands whatever the wall clock, the scheduler or the bus latency do. Shared by auv-ctl
-// (live, over SocketCAN) and auv-replay (offline, from a candump log): both feed ControlTask the
-// same (frame, now_us) sequence and the same onTick() calls for the same input frames.
+// (live, over SocketCAN), auv-replay (offline, from a candump log) and the R5F image (auv-fw, in
+// the loop): all feed ControlTask the same (frame, now_us) sequence and the same onTick() calls
+// for the same input frames.
 //
 // Rules:
 //   - Only a navigation frame (NavPosX..NavAtt) whose E2E CRC is valid moves time; its sample
@@ -15,7 +16,7 @@
 //     (the order auv-sim uses in-process: the sample's frames, then onTick), or, if no step ran
 //     at t, when the first frame of a later time arrives (before that frame is fed), and at
 //     finish().
-// Host-only wiring; no heap, no clock.
+// Firmware-grade: no heap, no clock, no I/O (the caller owns the bus and the task).
 #pragma once
 
 #include <cstdint>
@@ -25,7 +26,7 @@
 #include "auv/core/e2e.hpp"
 #include "auv/core/protocol.hpp"
 
-namespace auv::host {
+namespace auv::app {
 
 class LockstepTime {
  public:
@@ -70,7 +71,7 @@ class LockstepTime {
 template <class T>
 class LockstepFeeder {
  public:
-  LockstepFeeder(app::ControlTask<T>& task, std::uint32_t period_us) : task_(task), time_(period_us) {}
+  LockstepFeeder(ControlTask<T>& task, std::uint32_t period_us) : task_(task), time_(period_us) {}
 
   /// Feeds one received frame. Returns true if it completed a sample and a step ran.
   bool feed(const CanFrame& f) {
@@ -110,10 +111,10 @@ class LockstepFeeder {
   const std::uint64_t& callTimeUs() const { return call_us_; }
 
  private:
-  app::ControlTask<T>& task_;
+  ControlTask<T>& task_;
   LockstepTime time_;
   std::uint64_t call_us_ = 0;
   bool ticked_ = false;
 };
 
-}  // namespace auv::host
+}  // namespace auv::app

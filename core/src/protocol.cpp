@@ -51,19 +51,56 @@ void protectAs(Message m, e2e::ProtectState& st, CanFrame& f) {
   e2e::protect(kSendConfigs.of[static_cast<std::size_t>(m)], st, f);
 }
 
-/// Common receive path: id lookup in [first, first + n), extended/error frames not ours.
-/// Returns NotHandled or the slot index through slot.
+/// True if the catalogue's messages [first, first + n) are in enum order with consecutive CAN
+/// ids, so that a frame's slot among them is its id's offset from the first one's.
+constexpr bool consecutiveIds(std::size_t first, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const MessageInfo& m = kMessages[first + i];
+    if (static_cast<std::size_t>(m.message) != first + i || m.can_id != kMessages[first].can_id + i) {
+      return false;
+    }
+  }
+  return true;
+}
+constexpr std::size_t kStatusFirst = static_cast<std::size_t>(Message::CtrlStatus);
+static_assert(consecutiveIds(kNavFirst, kNavFrameCount), "NavPosX..NavAtt: consecutive ids");
+static_assert(consecutiveIds(kThrFirst, kThrusterFrameMax), "ThrCmd01..ThrCmd67: consecutive ids");
+static_assert(consecutiveIds(kStatusFirst, 2U), "CtrlStatus, CtrlErrors: consecutive ids");
+
+/// Common receive path: the frame's slot in [first, first + n), a range of consecutive ids
+/// (consecutiveIds(), asserted above for every range used); extended and error frames are not
+/// ours. False, slot untouched, for a frame outside the range.
 bool slotFor(const CanFrame& f, std::size_t first, std::size_t n, std::size_t& slot) {
   if ((f.flags & (kCanFlagExtended | kCanFlagError)) != 0U) return false;
-  Message m{};
-  if (!messageForId(f.id, m)) return false;
-  const auto idx = static_cast<std::size_t>(m);
-  if (idx < first || idx >= first + n) return false;
-  slot = idx - first;
+  // An id below the first wraps to a large offset: one compare for both ends.
+  const std::uint32_t offset = f.id - kMessages[first].can_id;
+  if (offset >= n) return false;
+  slot = offset;
   return true;
 }
 
 bool inRange(std::int32_t v, std::int32_t lo, std::int32_t hi) { return v >= lo && v <= hi; }
+
+/// Writes navigation frame slot's values (a: x, y, z or theta; b: psi, NavAtt only) and the
+/// sample index into s.
+void applyNavFields(std::size_t slot, std::int32_t a, std::int32_t b, std::uint16_t index, NavSampleRaw& s) {
+  switch (static_cast<Message>(kNavFirst + slot)) {
+    case Message::NavPosX:
+      s.x = a;
+      break;
+    case Message::NavPosY:
+      s.y = a;
+      break;
+    case Message::NavDepth:
+      s.z = a;
+      break;
+    default:
+      s.theta = static_cast<std::int16_t>(a);
+      s.psi = static_cast<std::int16_t>(b);
+      break;
+  }
+  s.sample_index = index;
+}
 
 }  // namespace
 
@@ -263,26 +300,20 @@ FrameStatus SensorSampleAssembler::push(const CanFrame& f) noexcept {
     countError(counters_, st);
     return st;
   }
-  NavSampleRaw fields = partial_;
+  // The frame's values, kept apart until it is accepted (applyNavFields()).
+  const std::int32_t a = slot == 3U ? std::int32_t{le::loadI16(&f.data[2])} : le::loadI32(&f.data[2]);
+  const std::int32_t b = le::loadI16(&f.data[4]);
   bool ok = true;
   switch (static_cast<Message>(kNavFirst + slot)) {
     case Message::NavPosX:
-      fields.x = le::loadI32(&f.data[2]);
-      ok = fields.x >= -kPositionRawMax;
-      break;
     case Message::NavPosY:
-      fields.y = le::loadI32(&f.data[2]);
-      ok = fields.y >= -kPositionRawMax;
+      ok = a >= -kPositionRawMax;
       break;
     case Message::NavDepth:
-      fields.z = le::loadI32(&f.data[2]);
-      ok = inRange(fields.z, kDepthRawMin, kDepthRawMax);
+      ok = inRange(a, kDepthRawMin, kDepthRawMax);
       break;
     default:
-      fields.theta = le::loadI16(&f.data[2]);
-      fields.psi = le::loadI16(&f.data[4]);
-      ok = inRange(fields.theta, -kPitchRawMax, kPitchRawMax) &&
-           inRange(fields.psi, -kHeadingRawMax, kHeadingRawMax);
+      ok = inRange(a, -kPitchRawMax, kPitchRawMax) && inRange(b, -kHeadingRawMax, kHeadingRawMax);
       break;
   }
   if (!ok) {
@@ -323,12 +354,12 @@ FrameStatus SensorSampleAssembler::push(const CanFrame& f) noexcept {
     case detail::SampleTracker::Result::Mismatch:
       break;
     case detail::SampleTracker::Result::Added:
-      partial_ = fields;
-      partial_.sample_index = index;
+      applyNavFields(slot, a, b, index, partial_);
       break;
     case detail::SampleTracker::Result::Completed:
-      latest_ = fields;
-      latest_.sample_index = index;
+      // The sample's other fields are partial_'s: the tracker has seen their frames.
+      latest_ = partial_;
+      applyNavFields(slot, a, b, index, latest_);
       fresh_ = true;
       break;
   }
@@ -437,7 +468,7 @@ StatusReceiver::StatusReceiver(std::uint8_t max_delta_counter) noexcept
 
 FrameStatus StatusReceiver::push(const CanFrame& f) noexcept {
   std::size_t slot = 0;
-  if (!slotFor(f, static_cast<std::size_t>(Message::CtrlStatus), 2U, slot)) return FrameStatus::NotHandled;
+  if (!slotFor(f, kStatusFirst, 2U, slot)) return FrameStatus::NotHandled;
   const Message m = slot == 0U ? Message::CtrlStatus : Message::CtrlErrors;
   const e2e::Config cfg{info(m).data_id, max_delta_counter_};
   e2e::CheckState& live = slot == 0U ? status_e2e_ : errors_e2e_;

@@ -2,7 +2,12 @@
 // Thrust allocation: oracles are the defining identities (T T^+ = I, tau = T f), the layout's
 // geometry written out by hand, and the saturation contract (limits held, direction kept).
 #include <cmath>
+#include <cstdint>
+#include <string>
 
+#include "auv/core/fixed.hpp"
+#include "auv/core/fixed_eigen.hpp"
+#include "auv/core/fixed_math.hpp"
 #include "auv/core/vehicle.hpp"
 
 #include <CppUTest/TestHarness.h>
@@ -167,4 +172,76 @@ TEST(ThrustAllocation, RefusesLeverArmsBeyondTheExactProductBound) {
   specf[4].pos_x_m = -5000.0f;
   ThrustAllocator<float, kNumThrusters> af;
   CHECK_TRUE(af.configure(specf) == AllocStatus::kBadSpec);
+}
+
+TEST(ThrustAllocation, SaturationScaleIsTheReciprocalOfTheLargestRatioOverOne) {
+  SaturationScale<double> s;
+  s.push(50.0, 100.0);
+  s.push(100.0, 100.0);  // at its limit: not over it
+  CHECK_FALSE(s.saturated());
+  DOUBLES_EQUAL(1.0, s.scale(), 0);
+  s.push(150.0, 100.0);
+  s.push(90.0, 40.0);  // the largest ratio, 2.25, neither the first nor the last pushed
+  s.push(120.0, 100.0);
+  CHECK(s.saturated());
+  DOUBLES_EQUAL(40.0 / 90.0, s.scale(), 1e-15);
+}
+
+TEST(ThrustAllocation, FixedSaturationScaleIsTheExactSmallestLimitOverForceRoundedOnce) {
+  // Random forces and limits over the Q16.16 range: the scale is within half an LSB of
+  // min(l_i / f_i) over the forces over their limits (a quotient of each force's own rounding
+  // would be up to about 2 LSB off).
+  std::uint32_t seed = 12345U;
+  auto next = [&seed]() {
+    seed = seed * 1664525U + 1013904223U;
+    return seed;
+  };
+  SaturationScale<Q16_16> at_limit;
+  at_limit.push(Q16_16(100), Q16_16(100));  // at its limit: not over it
+  CHECK_FALSE(at_limit.saturated());
+  CHECK(at_limit.scale() == Q16_16(1));
+  for (int trial = 0; trial < 20000; ++trial) {
+    SaturationScale<Q16_16> s;
+    double want = 1.0;
+    const int n = 1 + static_cast<int>(next() % 8U);
+    for (int i = 0; i < n; ++i) {
+      const auto l_raw = static_cast<std::int32_t>(1U + next() % (200U << 16));       // (0, 200 N]
+      const auto f_raw = static_cast<std::int32_t>(next() % (static_cast<std::uint32_t>(l_raw) * 4U));
+      s.push(Q16_16::fromRaw(f_raw), Q16_16::fromRaw(l_raw));
+      if (f_raw > l_raw) want = std::fmin(want, double(l_raw) / double(f_raw));
+    }
+    CHECK_EQUAL(want < 1.0, s.saturated());
+    const double got = s.scale().toDouble();
+    if (want < 1.0 && std::fabs(got - want) > 0.5 / 65536.0 + 1e-12) {
+      FAIL(("scale off by more than half an LSB in trial " + std::to_string(trial)).c_str());
+    }
+  }
+}
+
+TEST(ThrustAllocation, FixedPointSaturationHoldsLimitsAndScalesTheLargestDemandToItsLimit) {
+  using Q = Q16_16;
+  ThrusterSpec<Q> spec[kNumThrusters];
+  defaultThrusterLayout(spec, Q(100));
+  ThrustAllocator<Q, kNumThrusters> a;
+  CHECK_TRUE(a.configure(spec) == AllocStatus::kOk);
+  for (int k = 0; k < 50; ++k) {
+    Vec5<Q> tau;
+    tau << Q::fromDouble(900 * std::sin(k)), Q::fromDouble(700 * std::cos(2.0 * k)),
+        Q::fromDouble(300 * std::sin(3.0 * k + 1)), Q::fromDouble(80 * std::cos(k + 2.0)),
+        Q::fromDouble(150 * std::sin(0.5 * k));
+    const auto r = a.allocate(tau);
+    // The demand before saturation: its largest force is the one the scale brings to 100 N.
+    Eigen::Matrix<Q, int(kNumThrusters), 1> demand;
+    matVecInto(a.pseudoInverse(), tau, demand);
+    double demand_max = 0;
+    for (Eigen::Index i = 0; i < Eigen::Index(kNumThrusters); ++i) {
+      CHECK_TRUE(Math<Q>::abs(r.force_n(i)) <= Q(100));
+      demand_max = std::fmax(demand_max, std::fabs(demand(i).toDouble()));
+    }
+    if (demand_max > 100.0) {
+      DOUBLES_EQUAL(100.0 / demand_max, r.scale.toDouble(), 0.5 / 65536.0 + 1e-12);
+    } else {
+      CHECK(r.scale == Q(1));
+    }
+  }
 }

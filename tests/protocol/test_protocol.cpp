@@ -257,6 +257,13 @@ TEST(SensorSampleAssembler, OtherIdsAndExtendedFramesAreNotHandledAndNotCounted)
   CanFrame thr = f[0];
   thr.id = 0x120;
   CHECK(proto::FrameStatus::NotHandled == asmb.push(thr));
+  // The range's neighbours (a receiver finds its slot by the id's offset from NavPosX's) and
+  // both ends of the standard ids.
+  for (const std::uint32_t id : {0x0FFU, 0x104U, 0x000U, 0x7FFU}) {
+    CanFrame near = f[0];
+    near.id = id;
+    CHECK(proto::FrameStatus::NotHandled == asmb.push(near));
+  }
   checkNoErrors();
 }
 
@@ -471,6 +478,18 @@ TEST(ThrusterCommands, FramesForThrustersBeyondTheConfiguredCountAreNotHandled) 
   CHECK(asmb.popCommand(out));
 }
 
+TEST(ThrusterCommands, IdsBesideTheThrCmdRangeAreNotHandled) {
+  proto::ThrusterCommandAssembler asmb(8);
+  CHECK(4 == enc.encode(command(8, 2), f));
+  for (const std::uint32_t id : {0x11FU, 0x124U, 0x100U}) {
+    CanFrame near = f[0];
+    near.id = id;
+    CHECK(proto::FrameStatus::NotHandled == asmb.push(near));
+  }
+  for (const CanFrame& fr : f) CHECK(proto::FrameStatus::Accepted == asmb.push(fr));
+  CHECK(asmb.popCommand(out));
+}
+
 TEST(ThrusterCommands, OutOfRangeCommandIsDroppedAndCounted) {
   proto::ThrusterCommandAssembler asmb(2);
   e2e::ProtectState st;
@@ -553,6 +572,16 @@ TEST(ControllerStatus, StatusAndErrorsRoundTrip) {
   CHECK(rx.popErrors(gc));
   LONGS_EQUAL(1, gc.crc);
   LONGS_EQUAL(6, gc.incomplete);
+}
+
+TEST(ControllerStatus, IdsBesideStatusAndErrorsAreNotHandled) {
+  enc.encodeStatus(proto::ControllerStatus{}, f);
+  for (const std::uint32_t id : {0x17FU, 0x182U}) {  // 0x182 is CtrlArm, another receiver's
+    CanFrame near = f;
+    near.id = id;
+    CHECK(proto::FrameStatus::NotHandled == rx.push(near));
+  }
+  CHECK(proto::FrameStatus::Accepted == rx.push(f));
 }
 
 TEST(ControllerStatus, UndefinedFaultBitsAreNotSentAndUnknownModeIsOutOfRange) {

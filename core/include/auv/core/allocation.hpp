@@ -42,6 +42,45 @@ enum class AllocStatus : std::uint8_t {
                    ///< layout cannot produce every tau
 };
 
+/// The factor that brings forces over their limits back to them: 1 / max(f_i / l_i) over the
+/// pairs pushed with f_i > l_i, or 1 when there is none (saturated() false). f_i >= 0, l_i > 0.
+/// Float and double: the largest quotient, then its reciprocal. Fixed<F>: the largest ratio by
+/// exact cross products (int64), then one quotient l / f, rounded once (0.5 LSB): one division
+/// in all instead of one per force over its limit (each two 32-bit divisions on the M3).
+template <class T>
+class SaturationScale {
+ public:
+  void push(T f, T l) {
+    if (f > l) worst_ = Math<T>::max(worst_, f / l);
+  }
+  bool saturated() const { return worst_ > T(1); }
+  T scale() const { return saturated() ? T(1) / worst_ : T(1); }
+
+ private:
+  T worst_ = T(1);
+};
+
+template <int F>
+class SaturationScale<Fixed<F>> {
+ public:
+  using T = Fixed<F>;
+  void push(T f, T l) {
+    // f / l > f_ / l_ as f l_ > f_ l, exactly; the first force over its limit is taken as is.
+    if (f > l && (!saturated_ || fixed_detail::mulWide(f.raw(), l_.raw()) > fixed_detail::mulWide(f_.raw(), l.raw()))) {
+      f_ = f;
+      l_ = l;
+      saturated_ = true;
+    }
+  }
+  bool saturated() const { return saturated_; }
+  T scale() const { return saturated_ ? l_ / f_ : T(1); }
+
+ private:
+  T f_ = T(1);
+  T l_ = T(1);
+  bool saturated_ = false;
+};
+
 template <class T, std::size_t N>
 class ThrustAllocator {
  public:
@@ -128,14 +167,10 @@ class ThrustAllocator {
     for (Eigen::Index k = 0; k < 5; ++k)
       if (!Math<T>::isFinite(tau(k))) return false;
     matVecInto(pinv_, tau, out.force_n);
-    T worst = T(1);
-    // A ratio at or below 1 cannot raise worst: divide only for the forces over their limit.
-    for (Eigen::Index i = 0; i < Eigen::Index(N); ++i) {
-      const T f = Math<T>::abs(out.force_n(i));
-      if (f > limit_(i)) worst = Math<T>::max(worst, f / limit_(i));
-    }
-    if (worst > T(1)) {
-      out.scale = T(1) / worst;
+    SaturationScale<T> worst;
+    for (Eigen::Index i = 0; i < Eigen::Index(N); ++i) worst.push(Math<T>::abs(out.force_n(i)), limit_(i));
+    if (worst.saturated()) {
+      out.scale = worst.scale();
       out.force_n *= out.scale;
       // Rounding must not leave a force a hair above its limit.
       for (Eigen::Index i = 0; i < Eigen::Index(N); ++i)

@@ -11,7 +11,6 @@
 // is finite for finite input.
 #pragma once
 
-
 #include "auv/core/mat_vec.hpp"
 #include "auv/core/scalar.hpp"
 #include "auv/core/types.hpp"

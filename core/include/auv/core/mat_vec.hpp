@@ -35,7 +35,7 @@ void matVecInto(const Eigen::Matrix<Fixed<F>, R, C>& m, const Eigen::Matrix<Fixe
   for (int i = 0; i < R; ++i) {
     int64_t acc = 0;
     for (int j = 0; j < C; ++j) acc = fixed_detail::mulAdd(acc, m(i, j).raw(), v(j).raw());
-    out(i) = fixed_detail::fromProductSum<F>(acc);
+    out(i) = Fixed<F>::fromProduct(acc);
   }
 }
 

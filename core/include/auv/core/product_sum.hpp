@@ -4,9 +4,10 @@
 //
 // For float and double each is its expression, evaluated left to right, bit for bit. For
 // Fixed<F> each is one exact sum in int64 (SMULL and SMLAL on 32-bit Arm), rounded once (to
-// nearest, ties away from zero) and saturated once: within 0.5 LSB of the exact value, where
-// the operator form rounds every product and saturates every partial sum. On the M3 that is
-// about 10 instructions a term fewer (docs/timing.md).
+// nearest, ties away from zero) and saturated once, by Fixed::fromProduct (a single product's
+// rounding): within 0.5 LSB of the exact value, where the operator form rounds every product
+// and saturates every partial sum. On the M3 that is about 10 instructions a term fewer
+// (docs/timing.md).
 //
 // The matrix rows of mat_vec.hpp are the same kind of sum.
 #pragma once
@@ -44,13 +45,6 @@ inline int64_t mulAdd(int64_t acc, int32_t a, int32_t b) noexcept {
 #endif
 }
 
-/// An exact sum of Q.F products (Q.2F in int64) as Q.F: rounded once, saturated once (as a
-/// single product is).
-template <int F>
-Fixed<F> fromProductSum(int64_t acc) noexcept {
-  return Fixed<F>::fromProduct(acc);
-}
-
 /// A Q.F value as a Q.2F term of such a sum (exact).
 template <int F>
 constexpr int64_t asProductTerm(Fixed<F> v) noexcept {
@@ -73,7 +67,7 @@ T dotUnit(T c0, T x0, T c1, T x1, T c2, T x2) {
 
 template <int F>
 Fixed<F> dotUnit(Fixed<F> c0, Fixed<F> x0, Fixed<F> c1, Fixed<F> x1) {
-  return fixed_detail::fromProductSum<F>(
+  return Fixed<F>::fromProduct(
       fixed_detail::mulAdd(fixed_detail::mulWide(c0.raw(), x0.raw()), c1.raw(), x1.raw()));
 }
 template <int F>
@@ -81,7 +75,7 @@ Fixed<F> dotUnit(Fixed<F> c0, Fixed<F> x0, Fixed<F> c1, Fixed<F> x1, Fixed<F> c2
   int64_t acc = fixed_detail::mulWide(c0.raw(), x0.raw());
   acc = fixed_detail::mulAdd(acc, c1.raw(), x1.raw());
   acc = fixed_detail::mulAdd(acc, c2.raw(), x2.raw());
-  return fixed_detail::fromProductSum<F>(acc);
+  return Fixed<F>::fromProduct(acc);
 }
 
 /// a + c x, for any operands: for float and double that expression; for Fixed<F> the exact
@@ -92,7 +86,7 @@ T addProduct(T a, T c, T x) {
 }
 template <int F>
 Fixed<F> addProduct(Fixed<F> a, Fixed<F> c, Fixed<F> x) {
-  return fixed_detail::fromProductSum<F>(fixed_detail::mulAdd(fixed_detail::asProductTerm(a), c.raw(), x.raw()));
+  return Fixed<F>::fromProduct(fixed_detail::mulAdd(fixed_detail::asProductTerm(a), c.raw(), x.raw()));
 }
 
 /// c0 x0 + c1 x1 + c2 x2 + a - b: for float and double that expression, evaluated left to
@@ -111,7 +105,7 @@ Fixed<F> productsPlus(Fixed<F> c0, Fixed<F> x0, Fixed<F> c1, Fixed<F> x1, Fixed<
   sum = fixed_detail::mulAdd(sum, c0.raw(), x0.raw());
   sum = fixed_detail::mulAdd(sum, c1.raw(), x1.raw());
   sum = fixed_detail::mulAdd(sum, c2.raw(), x2.raw());
-  return fixed_detail::fromProductSum<F>(sum);
+  return Fixed<F>::fromProduct(sum);
 }
 
 }  // namespace auv

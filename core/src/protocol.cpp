@@ -63,6 +63,8 @@ constexpr bool consecutiveIds(std::size_t first, std::size_t n) {
   return true;
 }
 constexpr std::size_t kStatusFirst = static_cast<std::size_t>(Message::CtrlStatus);
+/// NavAtt's slot among the navigation messages: the one frame with two 16-bit values.
+constexpr std::size_t kNavAttSlot = static_cast<std::size_t>(Message::NavAtt) - kNavFirst;
 static_assert(consecutiveIds(kNavFirst, kNavFrameCount), "NavPosX..NavAtt: consecutive ids");
 static_assert(consecutiveIds(kThrFirst, kThrusterFrameMax), "ThrCmd01..ThrCmd67: consecutive ids");
 static_assert(consecutiveIds(kStatusFirst, 2U), "CtrlStatus, CtrlErrors: consecutive ids");
@@ -301,7 +303,8 @@ FrameStatus SensorSampleAssembler::push(const CanFrame& f) noexcept {
     return st;
   }
   // The frame's values, kept apart until it is accepted (applyNavFields()).
-  const std::int32_t a = slot == 3U ? std::int32_t{le::loadI16(&f.data[2])} : le::loadI32(&f.data[2]);
+  const std::int32_t a =
+      slot == kNavAttSlot ? std::int32_t{le::loadI16(&f.data[2])} : le::loadI32(&f.data[2]);
   const std::int32_t b = le::loadI16(&f.data[4]);
   bool ok = true;
   switch (static_cast<Message>(kNavFirst + slot)) {

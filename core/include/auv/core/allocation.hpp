@@ -66,7 +66,8 @@ class SaturationScale<Fixed<F>> {
   using T = Fixed<F>;
   void push(T f, T l) {
     // f / l > f_ / l_ as f l_ > f_ l, exactly; the first force over its limit is taken as is.
-    if (f > l && (!saturated_ || fixed_detail::mulWide(f.raw(), l_.raw()) > fixed_detail::mulWide(f_.raw(), l.raw()))) {
+    if (f > l && (!saturated_ || fixed_detail::mulWide(f.raw(), l_.raw()) >
+                                     fixed_detail::mulWide(f_.raw(), l.raw()))) {
       f_ = f;
       l_ = l;
       saturated_ = true;

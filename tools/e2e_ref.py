@@ -9,12 +9,14 @@ against an independent computation. No dependencies beyond the standard library.
 
 As a program, the CRC a frame must carry in byte 0, for a test engineer writing frames by hand:
 
-  e2e_ref.py DATA_ID FRAME      e.g. e2e_ref.py 0xA100 0010270000000500
+  e2e_ref.py DATA_ID FRAME      e.g. e2e_ref.py 0xA100 0001102700000500
+                              (NavPosX: counter 1, x = 1 m, sample 5)
 
 DATA_ID: the message's data id (decimal or 0x hex, 0..65535; docs/protocol.md's table). FRAME:
 the frame's 8 bytes in hex (byte 0 is ignored), or bytes 1..7 (14 hex digits). Prints the CRC
 as 0xNN; bad input is an error with exit 2.
 """
+import signal
 import sys
 
 POLY = 0x1D
@@ -39,6 +41,7 @@ def e2e_crc(data_id, frame_bytes):
 
 
 def main(argv):
+    signal.signal(signal.SIGPIPE, signal.SIG_DFL)  # quiet under `| head`, as a C tool is
     if len(argv) == 2 and argv[1] in ("-h", "--help"):
         print(__doc__.strip())
         return 0

@@ -15,7 +15,9 @@
 //   - onTick(t) is called once per lockstep time t: right after the step that t's sample ran
 //     (the order auv-sim uses in-process: the sample's frames, then onTick), or, if no step ran
 //     at t, when the first frame of a later time arrives (before that frame is fed), and at
-//     finish().
+//     finish(). Out of Running (a failsafe) it is also called after every frame, at the
+//     frame's time: ticks are idempotent within a period, and the failsafe's zero set leaves
+//     now, not when the next sample begins.
 // Firmware-grade: no heap, no clock, no I/O (the caller owns the bus and the task).
 #pragma once
 

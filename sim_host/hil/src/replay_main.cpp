@@ -12,11 +12,11 @@
 
 #include "auv/sim/cli.hpp"
 #include "auv/app/control_task.hpp"
+#include "auv/app/lockstep.hpp"
 #include "auv/core/fixed_eigen.hpp"
 #include "auv/core/fixed_math.hpp"
 #include "auv/hal/memory_can.hpp"
 #include "auv/host/candump.hpp"
-#include "auv/app/lockstep.hpp"
 #include "auv/host/scenario_cli.hpp"
 #include "auv/sim/fault.hpp"
 #include "auv/sim/input_file.hpp"

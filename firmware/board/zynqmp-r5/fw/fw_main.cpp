@@ -18,12 +18,12 @@
 #include <cstdint>
 
 #include "auv/app/control_task.hpp"
+#include "auv/app/lockstep.hpp"
 #include "auv/app/task_config.hpp"
 #include "auv/board/zynqmp_r5.hpp"
 #include "auv/hal/board.hpp"
 #include "auv/hal/canps.hpp"
 #include "auv/hal/console.hpp"
-#include "auv/app/lockstep.hpp"
 
 #ifndef AUV_FW_LOCKSTEP
 #define AUV_FW_LOCKSTEP 1

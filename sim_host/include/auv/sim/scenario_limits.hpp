@@ -61,7 +61,7 @@ inline constexpr double kFixedObserverBw2PerPeriodMax = 15.0 * 15.0 / 0.004;  //
 inline constexpr double kFixedObserverBwMaxRadS = tuning::kBandwidthMaxRadS;
 /// LADRC bandwidth: kp = wc^2 must stay well inside Q16.16.
 inline constexpr double kFixedLadrcBwMaxRadS = tuning::kBandwidthMaxRadS;
-/// NTSM gains beta, J, sigma: at least 65 LSB (1.5 % resolution), at most 1000.
+/// NTSM gains beta, J, sigma (tuning_limits.hpp, as the parameter service's).
 inline constexpr double kFixedGainMin = tuning::kNtsmGainMin;
 inline constexpr double kFixedGainMax = tuning::kNtsmGainMax;
 /// Positions (reference and initial, over the whole run) and the unwrapped heading.

@@ -38,6 +38,17 @@ constexpr int64_t invFactorialQ31(int k) {
   return static_cast<int64_t>(constScaled(c, 31));
 }
 
+/// 1/k! in Q1.31 for k = 0..12 (v[0] and v[1] saturate at 2^31 - 1: unused), compile-time.
+struct InvFactorialsQ31 {
+  int32_t v[13];
+};
+constexpr InvFactorialsQ31 makeInvFactorialsQ31() {
+  InvFactorialsQ31 t{};
+  t.v[0] = t.v[1] = INT32_MAX;
+  for (int k = 2; k <= 12; ++k) t.v[k] = static_cast<int32_t>(invFactorialQ31(k));
+  return t;
+}
+
 /// (a * b) / 2^31 rounded, for Q1.31 operands of magnitude < 1 (so the result fits too):
 /// one 32x32 -> 64-bit product (SMULL on the target), not a 64-bit one.
 constexpr int32_t mulQ31(int32_t a, int32_t b) {
@@ -195,10 +206,30 @@ struct SinCosQ31 {
   int64_t cos;
 };
 
+/// The highest power of the Taylor series of sin (first = 1) or cos (first = 0) that Q.F needs
+/// on |theta| <= pi/4: the first power left out, theta^(p+2) / (p+2)!, is below 2^-(F+6) (1/64
+/// of an LSB) there. Q16.16: theta^9 for sin (the next term 1.8e-9), theta^8 for cos (2.5e-8).
+/// Compile-time only.
+constexpr int taylorTop(int frac_bits, int first) {
+  constexpr double kQuarterPi = 0.785398163397448309616 * (1.0 + 1e-6);  // the reduction's margin
+  const double limit = 1.0 / static_cast<double>(int64_t{1} << (frac_bits + 6));
+  int p = first;
+  double next = kQuarterPi * kQuarterPi;  // theta^(p+2) / (p+2)!, built up term by term
+  if (first == 1) next = next * kQuarterPi / 6.0;
+  else next = next / 2.0;
+  while (next >= limit) {
+    p += 2;
+    next = next * kQuarterPi * kQuarterPi / ((p + 1) * (p + 2));
+  }
+  return p;
+}
+
 /// sin and cos of x = x_raw * 2^-F. Range reduction: the phase x / (2 pi) modulo 1 is formed
 /// exactly in 64-bit modular arithmetic with 2^(64-F)/(2 pi) as the constant (error < 1e-9 rad
 /// for any int32 input), then reduced to |theta| <= pi/4 around the nearest multiple of pi/2.
-/// Taylor polynomials to theta^11 (sin) and theta^12 (cos) in Q1.31: error < 4e-10.
+/// Taylor polynomials in Q1.31 to the power taylorTop() gives for F (Q16.16: theta^9 for sin,
+/// theta^8 for cos; F = 28: theta^11 and theta^12): truncation below 2^-(F+6), each Horner step's
+/// rounding 2^-32.
 template <int F>
 constexpr SinCosQ31 sinCos(int32_t x_raw) {
   constexpr uint64_t kTurnsPerRaw = constScaled(0.159154943091895335769, 64 - F);
@@ -211,19 +242,18 @@ constexpr SinCosQ31 sinCos(int32_t x_raw) {
   // magnitude, so the polynomials run on int32 words.
   const auto th = static_cast<int32_t>((int64_t{r} * kPiQ32 + (int64_t{1} << 31)) >> 32);
   const int32_t u = mulQ31(th, th);
-  constexpr auto q31 = [](int k) { return static_cast<int32_t>(invFactorialQ31(k)); };
-  int32_t g = q31(11);
-  g = q31(9) - mulQ31(u, g);
-  g = q31(7) - mulQ31(u, g);
-  g = q31(5) - mulQ31(u, g);
-  g = q31(3) - mulQ31(u, g);
+  // theta - theta^3 g(u) and 1 - u h(u), g and h by Horner from the top power down; the
+  // coefficients 1/k! are constants of the unrolled loops.
+  constexpr int kSinTop = taylorTop(F, 1);
+  constexpr int kCosTop = taylorTop(F, 0);
+  static_assert(kSinTop >= 3 && kSinTop <= 11 && kCosTop >= 2 && kCosTop <= 12,
+                "sinCos: the Q1.31 factorials below are exact to 1/12!");
+  constexpr InvFactorialsQ31 kInv = makeInvFactorialsQ31();
+  int32_t g = kInv.v[kSinTop];
+  for (int k = kSinTop - 2; k >= 3; k -= 2) g = kInv.v[k] - mulQ31(u, g);
   const int64_t s = th - mulQ31(th, mulQ31(u, g));
-  int32_t h = q31(12);
-  h = q31(10) - mulQ31(u, h);
-  h = q31(8) - mulQ31(u, h);
-  h = q31(6) - mulQ31(u, h);
-  h = q31(4) - mulQ31(u, h);
-  h = q31(2) - mulQ31(u, h);
+  int32_t h = kInv.v[kCosTop];
+  for (int k = kCosTop - 2; k >= 2; k -= 2) h = kInv.v[k] - mulQ31(u, h);
   const int64_t c = (int64_t{1} << 31) - mulQ31(u, h);
   switch (quadrant) {
     case 0U: return {s, c};
@@ -265,14 +295,16 @@ struct Math<Fixed<F>> {
   static constexpr double toDouble(T v) { return v.toDouble(); }
 
   /// sin(x), x in radians, any value of the format (to +-32768 rad in Q16.16).
-  /// Bound (Q16.16): |sin(x) - std::sin(x)| <= 1 LSB for every input (measured 0.5001 LSB on
-  /// every input in [-2 pi, 2 pi], on every 7th to +-100 rad and every 4099th to +-32768 rad:
-  /// the result is the correctly rounded value except within 1e-4 LSB of a tie).
-  /// Cost: two 64-bit multiplies for the reduction, 7 Q1.31 multiplies.
+  /// Bound (Q16.16): |sin(x) - std::sin(x)| <= 1 LSB for every input (measured 0.5012 LSB on
+  /// every input in [-2 pi, 2 pi], 0.5014 on every 7th to +-100 rad and every 4099th to +-32768
+  /// rad: the result is the correctly rounded value except within 2e-3 LSB of a tie; 0.5001 and
+  /// 1e-4 with the series to theta^11 and theta^12 that every format used before).
+  /// Cost: two 64-bit multiplies for the reduction, 6 Q1.31 multiplies in Q16.16 (sinCos: 10).
   static constexpr T sin(T x) {
     return T::fromRaw(toF(fixed_detail::sinCos<F>(x.raw()).sin));
   }
-  /// cos(x), as sin. Bound (Q16.16): <= 1 LSB for every input (measured 0.5001 LSB).
+  /// cos(x), as sin. Bound (Q16.16): <= 1 LSB for every input (measured 0.5012 LSB in
+  /// [-2 pi, 2 pi], 0.5015 on every 7th to +-100 rad).
   static constexpr T cos(T x) {
     return T::fromRaw(toF(fixed_detail::sinCos<F>(x.raw()).cos));
   }

@@ -163,6 +163,41 @@ TEST(FixedExp, WithinStatedBoundAndSaturates) {
   CHECK(errLsb(kBeta, std::exp(M::fromDouble(-0.75).toDouble())) <= 1.0);
 }
 
+namespace {
+/// exp2ToRaw's definition on 64-bit words: round(2^frac 2^(e + F) ) from the Q32 mantissa.
+template <int F>
+int32_t exp2ToRawReference(int64_t y_q32) {
+  const int64_t e = (y_q32 >> 32) + F;
+  if (e >= 31) return INT32_MAX;
+  if (e <= -2) return 0;
+  const uint64_t m = auv::fixed_detail::exp2FracQ32(static_cast<uint32_t>(y_q32 & 0xFFFFFFFF));
+  const int s = static_cast<int>(32 - e);
+  const uint64_t r = (m + (uint64_t{1} << (s - 1))) >> s;
+  return r > uint64_t{INT32_MAX} ? INT32_MAX : static_cast<int32_t>(r);
+}
+
+/// Every integer part that reaches the rounding, and 4099 fractions for each (both ends too).
+template <int F>
+void checkExp2ToRaw() {
+  for (int64_t ip = -F - 3; ip <= 31 - F; ++ip) {
+    for (int64_t k = 0; k <= 4099; ++k) {
+      const uint64_t frac = k == 4099 ? 0xFFFFFFFFULL : (static_cast<uint64_t>(k) * 1048573U) & 0xFFFFFFFFULL;
+      const int64_t y = ip * (int64_t{1} << 32) + static_cast<int64_t>(frac);
+      LONGS_EQUAL(exp2ToRawReference<F>(y), auv::fixed_detail::exp2ToRaw<F>(y));
+    }
+  }
+}
+}  // namespace
+
+// exp2ToRaw() rounds the Q32 mantissa on 32-bit words (no 64-bit shift by a variable amount):
+// the same raw value as the 64-bit rounding, for every exponent the result can have.
+TEST(FixedExp, Exp2ToRawRoundsAsThe64BitQuotient) {
+  checkExp2ToRaw<16>();
+  checkExp2ToRaw<8>();
+  checkExp2ToRaw<20>();
+  checkExp2ToRaw<28>();
+}
+
 TEST_GROUP(FixedSqrt){};
 
 TEST(FixedSqrt, IsCorrectlyRounded) {

@@ -193,8 +193,16 @@ constexpr int32_t exp2ToRaw(int64_t y_q32) {
   if (e <= -2) return 0;
   const uint64_t m = exp2FracQ32(static_cast<uint32_t>(y_q32 & 0xFFFFFFFF));
   const int s = static_cast<int>(32 - e);  // in [2, 33]
-  const uint64_t r = (m + (uint64_t{1} << (s - 1))) >> s;
-  return r > uint64_t{INT32_MAX} ? INT32_MAX : static_cast<int32_t>(r);
+  if (s == 2) {  // a result of 2^30 raw or more
+    const uint64_t r = (m + 2U) >> 2;
+    return r > uint64_t{INT32_MAX} ? INT32_MAX : static_cast<int32_t>(r);
+  }
+  // round(m / 2^s) on 32-bit words, the same value: with m = 4 q + b (b < 4),
+  // floor((m + 2^(s-1)) / 2^s) = floor((q + 2^(s-3) + b/4) / 2^(s-2)), and b/4 < 1 cannot
+  // carry the quotient past an integer. q < 2^31 and the sum < 2^32; the result < 2^31.
+  // (A 64-bit shift by a variable amount is some 20 instructions on the M3, ten times a step.)
+  const auto q = static_cast<uint32_t>(m >> 2);
+  return static_cast<int32_t>((q + (uint32_t{1} << (s - 3))) >> (s - 2));
 }
 
 constexpr uint32_t magnitude32(int32_t v) {

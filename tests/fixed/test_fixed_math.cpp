@@ -186,6 +186,9 @@ void checkExp2ToRaw() {
       LONGS_EQUAL(exp2ToRawReference<F>(y), auv::fixed_detail::exp2ToRaw<F>(y));
     }
   }
+  // The ends of the int64 range saturate, with no overflow on the way.
+  LONGS_EQUAL(INT32_MAX, auv::fixed_detail::exp2ToRaw<F>(INT64_MAX));
+  LONGS_EQUAL(0, auv::fixed_detail::exp2ToRaw<F>(INT64_MIN));
 }
 }  // namespace
 

@@ -188,9 +188,12 @@ constexpr int64_t mulLog2e(int64_t v) {
 /// 2^(y / 2^32) as a raw Q.F value, rounded to nearest, saturated to INT32_MAX, 0 below 0.5 LSB.
 template <int F>
 constexpr int32_t exp2ToRaw(int64_t y_q32) {
-  const int64_t e = (y_q32 >> 32) + F;  // result = 2^frac * 2^e raw units
-  if (e >= 31) return INT32_MAX;
-  if (e <= -2) return 0;
+  // result = 2^frac * 2^e raw units, e = ip + F. The integer part ip is the high word, which
+  // fits an int32 for every int64 y_q32: 32-bit compares, not 64-bit ones.
+  const auto ip = static_cast<int32_t>(y_q32 >> 32);
+  if (ip >= 31 - F) return INT32_MAX;
+  if (ip <= -2 - F) return 0;
+  const int32_t e = ip + F;
   const uint64_t m = exp2FracQ32(static_cast<uint32_t>(y_q32 & 0xFFFFFFFF));
   const int s = static_cast<int>(32 - e);  // in [2, 33]
   if (s == 2) {  // a result of 2^30 raw or more

@@ -324,6 +324,32 @@ TEST(FixedSignedPow, PairIsBitIdenticalToTwoCalls) {
   }
 }
 
+// signedPowComplement derives the exponent of |x|^(2 - a) from the one of |x|^a: the same bits
+// as signedPow(x, 2 - a), ties of a log2|x|'s rounding included. Every 127th exponent in (0, 2)
+// meets some of those ties on the sweep below; a outside (0, 2) takes signedPowPair.
+TEST(FixedSignedPow, ComplementIsBitIdenticalToTwoCalls) {
+  auto check = [&](int32_t r, Q a) {
+    Q xa, xc;
+    M::signedPowComplement(Q::fromRaw(r), a, xa, xc);
+    CHECK(xa == M::signedPow(Q::fromRaw(r), a));
+    CHECK(xc == M::signedPow(Q::fromRaw(r), Q(2) - a));
+  };
+  for (int32_t ar = 1; ar < 2 * kOne; ar += 127) {
+    const Q a = Q::fromRaw(ar);
+    sweep(-20 * kOne, 20 * kOne, 4099, [&](int32_t r) { check(r, a); });
+    sweep(INT32_MIN, INT32_MAX, 16777259, [&](int32_t r) { check(r, a); });
+    check(0, a);
+    check(INT32_MIN, a);
+    check(INT32_MAX, a);
+  }
+  for (const double a_d : kExponents) {
+    sweep(-20 * kOne, 20 * kOne, 7, [&](int32_t r) { check(r, Q::fromDouble(a_d)); });
+  }
+  for (const Q a : {Q(0), Q(2), Q(-1), Q(3), Q::fromRaw(2 * kOne - 1), Q::fromRaw(1), Q::max(), Q::min()}) {
+    sweep(-20 * kOne, 20 * kOne, 997, [&](int32_t r) { check(r, a); });
+  }
+}
+
 TEST_GROUP(FixedSmallHelpers){};
 
 TEST(FixedSmallHelpers, AbsMinMaxClampAndFiniteness) {

@@ -413,7 +413,7 @@ struct Math<Fixed<F>> {
   /// 1, 1.5, 1.99: at most 0.51 LSB for |x| <= 20, 1.29 LSB where |x|^a is near 32768;
   /// with the former degree-11 exp2 polynomial, 5.5e-10 and 1.66 LSB).
   /// Cost: a table step and 5 multiplies for log2, a table step and 5 for exp2; signedPowPair
-  /// shares the log2.
+  /// shares the log2, signedPowComplement the log2 and the exponent's product.
   static constexpr T signedPow(T x, T a) {
     const int32_t xr = x.raw();
     if (xr == 0) return T();
@@ -433,9 +433,21 @@ struct Math<Fixed<F>> {
     xb = powFromLog2(xr, l, b);
   }
 
-  /// xa = signedPow(x, a), xc = signedPow(x, 2 - a), bit for bit (signedPowPair).
+  /// xa = signedPow(x, a), xc = signedPow(x, 2 - a), bit for bit (the NTSM law's two powers).
+  /// For 0 < a < 2 one log2|x| and one product a log2|x| serve both: (2 - a) log2|x| is
+  /// 2 log2|x| minus it, exactly as signedPow rounds it (complementExponent()). Other a:
+  /// signedPowPair(x, a, 2 - a).
   static constexpr void signedPowComplement(T x, T a, T& xa, T& xc) {
-    signedPowPair(x, a, T(2) - a, xa, xc);
+    const int32_t xr = x.raw();
+    const int32_t ar = a.raw();
+    if (xr == 0 || ar <= 0 || ar >= (int32_t{2} << F)) {
+      signedPowPair(x, a, T(2) - a, xa, xc);
+      return;
+    }
+    const int64_t l = log2Magnitude(xr);
+    const int64_t ya = powExponent(l, ar);
+    xa = signedExp2(xr, ya);
+    xc = signedExp2(xr, complementExponent(l, ar, ya));
   }
 
   /// Saturating: abs(min()) is max().
@@ -483,14 +495,31 @@ struct Math<Fixed<F>> {
   }
   /// sgn(x) 2^(a l) for l = log2|x| in Q32 (signedPow's second half).
   static constexpr T powFromLog2(int32_t xr, int64_t l, T a) {
-    // y = a * l in Q32. l is split so that the product cannot overflow for any a.
-    // Both halves are 32x32 -> 64-bit products (no 64-bit multiply on the target).
+    return signedExp2(xr, powExponent(l, a.raw()));
+  }
+  /// a l in Q32, rounded to nearest (ties away from zero), for l in Q32 and a = ar 2^-F. l is
+  /// split so that the product cannot overflow for any a; both halves are 32x32 -> 64-bit
+  /// products (no 64-bit multiply on the target).
+  static constexpr int64_t powExponent(int64_t l, int32_t ar) {
     const auto l_hi = static_cast<int32_t>(l >> 32);   // |l_hi| <= 32
     const auto l_lo = static_cast<uint32_t>(l);        // [0, 2^32)
-    const int32_t ar = a.raw();
     const int64_t lo = static_cast<int64_t>(uint64_t{static_cast<uint32_t>(ar)} * l_lo) -
                        (ar < 0 ? static_cast<int64_t>(uint64_t{l_lo} << 32) : int64_t{0});  // ar l_lo
-    const int64_t y = fixed_detail::mulWide(ar, l_hi) * (int64_t{1} << (32 - F)) + T::roundShift(lo, F);
+    return fixed_detail::mulWide(ar, l_hi) * (int64_t{1} << (32 - F)) + T::roundShift(lo, F);
+  }
+  /// powExponent(l, 2^(F+1) - ar), the exponent of |x|^(2 - a), from ya = powExponent(l, ar),
+  /// for 0 < ar < 2^(F+1). (2 - a) l = 2 l - a l exactly, and both products' low halves
+  /// ((2 - a) l_lo and a l_lo) are >= 0 and sum to 2^(F+1) l_lo, a multiple of 2^F: where
+  /// a l_lo is no tie, its rounding and the other's sum to 2 l_lo. At a tie (a l_lo = (n + 1/2)
+  /// 2^F) both round up, which is one more.
+  static constexpr int64_t complementExponent(int64_t l, int32_t ar, int64_t ya) {
+    const uint32_t low = static_cast<uint32_t>(ar) * static_cast<uint32_t>(l);  // a l_lo mod 2^32
+    constexpr uint32_t kMask = (uint32_t{1} << F) - 1U;
+    const bool tie = (low & kMask) == (uint32_t{1} << (F - 1));
+    return 2 * l - ya + (tie ? 1 : 0);
+  }
+  /// sgn(x) 2^(y / 2^32) as Q.F.
+  static constexpr T signedExp2(int32_t xr, int64_t y) {
     const int32_t m = fixed_detail::exp2ToRaw<F>(y);
     return T::fromRaw(xr < 0 ? -m : m);
   }

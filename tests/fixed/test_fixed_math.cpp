@@ -51,6 +51,21 @@ TEST(FixedQ31, ProductRoundsToNearest) {
   LONGS_EQUAL(0, auv::fixed_detail::mulQ31(1, half - 1));
 }
 
+// The Q0.32-by-Q1.31 products of the Horner steps (the product's high word) round to nearest
+// too, unsigned and signed.
+TEST(FixedQ31, FractionProductsRoundToNearest) {
+  const uint32_t half32 = uint32_t{1} << 31;  // 0.5 in Q0.32
+  LONGS_EQUAL(2, auv::fixed_detail::mulFracU(half32, 3));      // 1.5 -> 2
+  LONGS_EQUAL(1, auv::fixed_detail::mulFracU(half32, 1));      // 0.5 -> 1
+  LONGS_EQUAL(0, auv::fixed_detail::mulFracU(half32 - 1, 1));  // just below 0.5 -> 0
+  LONGS_EQUAL(0x7FFFFFFF, auv::fixed_detail::mulFracU(0xFFFFFFFFU, 0x7FFFFFFF));  // 2^31 - 1.5 -> 2^31 - 1
+  const int32_t quarter = int32_t{1} << 30;                    // 0.25 in Q0.32
+  LONGS_EQUAL(1, auv::fixed_detail::mulFracS(quarter, 2));     // 0.5 -> 1
+  LONGS_EQUAL(0, auv::fixed_detail::mulFracS(quarter, -2));    // -0.5 -> 0 (half up)
+  LONGS_EQUAL(-1, auv::fixed_detail::mulFracS(quarter, -3));   // -0.75 -> -1
+  LONGS_EQUAL(1, auv::fixed_detail::mulFracS(quarter, 3));     // 0.75 -> 1
+}
+
 TEST_GROUP(FixedSinCos){};
 
 TEST(FixedSinCos, WithinOneLsbForEveryInputOfOneTurn) {

@@ -92,6 +92,15 @@ inline int64_t mulWideArm(int32_t a, int32_t b) noexcept {
   __asm__("smull %0, %1, %2, %3" : "=&r"(lo), "=&r"(hi) : "r"(a), "r"(b));
   return static_cast<int64_t>((static_cast<uint64_t>(static_cast<uint32_t>(hi)) << 32) | lo);
 }
+
+/// The UMULL of a and b. For a constant factor GCC otherwise turns uint64_t{a} * b into a
+/// chain of 64-bit shifts and adds (some 20 instructions on the M3 for 1/8! in Q1.31).
+inline uint64_t mulWideUnsignedArm(uint32_t a, uint32_t b) noexcept {
+  uint32_t lo = 0;
+  uint32_t hi = 0;
+  __asm__("umull %0, %1, %2, %3" : "=&r"(lo), "=&r"(hi) : "r"(a), "r"(b));
+  return (static_cast<uint64_t>(hi) << 32) | lo;
+}
 #endif
 
 /// int64_t{a} * b, exactly (|a b| <= 2^62). One SMULL on 32-bit Arm outside constant evaluation.
@@ -100,6 +109,14 @@ constexpr int64_t mulWide(int32_t a, int32_t b) noexcept {
   if (!__builtin_is_constant_evaluated()) return mulWideArm(a, b);
 #endif
   return int64_t{a} * b;
+}
+
+/// uint64_t{a} * b, exactly. One UMULL on 32-bit Arm outside constant evaluation.
+constexpr uint64_t mulWideUnsigned(uint32_t a, uint32_t b) noexcept {
+#if defined(__arm__) && defined(__GNUC__)
+  if (!__builtin_is_constant_evaluated()) return mulWideUnsignedArm(a, b);
+#endif
+  return uint64_t{a} * b;
 }
 
 }  // namespace fixed_detail

@@ -55,6 +55,18 @@ constexpr int32_t mulQ31(int32_t a, int32_t b) {
   return static_cast<int32_t>((mulWide(a, b) + (int64_t{1} << 30)) >> 31);
 }
 
+/// a b / 2^32 rounded, for a in Q0.32 (a fraction in [0, 1)) and b >= 0 in Q1.31: a b in
+/// Q1.31. One UMULL and the rounding's add with carry, no shift (the product's high word).
+constexpr uint32_t mulFracU(uint32_t a, uint32_t b) {
+  return static_cast<uint32_t>((mulWideUnsigned(a, b) + (uint64_t{1} << 31)) >> 32);
+}
+
+/// a b / 2^32 rounded, for a in Q0.32 below 1/2 (so that it is a non-negative int32) and any
+/// b in Q1.31: a b in Q1.31. One SMULL and the rounding's add with carry.
+constexpr int32_t mulFracS(int32_t a, int32_t b) {
+  return static_cast<int32_t>((mulWide(a, b) + (int64_t{1} << 31)) >> 32);
+}
+
 /// 2^f for a constant f in [0, 1) in double, compile-time only: the Taylor series of
 /// e^(f ln 2) summed to the 30th term (truncation below 1e-30).
 constexpr double constExp2(double f) {
@@ -95,7 +107,7 @@ constexpr uint64_t exp2FracQ32(uint32_t fq) {
   const uint32_t j = fq >> 26;
   const uint32_t t = fq << 6;  // t in Q(-6).38: the low 26 bits of fq
   const auto mulT = [t](uint32_t q) {
-    return static_cast<uint32_t>((uint64_t{t} * q + (uint64_t{1} << 37)) >> 38);
+    return static_cast<uint32_t>((mulWideUnsigned(t, q) + (uint64_t{1} << 37)) >> 38);
   };
   constexpr auto coef = [](int k) {  // ln(2)^k / k! in Q0.32: the Taylor coefficients of 2^t
     double c = 1.0;
@@ -160,7 +172,7 @@ constexpr int64_t log2Q32(uint32_t m) {
   const int k = 31 - __builtin_clz(m);
   const uint32_t x = m << (31 - k);  // u in Q1.31, [2^31, 2^32)
   const uint32_t i = (x >> 24) & 127U;
-  const uint64_t p = uint64_t{x} * kLog2Table.inv[i];  // u / c_i in Q2.62, [2^62, 2^62 (1 + 2^-7))
+  const uint64_t p = mulWideUnsigned(x, kLog2Table.inv[i]);  // u / c_i in Q2.62, [2^62, 2^62 (1 + 2^-7))
   const uint32_t t = static_cast<uint32_t>((p - (uint64_t{1} << 62)) >> 24);  // t in Q(-7).38
   // Each step: a 32x32 -> 64-bit product of t (< 2^31) and a Q1.31 factor, rounded back.
   const auto mulT = [t](uint32_t q) {
@@ -173,7 +185,7 @@ constexpr int64_t log2Q32(uint32_t m) {
   const uint32_t ln38 = static_cast<uint32_t>((uint64_t{t} * q1 + (uint64_t{1} << 30)) >> 31);
   constexpr uint32_t kLog2eQ31 = static_cast<uint32_t>(constScaled(1.44269504088896340736, 31));
   const uint64_t frac =
-      uint64_t{kLog2Table.lg[i]} + ((uint64_t{ln38} * kLog2eQ31 + (uint64_t{1} << 36)) >> 37);
+      uint64_t{kLog2Table.lg[i]} + ((mulWideUnsigned(ln38, kLog2eQ31) + (uint64_t{1} << 36)) >> 37);
   return static_cast<int64_t>(k) * (int64_t{1} << 32) + static_cast<int64_t>(frac);
 }
 
@@ -244,28 +256,30 @@ constexpr int taylorTop(int frac_bits, int first) {
 template <int F>
 constexpr SinCosQ31 sinCos(int32_t x_raw) {
   constexpr uint64_t kTurnsPerRaw = constScaled(0.159154943091895335769, 64 - F);
-  constexpr int64_t kPiQ32 = static_cast<int64_t>(constScaled(3.14159265358979323846, 32));
+  constexpr auto kPiQ29 = static_cast<int32_t>(constScaled(3.14159265358979323846, 29));
   const uint64_t prod = static_cast<uint64_t>(int64_t{x_raw}) * kTurnsPerRaw;  // mod 2^64
   const uint32_t phase = static_cast<uint32_t>((prod + (uint64_t{1} << 31)) >> 32);
   const uint32_t quadrant = ((phase + (uint32_t{1} << 29)) >> 30) & 3U;
   const int32_t r = static_cast<int32_t>(phase - (quadrant << 30));  // [-2^29, 2^29]
-  // theta in Q1.31, |theta| <= pi/4: every operand and partial sum below is under 1 in
-  // magnitude, so the polynomials run on int32 words.
-  const auto th = static_cast<int32_t>((int64_t{r} * kPiQ32 + (int64_t{1} << 31)) >> 32);
-  const int32_t u = mulQ31(th, th);
-  // theta - theta^3 g(u) and 1 - u h(u), g and h by Horner from the top power down; the
-  // coefficients 1/k! are constants of the unrolled loops.
+  // theta = r pi in Q1.31 (r is in 2^-32 turns), |theta| <= pi/4: every operand and partial
+  // sum below is under 1 in magnitude, so the polynomials run on 32-bit words. u = theta^2 in
+  // Q0.32 (below 0.62) makes each Horner step a product's high word (mulFracU).
+  const auto th = static_cast<int32_t>((mulWide(r, kPiQ29) + (int64_t{1} << 28)) >> 29);
+  const auto u = static_cast<uint32_t>((static_cast<uint64_t>(mulWide(th, th)) + (uint64_t{1} << 29)) >> 30);
+  // theta - theta^3 g(u) and 1 - u h(u), g and h by Horner from the top power down (each
+  // partial sum positive: 1/k! - u/(k+2)! > 0); the coefficients 1/k! are constants of the
+  // unrolled loops.
   constexpr int kSinTop = taylorTop(F, 1);
   constexpr int kCosTop = taylorTop(F, 0);
   static_assert(kSinTop >= 3 && kSinTop <= 11 && kCosTop >= 2 && kCosTop <= 12,
                 "sinCos: the Q1.31 factorials below are exact to 1/12!");
   constexpr InvFactorialsQ31 kInv = makeInvFactorialsQ31();
-  int32_t g = kInv.v[kSinTop];
-  for (int k = kSinTop - 2; k >= 3; k -= 2) g = kInv.v[k] - mulQ31(u, g);
-  const int64_t s = th - mulQ31(th, mulQ31(u, g));
-  int32_t h = kInv.v[kCosTop];
-  for (int k = kCosTop - 2; k >= 2; k -= 2) h = kInv.v[k] - mulQ31(u, h);
-  const int64_t c = (int64_t{1} << 31) - mulQ31(u, h);
+  auto g = static_cast<uint32_t>(kInv.v[kSinTop]);
+  for (int k = kSinTop - 2; k >= 3; k -= 2) g = static_cast<uint32_t>(kInv.v[k]) - mulFracU(u, g);
+  const int64_t s = th - mulQ31(th, static_cast<int32_t>(mulFracU(u, g)));
+  auto h = static_cast<uint32_t>(kInv.v[kCosTop]);
+  for (int k = kCosTop - 2; k >= 2; k -= 2) h = static_cast<uint32_t>(kInv.v[k]) - mulFracU(u, h);
+  const int64_t c = (int64_t{1} << 31) - int64_t{mulFracU(u, h)};
   switch (quadrant) {
     case 0U: return {s, c};
     case 1U: return {c, -s};
@@ -329,8 +343,8 @@ struct Math<Fixed<F>> {
 
   /// tanh(x); exactly +-1 for |x| >= (F + 2) / 2 (9 in Q16.16), where the rounded value is 1.
   /// For |x| < 0.625 (and F <= 20) an odd polynomial, x + x z P(z) with z = x^2 and P of
-  /// degree 4 (the Cephes tanhf coefficients, relative error about 1e-8 there), in Q1.31: no
-  /// division. Above, (1 - e^-2|x|) / (1 + e^-2|x|) with e^-2|x| in Q32 and one exact 64-bit
+  /// degree 4 (the Cephes tanhf coefficients, relative error about 1e-8 there), in Q1.31 with
+  /// z in Q0.32: no division. Above, (1 - e^-2|x|) / (1 + e^-2|x|) with e^-2|x| in Q32 and one exact 64-bit
   /// division by 32-bit ones (fixed_detail::divideWide()).
   /// Bound (Q16.16): |tanh(x) - std::tanh(x)| <= 1 LSB for every input (measured 0.5000 LSB
   /// on every input in [-12, 12]).
@@ -345,14 +359,17 @@ struct Math<Fixed<F>> {
           return static_cast<int32_t>(c < 0.0 ? -static_cast<int64_t>(fixed_detail::constScaled(-c, 31))
                                               : static_cast<int64_t>(fixed_detail::constScaled(c, 31)));
         };
+        using fixed_detail::mulFracS;
         const auto a31 = static_cast<int32_t>(a << (31 - F));  // |x| in Q1.31, < 0.625
-        const int32_t z = mulQ31(a31, a31);
+        // z = x^2 in Q0.32, below 0.391: a non-negative int32, so each Horner step is a
+        // product's high word (mulFracS).
+        const auto z = static_cast<int32_t>((fixed_detail::mulWide(a31, a31) + (int64_t{1} << 29)) >> 30);
         int32_t p = q31(-5.70498872745e-3);
-        p = q31(2.06390887954e-2) + mulQ31(z, p);
-        p = q31(-5.37397155531e-2) + mulQ31(z, p);
-        p = q31(1.33314422036e-1) + mulQ31(z, p);
-        p = q31(-3.33332819422e-1) + mulQ31(z, p);
-        const int32_t t31 = a31 + mulQ31(mulQ31(a31, z), p);  // tanh|x| in Q1.31, >= 0
+        p = q31(2.06390887954e-2) + mulFracS(z, p);
+        p = q31(-5.37397155531e-2) + mulFracS(z, p);
+        p = q31(1.33314422036e-1) + mulFracS(z, p);
+        p = q31(-3.33332819422e-1) + mulFracS(z, p);
+        const int32_t t31 = a31 + mulQ31(mulFracS(z, a31), p);  // tanh|x| in Q1.31, >= 0
         const auto t = static_cast<int32_t>((t31 + (int32_t{1} << (30 - F))) >> (31 - F));
         return T::fromRaw(x.raw() < 0 ? -t : t);
       }

@@ -328,6 +328,12 @@ void checkAgainstWideArithmetic(std::int32_t a, std::int32_t b) {
   LONGS_EQUAL(X::saturate(std::int64_t{a} + b), (x + y).raw());
   LONGS_EQUAL(X::saturate(std::int64_t{a} - b), (x - y).raw());
   LONGS_EQUAL(X::saturate(X::roundShift(std::int64_t{a} * b, F)), (x * y).raw());
+  // A product with a coefficient of another format (Q3.28, and Q.F with itself) rounds and
+  // saturates the same way on the words (Fixed::fromScaled).
+  LONGS_EQUAL(X::saturate(X::roundShift(std::int64_t{a} * b, 28)), auv::mulMixed(x, Fixed<28>::fromRaw(b)).raw());
+  LONGS_EQUAL(X::saturate(X::roundShift(std::int64_t{a} * b, 12)), auv::mulMixed(x, Fixed<12>::fromRaw(b)).raw());
+  LONGS_EQUAL(X::saturate(X::roundShift(std::int64_t{a} * b, 1)), auv::mulMixed(x, Fixed<1>::fromRaw(b)).raw());
+  LONGS_EQUAL(X::saturate(X::roundShift(std::int64_t{a} * b, 32)), X::template fromScaled<32>(std::int64_t{a} * b).raw());
 }
 
 template <int F>

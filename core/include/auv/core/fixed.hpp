@@ -213,18 +213,24 @@ class Fixed {
   /// A Q.2F value p (a product of two raw values, or an exact sum of such products) as Q.F:
   /// rounded to nearest (ties away from zero), saturated; the same as
   /// saturate(roundShift(p, F)) for |p| <= 2^63 - 2^F, on the 64-bit value's words.
-  static constexpr Fixed fromProduct(int64_t p) noexcept {
-    // Ties away from zero: add half an LSB, one less for a negative product (then floor). The
-    // addend as a uint32 (it is in [2^(F-1) - 1, 2^(F-1)]): a 32-bit add with carry into p.
-    const uint32_t half = (uint32_t{1} << (FracBits - 1)) - static_cast<uint32_t>(static_cast<uint64_t>(p) >> 63);
+  static constexpr Fixed fromProduct(int64_t p) noexcept { return fromScaled<FracBits>(p); }
+  /// p / 2^S as Q.F, for 1 <= S <= 32: rounded to nearest (ties away from zero), saturated; the
+  /// same as saturate(roundShift(p, S)) for |p| <= 2^63 - 2^S, on the 64-bit value's words (a
+  /// product with a coefficient of another format, mulMixed(), has S = that format's bits).
+  template <int S>
+  static constexpr Fixed fromScaled(int64_t p) noexcept {
+    static_assert(S >= 1 && S <= 32, "fromScaled: the shift must be in [1, 32]");
+    // Ties away from zero: add half an LSB, one less for a negative p (then floor). The addend
+    // as a uint32 (it is in [2^(S-1) - 1, 2^(S-1)]): a 32-bit add with carry into p.
+    const uint32_t half = (uint32_t{1} << (S - 1)) - static_cast<uint32_t>(static_cast<uint64_t>(p) >> 63);
     const int64_t w = p + int64_t{half};
     const auto hi = static_cast<int32_t>(w >> 32);
-    // w >> F fits 32 bits iff bits 63 .. 31 + F of w are all equal.
+    // w >> S fits 32 bits iff bits 63 .. 31 + S of w are all equal.
     // hi >> 31 is its sign (-1 or 0): an arithmetic shift, which the file's static_assert
     // requires; one compare with a shifted operand on the target.
     // cppcheck-suppress shiftTooManyBitsSigned
-    if (__builtin_expect((hi >> (FracBits - 1)) != (hi >> 31), 0)) return fromRaw(hi < 0 ? kRawMin : kRawMax);
-    return fromRaw(static_cast<int32_t>(static_cast<uint32_t>(static_cast<uint64_t>(w) >> FracBits)));
+    if (__builtin_expect((hi >> (S - 1)) != (hi >> 31), 0)) return fromRaw(hi < 0 ? kRawMin : kRawMax);
+    return fromRaw(static_cast<int32_t>(static_cast<uint32_t>(static_cast<uint64_t>(w) >> S)));
   }
   /// Saturating quotient, rounded to nearest (ties away from zero): error <= 0.5 LSB in range.
   /// Division by zero saturates: x / 0 is max() for x > 0, min() for x < 0, and 0 for x == 0.
@@ -318,8 +324,7 @@ using Q3_28 = Fixed<28>;
 /// h^2/2 = 0.00125 is 82 LSB in Q16.16 (0.1 % representation error) but 335544 LSB in Q3.28.
 template <int F, int G>
 constexpr Fixed<F> mulMixed(Fixed<F> x, Fixed<G> c) noexcept {
-  return Fixed<F>::fromRaw(
-      Fixed<F>::saturate(Fixed<F>::roundShift(fixed_detail::mulWide(x.raw(), c.raw()), G)));
+  return Fixed<F>::template fromScaled<G>(fixed_detail::mulWide(x.raw(), c.raw()));
 }
 
 /// Saturating absolute value: abs(min()) is max(). Found by argument-dependent lookup (Eigen's

@@ -487,7 +487,12 @@ struct Math<Fixed<F>> {
   static constexpr T mulCoef(T x, Coef c) { return mulMixed(x, c); }
   /// k * c rounded once to Q.F, saturating; exact in k for any int32 k.
   static constexpr T mulIntCoef(int32_t k, Coef c) {
-    return T::fromRaw(T::saturate(T::roundShift(int64_t{k} * c.raw(), 28 - F)));
+    const int64_t p = fixed_detail::mulWide(k, c.raw());
+    if constexpr (F == 28) {
+      return T::fromRaw(T::saturate(p));
+    } else {
+      return T::template fromScaled<28 - F>(p);
+    }
   }
   /// 1 / x as a coefficient, rounded to nearest. |x| must be above 1/8: 1 / x must fit Q3.28.
   /// At or below (x = 0 included) a contract violation is reported, and the result saturates to

@@ -70,6 +70,23 @@ TEST(ScalarIo, FixedEqualsTheRoundedQuotientInBothSignsOverEveryResidue) {
   }
 }
 
+// roundClamp() rounds on 32-bit words: the same value as the 64-bit rounding, on every 251st
+// raw value and at both ends of the range, with a clamp wide enough to show the rounding.
+TEST(ScalarIo, FixedRoundClampEqualsThe64BitRounding) {
+  auto reference = [](std::int32_t raw, std::int32_t lo, std::int32_t hi) {
+    const std::int64_t r = Q16_16::roundShift(std::int64_t{raw}, 16);
+    return r < lo ? lo : (r > hi ? hi : static_cast<std::int32_t>(r));
+  };
+  for (std::int64_t raw = INT32_MIN; raw <= INT32_MAX; raw += 251) {
+    const auto r = static_cast<std::int32_t>(raw);
+    CHECK_EQUAL(reference(r, -40000, 40000), IoQ::roundClamp(Q16_16::fromRaw(r), -40000, 40000));
+    CHECK_EQUAL(reference(r, -8192, 8191), IoQ::roundClamp(Q16_16::fromRaw(r), -8192, 8191));
+  }
+  for (const std::int32_t r : {INT32_MIN, INT32_MIN + 1, INT32_MAX, INT32_MAX - 1, -32768, 32768, -32769, 32767}) {
+    CHECK_EQUAL(reference(r, -40000, 40000), IoQ::roundClamp(Q16_16::fromRaw(r), -40000, 40000));
+  }
+}
+
 TEST(ScalarIo, FixedRoundClampClampsAtBothEnds) {
   CHECK_EQUAL(8191, IoQ::roundClamp(Q16_16(9000), -8192, 8191));
   CHECK_EQUAL(-8192, IoQ::roundClamp(Q16_16(-9000), -8192, 8191));

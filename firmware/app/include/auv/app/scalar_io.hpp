@@ -57,9 +57,16 @@ struct ScalarIo<Fixed<F>> {
       return T::fromRaw(T::saturate(q));
     }
   }
+  /// round(x) (ties away from zero) clamped to [lo, hi].
   static std::int32_t roundClamp(T x, std::int32_t lo, std::int32_t hi) {
-    const std::int64_t r = T::roundShift(std::int64_t{x.raw()}, F);
-    return r < lo ? lo : (r > hi ? hi : static_cast<std::int32_t>(r));
+    // On 32-bit words: the integer part (floor) plus the carry of the fraction and half an LSB
+    // (one less for a negative x), so that no sum leaves the int32 range.
+    const std::int32_t raw = x.raw();
+    constexpr std::uint32_t kFracMask = (std::uint32_t{1} << F) - 1U;
+    const std::uint32_t half = (std::uint32_t{1} << (F - 1)) - (static_cast<std::uint32_t>(raw) >> 31);
+    const std::int32_t r =
+        (raw >> F) + static_cast<std::int32_t>(((static_cast<std::uint32_t>(raw) & kFracMask) + half) >> F);
+    return r < lo ? lo : (r > hi ? hi : r);
   }
   static T fromInt(std::int32_t v) { return T(v); }
   /// round(x * scale) clamped to [lo, hi], in 64-bit integers: x * scale may not fit Q.F.

@@ -525,8 +525,11 @@ struct Math<Fixed<F>> {
   static constexpr int64_t powExponent(int64_t l, int32_t ar) {
     const auto l_hi = static_cast<int32_t>(l >> 32);   // |l_hi| <= 32
     const auto l_lo = static_cast<uint32_t>(l);        // [0, 2^32)
-    const int64_t lo = static_cast<int64_t>(uint64_t{static_cast<uint32_t>(ar)} * l_lo) -
-                       (ar < 0 ? static_cast<int64_t>(uint64_t{l_lo} << 32) : int64_t{0});  // ar l_lo
+    // ar l_lo (in [-2^63, 2^63)) as the unsigned product of ar's bits, less 2^32 l_lo for a
+    // negative ar, in modular arithmetic: the signed form of that difference overflowed for
+    // the most negative exponents (a = min(): UBSan).
+    const auto lo = static_cast<int64_t>(uint64_t{static_cast<uint32_t>(ar)} * l_lo -
+                                         (ar < 0 ? uint64_t{l_lo} << 32 : uint64_t{0}));
     return fixed_detail::mulWide(ar, l_hi) * (int64_t{1} << (32 - F)) + T::roundShift(lo, F);
   }
   /// powExponent(l, 2^(F+1) - ar), the exponent of |x|^(2 - a), from ya = powExponent(l, ar),

@@ -320,6 +320,23 @@ TEST(FixedSignedPow, SaturatesForLargeResults) {
   CHECK(std::fabs(M::signedPow(Q(4), Q(-1)).toDouble() - 0.25) <= kLsb);
 }
 
+// Negative exponents are defined too (the header states no bound for them): x^-1 and x^-0.5
+// follow 1/x and 1/sqrt(x) within the positive exponents' bound, on |x| in [1/4, 100].
+TEST(FixedSignedPow, NegativeExponentsFollowThePower) {
+  auv_test::MaxErr e;
+  for (const double a_d : {-1.0, -0.5, -15.0 / 13.0}) {
+    const Q a = Q::fromDouble(a_d);
+    sweep(kOne / 4, 100 * kOne, 13, [&](int32_t r) {
+      const double ref = std::pow(val(r), a.toDouble());
+      const double err = errLsb(M::signedPow(Q::fromRaw(r), a), ref);
+      e.add(err, val(r));
+      CHECK(err <= 1.0 + 2e-9 * ref / kLsb);
+      CHECK(M::signedPow(Q::fromRaw(-r), a) == -M::signedPow(Q::fromRaw(r), a));
+    });
+  }
+  e.print("signedPow, a = -1, -0.5, -15/13, |x| in [1/4, 100]");
+}
+
 TEST(FixedSignedPow, PairIsBitIdenticalToTwoCalls) {
   // The NTSM law takes sgn(x)|x|^lambda and sgn(x)|x|^(2 - lambda) from one signedPowPair.
   for (const double a_d : kExponents) {

@@ -324,7 +324,8 @@ struct Math<Fixed<F>> {
   /// every input in [-2 pi, 2 pi], 0.5014 on every 7th to +-100 rad and every 4099th to +-32768
   /// rad: the result is the correctly rounded value except within 2e-3 LSB of a tie; 0.5001 and
   /// 1e-4 with the series to theta^11 and theta^12 that every format used before).
-  /// Cost: two 64-bit multiplies for the reduction, 6 Q1.31 multiplies in Q16.16 (sinCos: 10).
+  /// Cost: a 64-bit multiply and a SMULL for the reduction, 6 Q1.31 multiplies in Q16.16
+  /// (sinCos: 10).
   static constexpr T sin(T x) {
     return T::fromRaw(toF(fixed_detail::sinCos<F>(x.raw()).sin));
   }

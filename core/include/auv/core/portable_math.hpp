@@ -64,6 +64,11 @@ inline float fabs(float x) { return fromBits(bitsOf(x) & 0x7FFFFFFFu); }
 
 inline bool isFinite(float x) { return (bitsOf(x) & 0x7F800000u) != 0x7F800000u; }
 
+/// The bits of |x|. For every non-NaN x they order as |x| does (IEEE 754's binary order); a NaN's
+/// are above +inf's. So |x| < c for a positive float c is one integer compare (on the M4F, a
+/// float compare is a VCMP and a VMRS, and its constant a load).
+inline std::uint32_t magnitudeBits(float x) { return bitsOf(x) & 0x7FFFFFFFu; }
+
 /// x rounded to the nearest integer (ties to even), as a float; exact for every finite x.
 /// Adding and subtracting 1.5 * 2^23 rounds in the FPU's default mode; |x| >= 2^23 is already
 /// an integer.
@@ -83,16 +88,19 @@ inline float pow2i(std::int32_t n) {
 /// Below 2^-14 the correction terms are under half an ulp of the result (sin r rounds to r, cos r
 /// to 1), and for |r| below about 3e-10 they would underflow and raise FE_UNDERFLOW: returned
 /// directly.
-inline constexpr float kTinyAngle = 6.103515625e-05f;  // 2^-14
+inline constexpr std::uint32_t kTinyAngleBits = 0x38800000u;  // 2^-14
+
+/// |r| < 2^-14 (false for a NaN).
+inline bool isTinyAngle(float r) { return magnitudeBits(r) < kTinyAngleBits; }
 
 inline float sinPoly(float r) {
-  if (r < kTinyAngle && r > -kTinyAngle) return r;
+  if (isTinyAngle(r)) return r;
   const float z = r * r;
   return ((-1.9515295891e-4f * z + 8.3321608736e-3f) * z - 1.6666654611e-1f) * z * r + r;
 }
 
 inline float cosPoly(float r) {
-  if (r < kTinyAngle && r > -kTinyAngle) return 1.0f;
+  if (isTinyAngle(r)) return 1.0f;
   const float z = r * r;
   return ((2.443315711809948e-5f * z - 1.388731625493765e-3f) * z + 4.166664568298827e-2f) * z * z -
          0.5f * z + 1.0f;
@@ -109,7 +117,7 @@ inline float reduceHalfPi(float x, std::uint32_t& quadrant) {
   constexpr float kC3 = 7.54978995489188216e-8f;
   constexpr float kLimit = 0.785398163397448309616f + 0.03125f;
   constexpr float kShift = 12582912.0f;  // 1.5 * 2^23
-  if (fabs(x) < 8192.0f) {
+  if (magnitudeBits(x) < 0x46000000u) {  // |x| < 8192 = 2^13
     // Every heading, pitch and helix phase a mission has: k fits an int (its low bits are the
     // quadrant) and |r| <= pi/4 + 2^-11, inside the clamp below. The same bits as the general path.
     const float k = (x * kTwoOverPi + kShift) - kShift;
@@ -192,7 +200,7 @@ inline float log2Normal(std::uint32_t u, std::int32_t e0) {
 /// sin(x), radians. See the file comment for the error bound.
 inline float sin(float x) {
   if (!detail::isFinite(x)) return std::numeric_limits<float>::quiet_NaN();
-  if (x < detail::kTinyAngle && x > -detail::kTinyAngle) return x;  // also keeps subnormals exact
+  if (detail::isTinyAngle(x)) return x;  // also keeps subnormals exact
   std::uint32_t q = 0;
   const float r = detail::reduceHalfPi(x, q);
   const float v = (q & 1u) != 0u ? detail::cosPoly(r) : detail::sinPoly(r);
@@ -202,7 +210,7 @@ inline float sin(float x) {
 /// cos(x), radians. See the file comment for the error bound.
 inline float cos(float x) {
   if (!detail::isFinite(x)) return std::numeric_limits<float>::quiet_NaN();
-  if (x < detail::kTinyAngle && x > -detail::kTinyAngle) return 1.0f;
+  if (detail::isTinyAngle(x)) return 1.0f;
   std::uint32_t q = 0;
   const float r = detail::reduceHalfPi(x, q);
   const float v = (q & 1u) != 0u ? detail::sinPoly(r) : detail::cosPoly(r);
@@ -216,7 +224,7 @@ inline void sinCos(float x, float& s, float& c) {
     c = s;
     return;
   }
-  if (x < detail::kTinyAngle && x > -detail::kTinyAngle) {
+  if (detail::isTinyAngle(x)) {
     s = x;
     c = 1.0f;
     return;
@@ -274,21 +282,25 @@ inline float log2(float x) {
 
 /// tanh(x). See the file comment.
 inline float tanh(float x) {
-  if (x != x) return x;
-  const float ax = detail::fabs(x);
-  if (ax >= 9.0f) return x > 0.0f ? 1.0f : -1.0f;
-  if (ax < 0.625f) {
+  // The range tests on |x|'s bits (magnitudeBits): one integer compare each.
+  const std::uint32_t u = detail::magnitudeBits(x);
+  const std::uint32_t sign = detail::bitsOf(x) & 0x80000000u;
+  if (u < 0x3F200000u) {  // |x| < 0.625
     const float z = x * x;
     return ((((-5.70498872745e-3f * z + 2.06390887954e-2f) * z - 5.37397155531e-2f) * z +
              1.33314422036e-1f) * z - 3.33332819422e-1f) * z * x + x;
+  }
+  if (u >= 0x41100000u) {                // |x| >= 9, infinite or NaN
+    if (u > 0x7F800000u) return x;       // NaN
+    return detail::fromBits(sign | 0x3F800000u);  // +-1
   }
   // e^(2|x|) = 2^y with y = 2|x| log2(e) in [1.8, 26): inside exp2Mantissa's range and far
   // from overflow, so none of exp()'s checks.
   constexpr float kTwoLog2e = 2.88539008177792681f;
   std::int32_t q = 0;
-  const float e2x = detail::exp2Mantissa(ax * kTwoLog2e, q) * detail::pow2i(q);
-  const float t = 1.0f - 2.0f / (e2x + 1.0f);
-  return x > 0.0f ? t : -t;
+  const float e2x = detail::exp2Mantissa(detail::fromBits(u) * kTwoLog2e, q) * detail::pow2i(q);
+  const float t = 1.0f - 2.0f / (e2x + 1.0f);  // in (0.76, 1]: its sign bit is clear
+  return detail::fromBits(detail::bitsOf(t) | sign);
 }
 
 /// sgn(x) |x|^a for a in (0, 2); exactly 0 at x = 0. See the file comment.

@@ -21,6 +21,8 @@
 #     RAM = data + bss, including the 16 KiB main stack reserve);
 #   - sizeof(TrackingController<T>), sizeof(ControlTask<T>) and sizeof(TaskStore<T>) as the
 #     images print them;
+#   - the recorded case part by part beside issue 10's "today" and "floor" columns, for
+#     m4f-float and m3-q16.16 (a profiling run each; tools/insn-profile.py --parts);
 #   - build/host/sim_host/auv-bench: host wall-clock ns per step (its own tables, appended).
 # Instruction counts are deterministic (QEMU TCG plugin, no wall clock); host ns are wall clock.
 # --no-build uses the images as they are; --no-host skips auv-bench.
@@ -147,6 +149,17 @@ print("|---|---|---|---|---|")
 for r in rows:
     print("| %s | %s | %s | %s | %s |" % r)
 EOF
+
+for entry in "build/m4f/firmware/bench/auv-bench.elf an386 m4f M4F float" \
+             "build/m3/firmware/bench/auv-bench.elf an385 m3 M3 Q16.16"; do
+  read -r img board target title <<<"$entry"
+  tools/run-qemu.sh --board "$board" "$img" --timeout 120 --insn-count --insn-profile "$work/$target.profile" \
+    --profile-intervals 1:2001 >/dev/null 2>&1
+  echo
+  echo "The recorded case part by part, $title, instructions per step (tools/insn-profile.py --parts):"
+  echo
+  tools/insn-profile.py "$img" "$work/$target.profile" --per 2001 --parts "$target"
+done
 
 if [[ $host -eq 1 ]]; then
   echo

@@ -54,11 +54,11 @@ add_test(NAME target.selftest_m3_fixed_matches_host
   COMMAND ${_chk} selftest an385 ${_m3}/selftest/auv-selftest.elf
           $<TARGET_FILE:auv-selftest-host-fixed> ${_work}/selftest_m3)
 add_test(NAME target.bench_m4f_float
-  COMMAND ${_chk} bench an386 ${_m4f}/bench/auv-bench.elf ${_work}/bench_m4f)
+  COMMAND ${_chk} bench an386 ${_m4f}/bench/auv-bench.elf ${_work}/bench_m4f m4f)
 add_test(NAME target.bench_m4f_float_libm
   COMMAND ${_chk} bench an386 ${_m4f}/bench/auv-bench-libm.elf ${_work}/bench_m4f_libm)
 add_test(NAME target.bench_m3_fixed
-  COMMAND ${_chk} bench an385 ${_m3}/bench/auv-bench.elf ${_work}/bench_m3)
+  COMMAND ${_chk} bench an385 ${_m3}/bench/auv-bench.elf ${_work}/bench_m3 m3)
 set_tests_properties(target.selftest_m4f_float_matches_host target.bench_m4f_float
   target.bench_m4f_float_libm PROPERTIES FIXTURES_REQUIRED target_m4f)
 set_tests_properties(target.selftest_m3_fixed_matches_host target.bench_m3_fixed PROPERTIES

@@ -14,7 +14,7 @@ covers are listed as "?".
 
 --parts folds the bench's recorded case (step.sequence, intervals 1..2001 of firmware/bench: the
 frame that completes a sample through the three ThrCmd frames pushed) into the parts of issue
-10's table instead (tools/step_parts.py says how), as a markdown table beside the issue's
+10's table instead (tools/lib/step_parts.py says how), as a markdown table beside the issue's
 "today" and "floor" columns for that target (none: without them). --max-unattributed N exits 1
 if more than N instructions per step belong to no part (a renamed function that no pattern
 names any more); --verbose lists on stderr the functions behind each part. Exit 2 on bad input.
@@ -25,7 +25,7 @@ import os
 import subprocess
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "lib"))
 import step_parts  # noqa: E402
 
 

@@ -98,6 +98,7 @@ struct SampleDecision {
   std::uint32_t gap_periods = 0;      ///< steps since the last sample acted on (kFresh; 0 first)
   std::uint16_t latency_periods = 0;  ///< kc(now) - step, saturating (kFresh, kLate)
   bool first = false;                 ///< the first sample since start (kFresh)
+  std::uint32_t clock_step = 0;       ///< kc(now) at the classification (accept() reads it)
 };
 
 class SampleFreshness {
@@ -156,8 +157,9 @@ class SampleFreshness {
       return d;
     }
     const std::uint32_t kc = clockStep(now_us);
+    d.clock_step = kc;
     const auto ahead = static_cast<std::uint16_t>(index - last_index_);
-    if (ahead != 0U && ahead <= aheadAllowed(now_us)) {
+    if (ahead != 0U && ahead <= aheadAllowedAt(kc)) {
       d.step = last_step_ + ahead;
       d.ref_step = d.step < kc ? d.step : kc;
       d.gap_periods = ahead;
@@ -187,14 +189,16 @@ class SampleFreshness {
     return d;
   }
 
-  /// Records that the sample classified as d (kFresh or kRestarted) was acted on.
+  /// Records that the sample classified as d (kFresh or kRestarted) was acted on. now_us is
+  /// the instant d was classified at (classify()'s now_us): d carries the clock step read then,
+  /// so the clock is not read twice for one sample.
   void accept(std::uint16_t index, const SampleDecision& d, std::uint64_t now_us) {
     if (d.first) {
       synced_ = true;
       epoch_us_ = now_us;
       epoch_step_ = 0;
     } else if (d.verdict == SampleVerdict::kFresh) {
-      const std::uint32_t kc = clockStep(now_us);
+      const std::uint32_t kc = d.clock_step;
       if (since_rebase_ < kDriftSamples) ++since_rebase_;
       if (d.step > kc) {
         if (since_rebase_ >= kDriftSamples) {
@@ -235,10 +239,12 @@ class SampleFreshness {
   }
 
   /// Largest index step a consistent sample may have now (rule 2), at most 32767.
-  std::uint32_t aheadAllowed(std::uint64_t now_us) const {
-    const std::uint32_t kc = clockStep(now_us) + 1U;
-    if (kc <= last_step_) return 0U;
-    const std::uint32_t limit = kc - last_step_;
+  std::uint32_t aheadAllowed(std::uint64_t now_us) const { return aheadAllowedAt(clockStep(now_us)); }
+  /// The same at clock step kc.
+  std::uint32_t aheadAllowedAt(std::uint32_t kc) const {
+    const std::uint32_t next = kc + 1U;
+    if (next <= last_step_) return 0U;
+    const std::uint32_t limit = next - last_step_;
     return limit > 32767U ? 32767U : limit;
   }
 

@@ -354,6 +354,26 @@ TEST(FreshnessEdges, TheIndexWindowEndsOnePeriodAheadOfTheClock) {
   CHECK(f.classify(7, now).verdict == app::SampleVerdict::kStale);
 }
 
+// Rule 3, both ways: a sender whose clock runs 0.5 % fast or slow against ours (one period in
+// 200 samples) is followed for 2000 samples, every one fresh, by moving the epoch one period
+// back or on; the reference step never runs ahead of the clock, nor more than a period behind
+// the sample. Without the epoch's moves the fast sender would leave the index window after
+// some 300 samples and the slow one would be late from some 200 on.
+TEST(FreshnessEdges, ASenderWhoseClockDriftsIsFollowedByMovingTheEpoch) {
+  for (const double rate : {0.995, 1.005}) {  // the sender's period, in ours
+    app::SampleFreshness f(c);
+    for (std::uint32_t k = 0; k < 2000; ++k) {
+      const auto now = static_cast<std::uint64_t>(static_cast<double>(k) * rate * static_cast<double>(h));
+      const auto index = static_cast<std::uint16_t>(k);
+      const app::SampleDecision d = f.classify(index, now);
+      CHECK_TEXT(d.verdict == app::SampleVerdict::kFresh, k == 0 ? "first" : "drifting sender dropped");
+      CHECK(d.ref_step <= f.clockStep(now));
+      CHECK(d.ref_step + 1U >= d.step);
+      f.accept(index, d, now);
+    }
+  }
+}
+
 // Rule 4: before the timeout, samples that do not fit the old epoch are stale, however many
 // come in sequence; no restart is pending.
 TEST(FreshnessEdges, NoRestartCandidateBeforeTheTimeout) {

@@ -177,12 +177,7 @@ class ControlTask {
     if (!config_valid_) return false;
     std::uint16_t base = 0;
     std::uint16_t ahead = 0;
-    // One clock reading for the window and the classification: nothing in between acts on a
-    // sample (a frozen source's failsafe does not touch the freshness state).
-    const bool flying = sup_.flying();
-    SampleFreshness::ClockReading clock;
-    if (flying) clock = fresh_.read(now_us);
-    if (flying && fresh_.indexWindow(clock, base, ahead)) {
+    if (sup_.flying() && fresh_.indexWindow(now_us, base, ahead)) {
       assembler_.setIndexWindow(base, ahead);
     } else {
       assembler_.clearIndexWindow();
@@ -194,14 +189,14 @@ class ControlTask {
     }
     proto::NavSampleRaw s;
     if (!assembler_.popSample(s)) return false;
-    if (!flying) {
+    if (!sup_.flying()) {
       // Kept for the pre-arm check and for the first step at arming.
       pending_ = s;
       pending_us_ = now_us;
       have_pending_ = true;
       return false;
     }
-    const SampleDecision d = fresh_.classify(s.sample_index, clock);
+    const SampleDecision d = fresh_.classify(s.sample_index, now_us);
     if (cfg_.reject_frozen_data && !d.first && sameValues(s, last_raw_) &&
         (d.verdict == SampleVerdict::kFresh || d.verdict == SampleVerdict::kLate)) {
       saturatingAdd(health_.frozen_samples, 1U);

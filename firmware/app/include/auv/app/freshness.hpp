@@ -141,42 +141,22 @@ class SampleFreshness {
   /// base = the last index acted on, max_ahead = the steps the clock allows. False when any
   /// index must be assembled: before the first sample and during an outage (rule 4).
   bool indexWindow(std::uint64_t now_us, std::uint16_t& base, std::uint16_t& max_ahead) const {
-    return indexWindow(read(now_us), base, max_ahead);
-  }
-
-  /// What the rules read from the clock at one instant: kc(now) and the whole periods since the
-  /// last sample acted on. A frame's handler reads the clock once (read()) and passes the
-  /// reading to indexWindow() and classify(); the figures are the same as theirs from now_us.
-  /// A reading is valid until the next accept(), reset() or reconfigure().
-  struct ClockReading {
-    std::uint32_t clock_step = 0;          ///< clockStep(now_us)
-    std::uint32_t periods_since_last = 0;  ///< periodsSinceLast(now_us)
-  };
-  ClockReading read(std::uint64_t now_us) const {
-    return ClockReading{clockStep(now_us), periodsSinceLast(now_us)};
-  }
-
-  /// indexWindow() at a reading.
-  bool indexWindow(const ClockReading& r, std::uint16_t& base, std::uint16_t& max_ahead) const {
-    if (!synced_ || r.periods_since_last >= c_.timeout_periods) return false;
+    if (!synced_ || timedOut(now_us)) return false;
     base = last_index_;
-    max_ahead = static_cast<std::uint16_t>(aheadAllowedAt(r.clock_step));
+    max_ahead = static_cast<std::uint16_t>(aheadAllowed(now_us));
     return true;
   }
 
   /// Classifies a complete sample. Changes only the restart-candidate state; call accept() to
   /// act on a kFresh or kRestarted sample.
-  SampleDecision classify(std::uint16_t index, std::uint64_t now_us) { return classify(index, read(now_us)); }
-
-  /// classify() at a reading.
-  SampleDecision classify(std::uint16_t index, const ClockReading& r) {
+  SampleDecision classify(std::uint16_t index, std::uint64_t now_us) {
     SampleDecision d;
     if (!synced_) {
       d.verdict = SampleVerdict::kFresh;
       d.first = true;
       return d;
     }
-    const std::uint32_t kc = r.clock_step;
+    const std::uint32_t kc = clockStep(now_us);
     d.clock_step = kc;
     const auto ahead = static_cast<std::uint16_t>(index - last_index_);
     if (ahead != 0U && ahead <= aheadAllowedAt(kc)) {
@@ -188,7 +168,7 @@ class SampleFreshness {
       d.verdict = lat > c_.max_latency_periods ? SampleVerdict::kLate : SampleVerdict::kFresh;
       return d;
     }
-    if (r.periods_since_last < c_.timeout_periods) return d;  // kStale: not timed out
+    if (!timedOut(now_us)) return d;  // kStale
     if (have_candidate_ && index == static_cast<std::uint16_t>(candidate_index_ + 1U) &&
         kc > candidate_step_) {
       ++candidates_;
@@ -258,7 +238,9 @@ class SampleFreshness {
     return static_cast<std::uint32_t>(dt_us / c_.period_us);
   }
 
-  /// Largest index step a consistent sample may have at clock step kc (rule 2), at most 32767.
+  /// Largest index step a consistent sample may have now (rule 2), at most 32767.
+  std::uint32_t aheadAllowed(std::uint64_t now_us) const { return aheadAllowedAt(clockStep(now_us)); }
+  /// The same at clock step kc.
   std::uint32_t aheadAllowedAt(std::uint32_t kc) const {
     const std::uint32_t next = kc + 1U;
     if (next <= last_step_) return 0U;

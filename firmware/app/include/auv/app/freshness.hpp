@@ -91,13 +91,14 @@ enum class SampleVerdict : std::uint8_t {
   kRestarted        ///< the K-th sample of a restarted sender: act on it at step()
 };
 
+/// (The small fields first: 20 bytes with no padding, on the step's stack.)
 struct SampleDecision {
   SampleVerdict verdict = SampleVerdict::kStale;
+  bool first = false;                 ///< the first sample since start (kFresh)
+  std::uint16_t latency_periods = 0;  ///< kc(now) - step, saturating (kFresh, kLate)
   std::uint32_t step = 0;             ///< index step: last acted on + index difference
   std::uint32_t ref_step = 0;         ///< reference step, min(step, kc(now)) (kFresh, kRestarted)
   std::uint32_t gap_periods = 0;      ///< steps since the last sample acted on (kFresh; 0 first)
-  std::uint16_t latency_periods = 0;  ///< kc(now) - step, saturating (kFresh, kLate)
-  bool first = false;                 ///< the first sample since start (kFresh)
   std::uint32_t clock_step = 0;       ///< kc(now) at the classification (accept() reads it)
 };
 

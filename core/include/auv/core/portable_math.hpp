@@ -37,7 +37,7 @@
 //   signedPowComplement  |x|^(2-a): relative <= 5e-7 + 1.2e-7 max(a, 2-a) |log2|x||.
 // None of the functions raises an IEEE exception flag other than inexact, for any argument:
 // infinities, zeros and NaNs are returned by construction, not produced by overflow, underflow
-// or invalid operations, and NaN is tested with != before any ordered comparison.
+// or invalid operations, and NaN is tested (with != or on its bits) before any ordered comparison.
 #pragma once
 
 #include <cstdint>
@@ -299,7 +299,7 @@ inline float tanh(float x) {
   constexpr float kTwoLog2e = 2.88539008177792681f;
   std::int32_t q = 0;
   const float e2x = detail::exp2Mantissa(detail::fromBits(u) * kTwoLog2e, q) * detail::pow2i(q);
-  const float t = 1.0f - 2.0f / (e2x + 1.0f);  // in (0.76, 1]: its sign bit is clear
+  const float t = 1.0f - 2.0f / (e2x + 1.0f);  // in [0.55, 1]: its sign bit is clear
   return detail::fromBits(detail::bitsOf(t) | sign);
 }
 

@@ -18,12 +18,11 @@ import subprocess
 # regular expression searched in a demangled function name of the inline chain.
 PARTS = [
     ("receive of the completing frame (E2E, decode, assembly)",
-     [r"SensorSampleAssembler", r"e2e::check", r"NavDecoder", r"::onFrame\b", r"Replay<.*>::feed",
-      r"::decode"]),
+     [r"SensorSampleAssembler", r"e2e::check", r"::onFrame\b", r"Replay<.*>::feed"]),
     ("sample acceptance (freshness, supervision)",
      [r"SampleFreshness", r"Supervisor::", r"::sameValues", r"::noteLatency"]),
     ("helix reference (sin/cos)",
-     [r"HelixTrajectory", r"ReferenceGenerator", r"::referenceAt", r"MissionRunner", r"ReferenceSample"]),
+     [r"HelixTrajectory", r"MissionTrajectory", r"::referenceAt", r"ReferenceSample"]),
     ("LESO x 5 and the heading unwrap", [r"LesoState", r"Leso<", r"HeadingUnwrapper", r"::estimate\b"]),
     ("NTSM law x 5", [r"NtsmLaw", r"LadrcLaw", r"PidLaw"]),
     ("attitude and B^-1", [r"makeAttitude", r"thrustFromVirtual"]),

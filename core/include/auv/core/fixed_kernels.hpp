@@ -4,11 +4,12 @@
 // series, the integer square root. Include fixed_math.hpp, not this file: these are its
 // building blocks, and their callers there state the public bounds.
 //
-// Contract: every function is constexpr and noexcept, integer only (no floating-point operation
-// at run time: the double arithmetic here builds tables and constants at compile time only),
-// and total on the domain its comment states; a caller outside that domain gets a defined but
-// meaningless value (the callers in fixed_math.hpp never leave it). Each comment states the
-// error of the result in its own format.
+// Contract: every function is constexpr and noexcept and integer only (no floating-point
+// operation at run time: the double arithmetic here builds tables and constants at compile time
+// only). Each one is defined on the domain its comment states, and the comment gives the error
+// of the result in its own format. Outside that domain nothing is promised: log2Q32(0), for one,
+// counts the leading zeros of 0, which is undefined. The callers in fixed_math.hpp never leave
+// the domain.
 #pragma once
 
 #include <cstdint>

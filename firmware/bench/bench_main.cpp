@@ -36,6 +36,8 @@
 //   tc.update           TrackingController::update alone (reference precomputed)
 //   tc.nonfinite        update() with a NaN measurement (float only; not reachable from the
 //                       bus, whose fields are integers)
+//   bus.transfer        the in-memory bus carrying one step's three ThrCmd frames to the plant
+//                       (replay.hpp): the wire's work, which the step cases leave out
 //   empty               an empty interval: the markers' own cost, included in every count
 // Exit 0 when every step produced its command set.
 //
@@ -106,6 +108,21 @@ void measuredStep(const char* name, proto::NavSampleRaw s) {
   g_now_us += Replay<Scalar>::kPeriodUs;
 }
 
+/// One sample through the task, the bus's transfer of what the task sent measured, as series
+/// `name`.
+void measuredTransfer(const char* name, proto::NavSampleRaw s) {
+  s.sample_index = g_index;
+  proto::ThrusterCommandRaw cmd;
+  const std::uint32_t first = g_intervals;
+  if (!g_replay.step(s, g_now_us, cmd, NoMark{}, Mark{})) {
+    Line().str("bench: FAILED: no command set in ").str(name).end();
+    g_ok = false;
+  }
+  series(name, first, 1, g_intervals - first);
+  ++g_index;
+  g_now_us += Replay<Scalar>::kPeriodUs;
+}
+
 void measuredTick(const char* name) {
   proto::ThrusterCommandRaw cmd;
   const std::uint32_t first = g_intervals;
@@ -144,6 +161,7 @@ void taskCases() {
   measuredStep("step.saturation", s);
   s = lastRecorded();
   measuredStep("step.recover", s);
+  measuredTransfer("bus.transfer", lastRecorded());
   s.x = proto::kPositionRawMax;
   s.y = proto::kPositionRawMax;
   s.z = proto::kDepthRawMax;

@@ -71,7 +71,8 @@ bool pass(Replay<Scalar>& replay, const char* tag, const char* digest_name, Line
     proto::ThrusterCommandRaw cmd;
     const std::uint64_t now_us = static_cast<std::uint64_t>(k) * Replay<Scalar>::kPeriodUs;
     if (!replay.step(recordedSample(k), now_us, cmd)) {
-      line.str("auv-selftest: FAILED: no command set for sample ").dec(static_cast<std::uint32_t>(k)).end();
+      line.str("auv-selftest: FAILED: no command set for sample ").dec(static_cast<std::uint32_t>(k))
+          .str(" (frames the bus refused: ").dec(replay.task().txFailures()).str(")").end();
       return false;
     }
     ++steps;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // The in-memory bus through ICanBus: delivery, filters, overflow, deadlines, invalid frames,
-// back-pressure, and the protocol end to end between two endpoints on virtual time.
+// back-pressure, and the protocol end to end between two endpoints on virtual time; the bus with
+// transmit FIFOs, whose frames wait for transfer().
 #include <cstdint>
 
 #include "auv/core/protocol.hpp"
@@ -176,4 +177,89 @@ TEST(MemoryCanBus, NavigationSamplesCrossTheBusIntoTheAssembler) {
   }
   UNSIGNED_LONGS_EQUAL(0, b().stats().rx_dropped);
   CHECK(c().stats().rx_dropped > 0);
+}
+
+// The bus with transmit FIFOs (the benchmark's): push() fills the sender's FIFO, transfer()
+// carries the frames.
+TEST_GROUP(MemoryCanBusWithTxFifo) {
+  ManualClock clock{1000};
+  MemoryCanBus<3, 4, 2> bus{&clock};
+  ICanBus& a() { return bus.endpoint(0); }
+  ICanBus& b() { return bus.endpoint(1); }
+  ICanBus& c() { return bus.endpoint(2); }
+};
+
+TEST(MemoryCanBusWithTxFifo, APushedFrameWaitsInTheSendersFifoUntilTransfer) {
+  CHECK(PushResult::Accepted == a().push(kFar, frame(0x100, 7)));
+  UNSIGNED_LONGS_EQUAL(1, bus.endpoint(0).pendingTx());
+  UNSIGNED_LONGS_EQUAL(1, a().stats().tx_frames);
+  CanFrame got;
+  CHECK_FALSE(b().waitReadable(0));
+  CHECK(PopResult::Empty == b().pop(got));
+  clock.advanceUs(40);
+  bus.transfer();
+  UNSIGNED_LONGS_EQUAL(0, bus.endpoint(0).pendingTx());
+  CHECK(PopResult::Received == b().pop(got));
+  UNSIGNED_LONGS_EQUAL(0x100, got.id);
+  BYTES_EQUAL(7, got.data[0]);
+  UNSIGNED_LONGS_EQUAL(1040, got.timestamp_us);  // the clock when the wire carried it
+  CHECK(PopResult::Received == c().pop(got));
+  CHECK(PopResult::Empty == a().pop(got));
+  bus.transfer();  // nothing left to carry
+  CHECK(PopResult::Empty == b().pop(got));
+}
+
+TEST(MemoryCanBusWithTxFifo, AFullFifoRefusesThePushUntilTheWireHasCarriedIt) {
+  CHECK(PushResult::Accepted == a().push(kFar, frame(0x101)));
+  CHECK(a().waitWritable(kFar));
+  CHECK(PushResult::Accepted == a().push(kFar, frame(0x102)));
+  CHECK_FALSE(a().waitWritable(kFar));
+  CHECK(PushResult::WouldBlock == a().push(kFar, frame(0x103)));
+  UNSIGNED_LONGS_EQUAL(1, a().stats().tx_would_block);
+  UNSIGNED_LONGS_EQUAL(2, a().stats().tx_frames);
+  CHECK(b().waitWritable(kFar));  // each endpoint has its own FIFO
+  bus.transfer();
+  CHECK(a().waitWritable(kFar));
+  CHECK(PushResult::Accepted == a().push(kFar, frame(0x104)));
+  bus.transfer();
+  CanFrame got;
+  const std::uint32_t want[] = {0x101, 0x102, 0x104};
+  for (std::uint32_t id : want) {
+    CHECK(PopResult::Received == b().pop(got));
+    UNSIGNED_LONGS_EQUAL(id, got.id);
+  }
+  CHECK(PopResult::Empty == b().pop(got));
+}
+
+TEST(MemoryCanBusWithTxFifo, TheWireCarriesEndpointByEndpointInPushOrderThroughTheFilters) {
+  const CanFilter f{0x200, 0x700, false};
+  CHECK(FilterResult::Ok == c().setFilters(&f, 1));
+  CHECK(PushResult::Accepted == b().push(kFar, frame(0x201)));
+  CHECK(PushResult::Accepted == a().push(kFar, frame(0x202)));
+  CHECK(PushResult::Accepted == a().push(kFar, frame(0x103)));
+  bus.transfer();
+  CanFrame got;
+  CHECK(PopResult::Received == c().pop(got));
+  UNSIGNED_LONGS_EQUAL(0x202, got.id);  // endpoint 0's frames first
+  CHECK(PopResult::Received == c().pop(got));
+  UNSIGNED_LONGS_EQUAL(0x201, got.id);
+  CHECK(PopResult::Empty == c().pop(got));  // 0x103 filtered out
+  CHECK(PopResult::Received == b().pop(got));
+  UNSIGNED_LONGS_EQUAL(0x202, got.id);
+  CHECK(PopResult::Received == b().pop(got));
+  UNSIGNED_LONGS_EQUAL(0x103, got.id);
+  CHECK(PopResult::Received == a().pop(got));
+  UNSIGNED_LONGS_EQUAL(0x201, got.id);
+}
+
+TEST(MemoryCanBusWithTxFifo, DeadlinesInvalidFramesAndABlockedTransmitterAreCheckedAtPush) {
+  CHECK(PushResult::DeadlinePassed == a().push(999, frame(0x100)));
+  CanFrame bad = frame(0x100);
+  bad.len = 9;
+  CHECK(PushResult::InvalidFrame == a().push(kFar, bad));
+  bus.endpoint(0).setTxBlocked(true);
+  CHECK(PushResult::WouldBlock == a().push(kFar, frame(0x100)));
+  CHECK_FALSE(a().waitWritable(kFar));
+  UNSIGNED_LONGS_EQUAL(0, bus.endpoint(0).pendingTx());
+  UNSIGNED_LONGS_EQUAL(0, a().stats().tx_frames);
 }

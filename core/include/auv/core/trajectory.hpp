@@ -85,7 +85,9 @@ class HelixTrajectory final : public ITrajectory<T> {
   const HelixParams<T>& params() const { return p_; }
 
  private:
-  ReferenceSample<T> at(T wt, T dz, T dpsi) const {
+  // Out of line: inlined into the firmware's step (where GCC 12 chose to once the step grew
+  // smaller) it cost the M4F 12 instructions more a step, from the step's register pressure.
+  [[gnu::noinline]] ReferenceSample<T> at(T wt, T dz, T dpsi) const {
     T s{}, c{};
     M::sinCos(wt, s, c);
     ReferenceSample<T> out;

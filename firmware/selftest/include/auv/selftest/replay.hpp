@@ -5,6 +5,11 @@
 // ThrCmd frames back, which a ThrusterCommandAssembler on endpoint 0 decodes. This is the one
 // path from sensor frame to thruster frame that runs on the MCU.
 //
+// The bus has transmit FIFOs (hal::MemoryCanBus's kTxDepth): the task's push() fills its FIFO,
+// as it would fill a CAN controller's mailboxes, and the replay carries the frames
+// (Bus::transfer(), the wire's work) after the task returns. The measured step is then the MCU's
+// work alone; the bench measures the transfer on its own (case bus.transfer).
+//
 // Used by the self-test images (digest of every command set, compared with the host) and by the
 // benchmark images (instruction count of each step). No heap; the object is large (the task
 // holds the controller, the allocator and the bus rings): give it static storage.
@@ -15,6 +20,7 @@
 
 #include "auv/app/control_task.hpp"
 #include "auv/core/protocol.hpp"
+#include "auv/core/telemetry.hpp"
 #include "auv/hal/memory_can.hpp"
 
 namespace auv::selftest {
@@ -28,7 +34,14 @@ struct NoMark {
 template <class T>
 class Replay {
  public:
-  using Bus = hal::MemoryCanBus<2, 8>;
+  /// Transmit FIFO depth: every frame the task can send between two transfers, i.e. in one
+  /// onTick (a command set, a mission acknowledgement, CtrlStatus, CtrlErrors, CtrlArm and a
+  /// telemetry set). A frame it cannot hold counts in the task's txFailures(), and step() and
+  /// tick() then report failure.
+  static constexpr std::size_t kTxDepth = 32;
+  static_assert(kTxDepth >= proto::kThrusterFrameMax + 4U + proto::tlm::kFrameCount,
+                "the transmit FIFO must hold one period's frames");
+  using Bus = hal::MemoryCanBus<2, 8, kTxDepth>;
   static constexpr std::uint64_t kPeriodUs = app::AppDefaults::kPeriodUs;
 
   /// The paper's controller (NTSM-ADRDC) on the default vehicle.
@@ -42,16 +55,19 @@ class Replay {
   [[nodiscard]] bool start() { return task_.start(0); }
 
   /// Sends `sample` at now_us and lets the task run; `mark.begin()` / `mark.end()` bracket the
-  /// task's handling of the frame that completes the sample (the control step). Then calls
-  /// onTick(now_us). True if a command set came back (copied to cmd).
-  template <class Mark = NoMark>
+  /// task's handling of the frame that completes the sample (the control step); `wire.begin()` /
+  /// `wire.end()` bracket the transfer of what the task sent while handling the frames. Then calls
+  /// onTick(now_us). True if a command set came back (copied to cmd) and every frame the task
+  /// sent was taken by the bus.
+  template <class Mark = NoMark, class WireMark = NoMark>
   bool step(const proto::NavSampleRaw& sample, std::uint64_t now_us, proto::ThrusterCommandRaw& cmd,
-            const Mark& mark = Mark{}) {
+            const Mark& mark = Mark{}, const WireMark& wire = WireMark{}) {
     CanFrame frames[proto::kNavFrameCount];
     nav_.encode(sample, frames);
     for (const CanFrame& f : frames) {
       if (bus_.endpoint(0).push(now_us + kPeriodUs, f) != hal::PushResult::Accepted) return false;
     }
+    bus_.transfer();
     CanFrame rx;
     std::size_t n = 0;
     while (bus_.endpoint(1).pop(rx) == hal::PopResult::Received) {
@@ -64,12 +80,15 @@ class Replay {
         (void)feed(rx, now_us);
       }
     }
+    wire.begin();
+    bus_.transfer();
+    wire.end();
     task_.onTick(now_us);
     return collect(cmd);
   }
 
   /// Housekeeping only (no sample this period): onTick(now_us), bracketed by mark. True if a
-  /// command set came back (the failsafe's zero commands).
+  /// command set came back (the failsafe's zero commands) and every frame sent was taken.
   template <class Mark = NoMark>
   bool tick(std::uint64_t now_us, proto::ThrusterCommandRaw& cmd, const Mark& mark = Mark{}) {
     mark.begin();
@@ -90,13 +109,14 @@ class Replay {
 
  private:
   bool collect(proto::ThrusterCommandRaw& cmd) {
+    bus_.transfer();
     CanFrame rx;
     bool got = false;
     while (bus_.endpoint(0).pop(rx) == hal::PopResult::Received) {
       (void)thr_.push(rx);
       if (thr_.popCommand(cmd)) got = true;
     }
-    return got;
+    return got && task_.txFailures() == 0U;
   }
 
   app::TaskStore<T> store_;

@@ -7,7 +7,15 @@
 //
 // Timing: with a clock, push() refuses frames whose deadline has passed and stamps delivered
 // frames with nowUs(); without one (nullptr), deadlines are not checked and timestamps are 0.
-// Delivery is immediate, so waitReadable()/waitWritable() never block: they report the state.
+// waitReadable()/waitWritable() never block: they report the state.
+//
+// Delivery: with kTxDepth == 0 (the default) push() delivers at once, so a frame pushed is
+// ready to pop on return. With kTxDepth > 0 each endpoint has a transmit FIFO of that many
+// frames, as a CAN controller has: push() only copies the frame into it (WouldBlock when it is
+// full) and transfer() does the wire's work, delivering every queued frame endpoint by endpoint,
+// each endpoint's in push order (no arbitration by id), stamped with the clock at transfer().
+// The benchmark uses it so that the step it measures does what an MCU's step does: the MCU
+// fills a mailbox, and the bus, not the MCU, carries the frame to the receivers.
 //
 // Fault injection for tests (not part of ICanBus): setTxBlocked() makes push() return
 // WouldBlock; injectErrorFrame() queues an error frame on one endpoint.
@@ -22,10 +30,11 @@
 
 namespace auv::hal {
 
-template <std::size_t kEndpoints, std::size_t kQueueDepth>
+template <std::size_t kEndpoints, std::size_t kQueueDepth, std::size_t kTxDepth = 0>
 class MemoryCanBus {
   static_assert(kEndpoints >= 2, "a bus needs at least two endpoints");
   static_assert(kQueueDepth >= 1, "receive rings need at least one slot");
+  static_assert(kTxDepth <= 255, "a transmit FIFO holds at most 255 frames");
 
  public:
   class Endpoint final : public ICanBus {
@@ -42,8 +51,17 @@ class MemoryCanBus {
         ++stats_.tx_would_block;
         return PushResult::WouldBlock;
       }
-      ++stats_.tx_frames;
-      bus_->deliver(*this, frame, now_us);
+      if constexpr (kTxDepth == 0) {
+        ++stats_.tx_frames;
+        bus_->deliver(*this, frame, now_us);
+      } else {
+        if (tx_count_ == kTxDepth) {
+          ++stats_.tx_would_block;
+          return PushResult::WouldBlock;
+        }
+        tx_[tx_count_++] = frame;
+        ++stats_.tx_frames;
+      }
       return PushResult::Accepted;
     }
 
@@ -64,11 +82,15 @@ class MemoryCanBus {
     }
 
     [[nodiscard]] bool waitReadable(std::uint64_t /*deadline_us*/) noexcept override { return count_ != 0U; }
-    [[nodiscard]] bool waitWritable(std::uint64_t /*deadline_us*/) noexcept override { return !tx_blocked_; }
+    [[nodiscard]] bool waitWritable(std::uint64_t /*deadline_us*/) noexcept override {
+      return !tx_blocked_ && (kTxDepth == 0 || tx_count_ < kTxDepth);
+    }
     [[nodiscard]] CanBusStats stats() const noexcept override { return stats_; }
 
     /// Frames waiting in the receive ring.
     [[nodiscard]] std::size_t pending() const noexcept { return count_; }
+    /// Frames pushed and not yet carried by transfer() (always 0 when kTxDepth == 0).
+    [[nodiscard]] std::size_t pendingTx() const noexcept { return tx_count_; }
     void setTxBlocked(bool blocked) noexcept { tx_blocked_ = blocked; }
     /// Queues an error frame (kCanFlagError, id = error_class) on this endpoint.
     void injectErrorFrame(std::uint32_t error_class) noexcept {
@@ -107,7 +129,9 @@ class MemoryCanBus {
     std::size_t n_filters_ = 0;
     bool accept_all_ = true;
     bool tx_blocked_ = false;
+    std::uint8_t tx_count_ = 0;
     CanBusStats stats_{};
+    CanFrame tx_[kTxDepth == 0 ? 1 : kTxDepth]{};  // one unused slot when delivery is immediate
   };
 
   /// clock: for deadlines and receive timestamps; may be null. Must outlive the bus.
@@ -126,6 +150,20 @@ class MemoryCanBus {
   }
   static constexpr std::size_t endpointCount() { return kEndpoints; }
   static constexpr std::size_t queueDepth() { return kQueueDepth; }
+  static constexpr std::size_t txDepth() { return kTxDepth; }
+
+  /// The wire: delivers every frame queued by push() (kTxDepth > 0) to the other endpoints'
+  /// receive rings, endpoint 0's first, and empties the transmit FIFOs. A no-op when delivery
+  /// is immediate.
+  void transfer() noexcept {
+    if constexpr (kTxDepth != 0) {
+      const std::uint64_t now_us = clock_ != nullptr ? clock_->nowUs() : 0U;
+      for (Endpoint& from : endpoints_) {
+        for (std::size_t i = 0; i < from.tx_count_; ++i) deliver(from, from.tx_[i], now_us);
+        from.tx_count_ = 0;
+      }
+    }
+  }
 
  private:
   void deliver(const Endpoint& from, const CanFrame& f, std::uint64_t now_us) noexcept {

@@ -3,6 +3,7 @@
 """Summarises a benchmark image's run: instruction counts, and cycle estimates, per case.
 
     bench_report.py CONSOLE INSN [--core m4|m3] [--json] [--check]
+    bench_report.py --range CASE CONSOLE
 
 CONSOLE is the image's console output (its "series <name> <first> <stride> <count>" lines),
 INSN the plugin's interval list (run-qemu.sh --insn-out): one instruction count per line, or
@@ -13,7 +14,10 @@ case (in instructions, and in cycles, which may be another case). --core m4|m3 n
 the cycles are for and adds the microseconds at its clock (CLOCK_MHZ: M4F 168 MHz, M3 72 MHz)
 of each case's mean and max and of the WCET bound; it needs cycles in INSN. --json prints a
 JSON object instead. --check exits 1 unless the console says "auv-bench: OK" and the interval
-count matches the image's own count. Bad input: one error line, exit 2.
+count matches the image's own count. --range CASE prints the intervals of CASE as FIRST:COUNT,
+the form run-qemu.sh --profile-intervals takes, for a case that is one series of stride 1 (the
+recorded case, step.sequence), so that a profile of it never repeats the bench's layout by hand.
+Bad input: one error line, exit 2.
 """
 import json
 import sys
@@ -83,6 +87,28 @@ def load(console_path, insn_path):
     return counts, have_cycles, cases, order, ok, declared, info
 
 
+def series_range(console_path, case):
+    """FIRST:COUNT of the one stride-1 series named case in the console."""
+    found = []
+    try:
+        with open(console_path, errors="replace") as f:
+            for line in f:
+                w = line.split()
+                if len(w) == 5 and w[0] == "series" and w[1] == case:
+                    found.append((int(w[2]), int(w[3]), int(w[4])))
+    except OSError as e:
+        fail("cannot read %s: %s" % (console_path, e.strerror))
+    except ValueError:
+        fail("%s: a series line of %s is not 'series NAME FIRST STRIDE COUNT'" % (console_path, case))
+    if len(found) != 1:
+        fail("--range %s: %s has %d series of that name, not one" % (case, console_path, len(found)))
+    first, stride, count = found[0]
+    if stride != 1 or count < 1:
+        fail("--range %s: the series has stride %d and %d intervals, not consecutive ones"
+             % (case, stride, count))
+    return "%d:%d" % (first, count)
+
+
 def us(cycles, mhz):
     return round(cycles / mhz, 2)
 
@@ -117,6 +143,13 @@ def main():
     argv = sys.argv[1:]
     if any(a in ("-h", "--help") for a in argv):
         print(__doc__.strip())
+        return
+    if "--range" in argv:
+        i = argv.index("--range")
+        rest = argv[:i] + argv[i + 2:]
+        if i + 1 >= len(argv) or len(rest) != 1 or rest[0].startswith("--"):
+            fail("usage: bench_report.py --range CASE CONSOLE")
+        print(series_range(rest[0], argv[i + 1]))
         return
     core = None
     if "--core" in argv:

@@ -37,10 +37,11 @@ case "$mode" in
     fi
     python3 "$here/bench_report.py" "$work/console1.txt" "$work/insn1.txt" --check || exit 1
     if [[ -n "${5:-}" ]]; then
+      range=$(python3 "$here/bench_report.py" --range step.sequence "$work/console1.txt") || exit 1
       "$run" --board "$board" "$image" --timeout 120 --insn-count --insn-profile "$work/profile.txt" \
-        --profile-intervals 1:2001 >"$work/console3.txt" 2>"$work/plugin3.txt" ||
+        --profile-intervals "$range" >"$work/console3.txt" 2>"$work/plugin3.txt" ||
         { echo "FAIL: the profiling run of $image exited $?"; exit 1; }
-      python3 "$here/../../tools/insn-profile.py" "$image" "$work/profile.txt" --per 2001 \
+      python3 "$here/../../tools/insn-profile.py" "$image" "$work/profile.txt" --per "${range#*:}" \
         --parts "$5" --max-unattributed 20 || { echo "FAIL: the step's parts"; exit 1; }
     fi
     echo "PASS: $(wc -l <"$work/insn1.txt") intervals, identical in two runs"

@@ -3,7 +3,8 @@
 // roundClamp() rounds half away from zero in both signs and clamps at both ends (a non-finite
 // value gives 0); the fixed-point fromTenThousandths() equals the correctly rounded quotient
 // raw 2^16 / 10^4 (computed here in 64 bits) in both signs, over every residue modulo 625, the
-// denominator of its 32-bit path; the fixed-point roundClamp() clamps at both ends.
+// denominator of its 32-bit path, and saturates as the definition does in every format; the
+// fixed-point roundClamp() clamps at both ends.
 #include <cstdint>
 #include <limits>
 
@@ -68,6 +69,48 @@ TEST(ScalarIo, FixedEqualsTheRoundedQuotientInBothSignsOverEveryResidue) {
       }
     }
   }
+}
+
+namespace {
+/// round(raw 2^F / 10^4), ties away from zero, saturated to 32 bits: the definition.
+template <int F>
+std::int32_t wantSaturated(std::int32_t raw) {
+  const std::int64_t num = std::int64_t{raw} * (std::int64_t{1} << F);
+  const std::int64_t q = num >= 0 ? (num + 5000) / 10000 : -((-num + 5000) / 10000);
+  return auv::Fixed<F>::saturate(q);
+}
+
+template <int F>
+void checkSaturationOfFormat() {
+  using Io = auv::app::ScalarIo<auv::Fixed<F>>;
+  // |raw| / 625 = 2^(35-F) is where the quotient leaves 32 bits: every residue around it.
+  const std::int64_t edge = 625 * (std::int64_t{1} << (35 - F));
+  for (std::int64_t d = -1300; d <= 1300; ++d) {
+    for (std::int64_t sign : {1, -1}) {
+      const std::int64_t v = sign * (edge + d);
+      if (v < INT32_MIN || v > INT32_MAX) continue;
+      const auto raw = static_cast<std::int32_t>(v);
+      CHECK_EQUAL(wantSaturated<F>(raw), Io::fromTenThousandths(raw).raw());
+    }
+  }
+  for (std::int64_t v = INT32_MIN; v <= INT32_MAX; v += 65521) {
+    const auto raw = static_cast<std::int32_t>(v);
+    CHECK_EQUAL(wantSaturated<F>(raw), Io::fromTenThousandths(raw).raw());
+  }
+  for (const std::int32_t raw : {INT32_MIN, INT32_MIN + 1, INT32_MAX, INT32_MAX - 1}) {
+    CHECK_EQUAL(wantSaturated<F>(raw), Io::fromTenThousandths(raw).raw());
+  }
+}
+}  // namespace
+
+// Past +-2^31 LSB the result saturates: the same as the saturated definition near that edge
+// (both signs, every residue), across the whole int32 range and at its ends, in Q16.16 and in
+// formats whose edge lies elsewhere (Q8.24 saturates from 1.28e6 raw, Q28.4 never).
+TEST(ScalarIo, FixedSaturatesExactlyAsTheDefinitionInEveryFormat) {
+  checkSaturationOfFormat<16>();
+  checkSaturationOfFormat<24>();
+  checkSaturationOfFormat<8>();
+  checkSaturationOfFormat<4>();
 }
 
 // roundClamp() rounds on 32-bit words: the same value as the 64-bit rounding, on every 251st

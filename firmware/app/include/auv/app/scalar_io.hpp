@@ -48,9 +48,13 @@ struct ScalarIo<Fixed<F>> {
                                         : static_cast<std::uint32_t>(raw);
       const std::uint32_t a = mag / 625U;
       const std::uint32_t b = mag - a * 625U;
-      const std::uint32_t frac = ((b << (F - 4)) + 312U) / 625U;
-      const std::int64_t q = (std::int64_t{a} << (F - 4)) + frac;
-      return T::fromRaw(T::saturate(raw < 0 ? -q : q));
+      const std::uint32_t frac = ((b << (F - 4)) + 312U) / 625U;  // < 2^(F-4)
+      // q = a 2^(F-4) + frac fits 31 bits iff a < 2^(35-F); at a = 2^(35-F) a negative raw
+      // gives exactly -2^31 = min() only if frac = 0, which saturating gives too. So one
+      // compare replaces the 64-bit sum and its range check.
+      if (a >= (std::uint32_t{1} << (35 - F))) return raw < 0 ? T::min() : T::max();
+      const std::uint32_t q = (a << (F - 4)) + frac;
+      return T::fromRaw(static_cast<std::int32_t>(raw < 0 ? 0U - q : q));
     } else {
       const std::int64_t num = std::int64_t{raw} * (std::int64_t{1} << F);
       const std::int64_t q = num >= 0 ? (num + 5000) / 10000 : -((-num + 5000) / 10000);

@@ -4,7 +4,7 @@
 // value gives 0); the fixed-point fromTenThousandths() equals the correctly rounded quotient
 // raw 2^16 / 10^4 (computed here in 64 bits) in both signs, over every residue modulo 625, the
 // denominator of its 32-bit path, and saturates as the definition does in every format; the
-// fixed-point roundClamp() clamps at both ends.
+// fixed-point roundClamp() clamps at both ends; timesInt() is the exact product, saturated.
 #include <cstdint>
 #include <limits>
 
@@ -128,6 +128,29 @@ TEST(ScalarIo, FixedRoundClampEqualsThe64BitRounding) {
   for (const std::int32_t r : {INT32_MIN, INT32_MIN + 1, INT32_MAX, INT32_MAX - 1, -32768, 32768, -32769, 32767}) {
     CHECK_EQUAL(reference(r, -40000, 40000), IoQ::roundClamp(Q16_16::fromRaw(r), -40000, 40000));
   }
+}
+
+// timesInt() is fromInt(v) * x bit for bit wherever fromInt(v) is exact, and saturates by the
+// product's sign where v x leaves the range.
+TEST(ScalarIo, FixedTimesIntIsTheExactProductSaturated) {
+  std::uint32_t seed = 12345U;
+  auto next = [&seed]() {
+    seed = seed * 1664525U + 1013904223U;
+    return seed;
+  };
+  for (int n = 0; n < 200000; ++n) {
+    const auto v = static_cast<std::int32_t>(next() % 65535U) - 32767;  // |v| < 2^15
+    const Q16_16 x = Q16_16::fromRaw(static_cast<std::int32_t>(next()) >> (next() % 24U));
+    CHECK_EQUAL((IoQ::fromInt(v) * x).raw(), IoQ::timesInt(v, x).raw());
+  }
+  CHECK_EQUAL(INT32_MAX, IoQ::timesInt(40000, Q16_16(1)).raw());
+  CHECK_EQUAL(INT32_MIN, IoQ::timesInt(-40000, Q16_16(1)).raw());
+  CHECK_EQUAL(INT32_MIN, IoQ::timesInt(40000, Q16_16(-1)).raw());
+  CHECK_EQUAL(INT32_MAX, IoQ::timesInt(-2, Q16_16::min()).raw());
+  CHECK_EQUAL(INT32_MIN, IoQ::timesInt(1, Q16_16::min()).raw());
+  CHECK_EQUAL(-8192 * 8, IoQ::timesInt(-8192, Q16_16::fromRaw(8)).raw());
+  CHECK_EQUAL(0, IoQ::timesInt(0, Q16_16::max()).raw());
+  DOUBLES_EQUAL(-2.5, IoF::timesInt(-5, 0.5f), 0.0);
 }
 
 TEST(ScalarIo, FixedRoundClampClampsAtBothEnds) {

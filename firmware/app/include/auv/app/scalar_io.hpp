@@ -27,6 +27,8 @@ struct ScalarIo {
     return x <= static_cast<T>(lo) ? lo : hi;
   }
   static T fromInt(std::int32_t v) { return static_cast<T>(v); }
+  /// v x: fromInt(v) * x.
+  static T timesInt(std::int32_t v, T x) { return static_cast<T>(v) * x; }
   /// round(x * scale) clamped to [lo, hi]; a non-finite x gives 0. scale > 0.
   static std::int32_t scaledRound(T x, std::int32_t scale, std::int32_t lo, std::int32_t hi) {
     return roundClamp(x * static_cast<T>(scale), lo, hi);
@@ -73,6 +75,14 @@ struct ScalarIo<Fixed<F>> {
     return r < lo ? lo : (r > hi ? hi : r);
   }
   static T fromInt(std::int32_t v) { return T(v); }
+  /// v x, exact, saturated: the same as fromInt(v) * x wherever fromInt(v) is exact
+  /// (|v| < 2^(31-F)), whose product v 2^F x.raw() / 2^F needs no rounding. One 32-bit
+  /// multiply with its overflow test instead of a widening product and its rounding.
+  static T timesInt(std::int32_t v, T x) {
+    std::int32_t r = 0;
+    if (__builtin_mul_overflow(v, x.raw(), &r)) return (v < 0) != (x.raw() < 0) ? T::min() : T::max();
+    return T::fromRaw(r);
+  }
   /// round(x * scale) clamped to [lo, hi], in 64-bit integers: x * scale may not fit Q.F.
   static std::int32_t scaledRound(T x, std::int32_t scale, std::int32_t lo, std::int32_t hi) {
     const std::int64_t r = T::roundShift(std::int64_t{x.raw()} * scale, F);

@@ -69,7 +69,7 @@ class ThrusterStage {
         const std::int32_t raw = Io::roundClamp(force_n(k) * to_raw_[i], proto::kThrusterRawMin,
                                                 proto::kThrusterRawMax);
         cmd.cmd[i] = static_cast<std::int16_t>(raw);
-        applied(k) = Io::fromInt(raw) * from_raw_[i];
+        applied(k) = Io::timesInt(raw, from_raw_[i]);
       }
       return false;
     }
@@ -83,7 +83,7 @@ class ThrusterStage {
           Io::roundClamp(u * sc<T>(1.0 / proto::kThrusterLsb), proto::kThrusterRawMin, proto::kThrusterRawMax);
       cmd.cmd[i] = static_cast<std::int16_t>(raw);
       // What that command really gives once quantised: the observers' applied thrust.
-      applied(k) = curve_.thrust(Io::fromInt(raw) * sc<T>(proto::kThrusterLsb)) * max_force_n_[i];
+      applied(k) = curve_.thrust(Io::timesInt(raw, sc<T>(proto::kThrusterLsb))) * max_force_n_[i];
     }
     return curve_clamped;
   }

@@ -8,7 +8,8 @@
 // them. tests/target/bench_report.py turns the plugin's list and these lines into a table.
 //
 // Cases (step.*: ControlTask::onFrame of the frame that completes a sample, i.e. decode, the
-// control step, allocation, quantisation and the ThrCmd frames; tick.*: ControlTask::onTick):
+// control step, allocation, quantisation and the ThrCmd frames pushed into the bus's transmit
+// FIFO, as into a CAN controller's mailboxes; tick.*: ControlTask::onTick):
 //   step.sequence       the recorded disturbed case (recorded.hpp), 2001 samples; the first is
 //                       the initialising step after start (observers from the measurement,
 //                       edot = 0 exactly in the pitch channel)

@@ -150,15 +150,15 @@ for r in rows:
     print("| %s | %s | %s | %s | %s |" % r)
 EOF
 
-for entry in "build/m4f/firmware/bench/auv-bench.elf an386 m4f M4F float m4f-float" \
-             "build/m3/firmware/bench/auv-bench.elf an385 m3 M3 Q16.16 m3-q16.16"; do
-  read -r img board target title scalar label <<<"$entry"
+for entry in "build/m4f/firmware/bench/auv-bench.elf an386 m4f m4f-float M4F float" \
+             "build/m3/firmware/bench/auv-bench.elf an385 m3 m3-q16.16 M3 Q16.16"; do
+  read -r img board target label title <<<"$entry"
   # The recorded case's intervals, as the bench's own console states them.
   range=$(python3 tests/target/bench_report.py --range step.sequence "$work/$label.out")
   tools/run-qemu.sh --board "$board" "$img" --timeout 120 --insn-count --insn-profile "$work/$target.profile" \
     --profile-intervals "$range" >/dev/null 2>&1
   echo
-  echo "The recorded case part by part, $title $scalar, instructions per step (tools/insn-profile.py --parts):"
+  echo "The recorded case part by part, $title, instructions per step (tools/insn-profile.py --parts):"
   echo
   tools/insn-profile.py "$img" "$work/$target.profile" --per "${range#*:}" --parts "$target"
 done

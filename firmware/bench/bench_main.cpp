@@ -95,27 +95,15 @@ std::uint16_t g_index = 0;
 std::uint64_t g_now_us = 0;
 bool g_ok = true;
 
-/// One sample through the task, its completing frame measured, as series `name`.
-void measuredStep(const char* name, proto::NavSampleRaw s) {
+/// One sample through the task as series `name`: the step's marks bracket its completing
+/// frame, the wire's the bus's transfer of what the task sent (Replay::step).
+template <class StepMark = Mark, class WireMark = NoMark>
+void measuredStep(const char* name, proto::NavSampleRaw s, const StepMark& step = StepMark{},
+                  const WireMark& wire = WireMark{}) {
   s.sample_index = g_index;
   proto::ThrusterCommandRaw cmd;
   const std::uint32_t first = g_intervals;
-  if (!g_replay.step(s, g_now_us, cmd, Mark{})) {
-    Line().str("bench: FAILED: no command set in ").str(name).end();
-    g_ok = false;
-  }
-  series(name, first, 1, g_intervals - first);
-  ++g_index;
-  g_now_us += Replay<Scalar>::kPeriodUs;
-}
-
-/// One sample through the task, the bus's transfer of what the task sent measured, as series
-/// `name`.
-void measuredTransfer(const char* name, proto::NavSampleRaw s) {
-  s.sample_index = g_index;
-  proto::ThrusterCommandRaw cmd;
-  const std::uint32_t first = g_intervals;
-  if (!g_replay.step(s, g_now_us, cmd, NoMark{}, Mark{})) {
+  if (!g_replay.step(s, g_now_us, cmd, step, wire)) {
     Line().str("bench: FAILED: no command set in ").str(name).end();
     g_ok = false;
   }
@@ -162,7 +150,7 @@ void taskCases() {
   measuredStep("step.saturation", s);
   s = lastRecorded();
   measuredStep("step.recover", s);
-  measuredTransfer("bus.transfer", lastRecorded());
+  measuredStep("bus.transfer", lastRecorded(), NoMark{}, Mark{});
   s.x = proto::kPositionRawMax;
   s.y = proto::kPositionRawMax;
   s.z = proto::kDepthRawMax;

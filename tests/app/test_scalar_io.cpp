@@ -20,9 +20,10 @@ using IoQ = auv::app::ScalarIo<Q16_16>;
 
 namespace {
 
-/// round(raw * 2^16 / 10^4), ties away from zero, in 64 bits.
+/// round(raw * 2^F / 10^4), ties away from zero, in 64 bits: the definition, unsaturated.
+template <int F = 16>
 std::int64_t wantRaw(std::int32_t raw) {
-  const std::int64_t num = std::int64_t{raw} * 65536;
+  const std::int64_t num = std::int64_t{raw} * (std::int64_t{1} << F);
   return num >= 0 ? (num + 5000) / 10000 : -((-num + 5000) / 10000);
 }
 
@@ -72,12 +73,10 @@ TEST(ScalarIo, FixedEqualsTheRoundedQuotientInBothSignsOverEveryResidue) {
 }
 
 namespace {
-/// round(raw 2^F / 10^4), ties away from zero, saturated to 32 bits: the definition.
+/// The definition saturated to 32 bits.
 template <int F>
 std::int32_t wantSaturated(std::int32_t raw) {
-  const std::int64_t num = std::int64_t{raw} * (std::int64_t{1} << F);
-  const std::int64_t q = num >= 0 ? (num + 5000) / 10000 : -((-num + 5000) / 10000);
-  return auv::Fixed<F>::saturate(q);
+  return auv::Fixed<F>::saturate(wantRaw<F>(raw));
 }
 
 template <int F>

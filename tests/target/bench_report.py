@@ -52,6 +52,16 @@ def load_intervals(path):
     return rows, width == 2
 
 
+def series_of(words, console_path):
+    """(name, first, stride, count) of a "series NAME FIRST STRIDE COUNT" line's words, or None
+    for any other line."""
+    if len(words) != 5 or words[0] != "series":
+        return None
+    if not all(x.isdigit() for x in words[2:]):
+        fail("%s: not 'series NAME FIRST STRIDE COUNT': %s" % (console_path, " ".join(words)))
+    return words[1], int(words[2]), int(words[3]), int(words[4])
+
+
 def load(console_path, insn_path):
     counts, have_cycles = load_intervals(insn_path)
     cases, order, ok, declared, info = {}, [], False, None, {}
@@ -64,8 +74,9 @@ def load(console_path, insn_path):
             w = line.split()
             if not w:
                 continue
-            if w[0] == "series" and len(w) == 5:
-                name, first, stride, n = w[1], int(w[2]), int(w[3]), int(w[4])
+            sr = series_of(w, console_path)
+            if sr is not None:
+                name, first, stride, n = sr
                 idx = [first + i * stride for i in range(n)]
                 if idx and idx[-1] >= len(counts):
                     fail("series %s needs interval %d, %s has %d" % (name, idx[-1], insn_path,
@@ -93,13 +104,11 @@ def series_range(console_path, case):
     try:
         with open(console_path, errors="replace") as f:
             for line in f:
-                w = line.split()
-                if len(w) == 5 and w[0] == "series" and w[1] == case:
-                    found.append((int(w[2]), int(w[3]), int(w[4])))
+                sr = series_of(line.split(), console_path)
+                if sr is not None and sr[0] == case:
+                    found.append(sr[1:])
     except OSError as e:
         fail("cannot read %s: %s" % (console_path, e.strerror))
-    except ValueError:
-        fail("%s: a series line of %s is not 'series NAME FIRST STRIDE COUNT'" % (console_path, case))
     if len(found) != 1:
         fail("--range %s: %s has %d series of that name, not one" % (case, console_path, len(found)))
     first, stride, count = found[0]

@@ -39,7 +39,10 @@ class Replay {
   /// telemetry set). A frame it cannot hold counts in the task's txFailures(), and step() and
   /// tick() then report failure.
   static constexpr std::size_t kTxDepth = 32;
-  static_assert(kTxDepth >= proto::kThrusterFrameMax + 4U + proto::tlm::kFrameCount,
+  /// The one-frame messages of a tick: the mission acknowledgement, CtrlStatus, CtrlErrors,
+  /// CtrlArm.
+  static constexpr std::size_t kSingleFramesPerTick = 4;
+  static_assert(kTxDepth >= proto::kThrusterFrameMax + kSingleFramesPerTick + proto::tlm::kFrameCount,
                 "the transmit FIFO must hold one period's frames");
   using Bus = hal::MemoryCanBus<2, 8, kTxDepth>;
   static constexpr std::uint64_t kPeriodUs = app::AppDefaults::kPeriodUs;

@@ -44,7 +44,8 @@ class MemoryCanBus {
 
     [[nodiscard]] PushResult push(std::uint64_t deadline_us, const CanFrame& frame) noexcept override {
       if (!canFrameValid(frame)) return PushResult::InvalidFrame;
-      // One clock read serves both the deadline and the receive timestamp.
+      // One clock read serves both the deadline and, when delivery is immediate, the receive
+      // timestamp (with a transmit FIFO, transfer() stamps the frames).
       const std::uint64_t now_us = bus_->clock_ != nullptr ? bus_->clock_->nowUs() : 0U;
       if (bus_->clock_ != nullptr && now_us > deadline_us) return PushResult::DeadlinePassed;
       if (tx_blocked_) {

@@ -55,3 +55,12 @@ auv_add_cpputest(NAME test_sim_vehicle
   LIBS auv_sim auv_core
   LABELS sim)
 target_compile_definitions(test_sim_vehicle PRIVATE AUV_TEST_SIM_DIR="${PROJECT_SOURCE_DIR}/sim_host")
+
+# auv-ctl's lockstep bus: a frame waits for a full queue within a wall-clock bound, whatever
+# the task's (sample-time) deadline; a queue that stays full or a failing port still refuses.
+if(TARGET auv_hal_posix)
+  auv_add_cpputest(NAME test_sim_lockstep_bus
+    SOURCES test_lockstep_push_bus.cpp
+    LIBS auv_sim auv_hal_posix
+    LABELS sim)
+endif()

@@ -13,7 +13,7 @@
 #include <string>
 
 #include "auv/sim/cli.hpp"
-#include "auv/sim/forwarding_bus.hpp"
+#include "auv/sim/lockstep_push_bus.hpp"
 #include "auv/app/control_task.hpp"
 #include "auv/app/lockstep.hpp"
 #include "auv/core/fixed_eigen.hpp"
@@ -139,26 +139,6 @@ const char* modeName(proto::Mode m) {
   return "?";
 }
 
-/// The task's push deadlines are on the task's time, which in lockstep is the sample's own time,
-/// not the port's clock: this forwards each frame with the same slack re-based onto the port's
-/// clock (deadline - task_now + port_now).
-class RebasedDeadlineBus final : public sim::ForwardingCanBus {
- public:
-  explicit RebasedDeadlineBus(hal::ICanBus& inner) : ForwardingCanBus(inner) {}
-  ~RebasedDeadlineBus() = default;
-  /// The now_us of the task call in progress; until set, deadlines are slack from time 0.
-  void setTaskNow(const std::uint64_t* task_now_us) { task_now_us_ = task_now_us; }
-
-  hal::PushResult push(std::uint64_t deadline_us, const CanFrame& f) noexcept override {
-    const std::uint64_t task_now = task_now_us_ != nullptr ? *task_now_us_ : 0U;
-    const std::uint64_t slack = deadline_us > task_now ? deadline_us - task_now : 0U;
-    return inner().push(hal::posixMonotonicNowUs() + slack, f);
-  }
-
- private:
-  const std::uint64_t* task_now_us_ = nullptr;
-};
-
 template <class T>
 int run(const Options& o, const sim::Scenario& sc) {
   hal::SocketCanBus bus;
@@ -170,7 +150,7 @@ int run(const Options& o, const sim::Scenario& sc) {
   }
   hal::PosixMonotonicClock clock;
   const app::TaskConfig<T> cfg = sim::taskConfigFromScenario<T>(sc, o.law);
-  RebasedDeadlineBus lockstep_bus(bus);
+  sim::LockstepPushBus lockstep_bus(bus);
   app::TaskStore<T> store(cfg);
   app::ControlTask<T> task(o.realtime ? static_cast<hal::ICanBus&>(bus) : lockstep_bus, store);
   const std::uint64_t t0 = clock.nowUs();
@@ -180,7 +160,6 @@ int run(const Options& o, const sim::Scenario& sc) {
     return kExitFailed;
   }
   app::LockstepFeeder<T> feeder(task, cfg.period_us);
-  lockstep_bus.setTaskNow(&feeder.callTimeUs());
 
   const std::uint64_t end_us = o.duration_s > 0 ? t0 + secondsToUs(o.duration_s) : ~0ULL;
   const std::uint64_t idle_us = secondsToUs(o.idle_s);
@@ -260,12 +239,14 @@ int run(const Options& o, const sim::Scenario& sc) {
     std::fprintf(stderr,
                  "auv-ctl: %s (%s), %s %s/%s on %s: %u steps, last sample %u, mode %s, faults 0x%03X, "
                  "frames %llu, rx errors crc %u counter %u length %u range %u mismatch %u "
-                 "incomplete %u, tx failures %u, io errors %llu, tick overruns %llu\n",
+                 "incomplete %u, tx failures %u (interface queue full %u times), io errors %llu, "
+                 "tick overruns %llu\n",
                  rc == kExitOk ? "stopped" : "failed", why, o.realtime ? "realtime" : "lockstep",
                  sim::lawName(o.law), sim::scalarName(o.scalar), o.iface.c_str(), task.stepsRun(),
                  static_cast<unsigned>(task.lastStep().sample_index), modeName(task.mode()),
                  static_cast<unsigned>(task.faults()), static_cast<unsigned long long>(frames),
                  c.crc, c.counter, c.length, c.range, c.mismatch, c.incomplete, task.txFailures(),
+                 bus.stats().tx_would_block,
                  static_cast<unsigned long long>(io_errors), static_cast<unsigned long long>(overruns));
   }
   return rc;

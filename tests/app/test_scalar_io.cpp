@@ -1,11 +1,14 @@
 // SPDX-License-Identifier: Apache-2.0
 // The bus <-> scalar conversions of the control application (firmware/app/.../scalar_io.hpp):
 // roundClamp() rounds half away from zero in both signs and clamps at both ends (a non-finite
-// value gives 0); the fixed-point fromTenThousandths() equals the correctly rounded quotient
+// value gives 0), and the float one (rounding first, an integer clamp) equals the definition
+// (clamping first, in float) over every kind of float and the callers' bounds; the fixed-point fromTenThousandths() equals the correctly rounded quotient
 // raw 2^16 / 10^4 (computed here in 64 bits) in both signs, over every residue modulo 625, the
 // denominator of its 32-bit path, and saturates as the definition does in every format; the
 // fixed-point roundClamp() clamps at both ends; timesInt() is the exact product, saturated.
+#include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 
 #include "auv/app/scalar_io.hpp"
@@ -25,6 +28,21 @@ template <int F = 16>
 std::int64_t wantRaw(std::int32_t raw) {
   const std::int64_t num = std::int64_t{raw} * (std::int64_t{1} << F);
   return num >= 0 ? (num + 5000) / 10000 : -((-num + 5000) / 10000);
+}
+
+/// The float roundClamp's definition: a non-finite x gives 0, x clamped in float, then rounded
+/// half away from zero.
+std::int32_t wantRoundClamp(float x, std::int32_t lo, std::int32_t hi) {
+  if (!std::isfinite(x)) return 0;
+  if (x <= static_cast<float>(lo)) return lo;
+  if (x >= static_cast<float>(hi)) return hi;
+  return static_cast<std::int32_t>(x + (x < 0.0F ? -0.5F : 0.5F));
+}
+
+float floatOfBits(std::uint32_t u) {
+  float x;
+  std::memcpy(&x, &u, sizeof x);
+  return x;
 }
 
 }  // namespace
@@ -158,4 +176,57 @@ TEST(ScalarIo, FixedRoundClampClampsAtBothEnds) {
   CHECK_EQUAL(-4, IoQ::roundClamp(Q16_16::fromRaw(-3 * 65536 - 32768), -8192, 8191));  // -3.5
   CHECK_EQUAL(-3, IoQ::roundClamp(Q16_16::fromRaw(-3 * 65536 - 32767), -8192, 8191));
   CHECK_EQUAL(42, IoQ::roundClamp(Q16_16(42), -8192, 8191));
+}
+
+TEST(ScalarIo, FloatRoundClampEqualsTheDefinitionEverywhere) {
+  // The bounds of every caller (thruster commands, telemetry), the int32 range's own ends (not
+  // floats: 2^31 - 1 rounds up to 2^31), a positive range and a single value.
+  const std::int32_t bounds[][2] = {{-8192, 8191}, {-32767, 32767}, {-2147483647, 2147483647},
+                                    {INT32_MIN, INT32_MAX}, {5, 100}, {-7, -7}};
+  long checked = 0;
+  auto check = [&](float x) {
+    for (const auto& b : bounds) {
+      const std::int32_t got = IoF::roundClamp(x, b[0], b[1]);
+      const std::int32_t want = wantRoundClamp(x, b[0], b[1]);
+      if (got != want) {
+        FAIL_TEST(StringFromFormat("x %.9g in [%ld, %ld]: %ld, want %ld", static_cast<double>(x),
+                                   static_cast<long>(b[0]), static_cast<long>(b[1]),
+                                   static_cast<long>(got), static_cast<long>(want)).asCharString());
+      }
+      ++checked;
+    }
+  };
+  // Every sign, exponent and mantissa: one bit pattern in 65521 (infinities, subnormals). A NaN,
+  // quiet or signalling, gives 0 from its bits alone (the definition's isfinite() would raise
+  // the invalid flag on a signalling one, which the test's IEEE plugin fails).
+  for (std::uint64_t u = 0; u <= 0xFFFFFFFFULL; u += 65521U) {
+    const auto bits = static_cast<std::uint32_t>(u);
+    if ((bits & 0x7FFFFFFFU) > 0x7F800000U) {
+      for (const auto& b : bounds) LONGS_EQUAL(0, IoF::roundClamp(floatOfBits(bits), b[0], b[1]));
+      continue;
+    }
+    check(floatOfBits(bits));
+  }
+  // The ties n + 1/2 and the floats either side of them, and of the integers, in both signs.
+  for (int n = -9000; n <= 9000; ++n) {
+    for (float x : {static_cast<float>(n), static_cast<float>(n) + 0.5F}) {
+      check(x);
+      if (x == 0.0F) continue;  // its neighbours are subnormals, checked below
+      check(std::nextafter(x, 1e30F));
+      check(std::nextafter(x, -1e30F));
+    }
+  }
+  // Near the int32 range's ends and beyond, where the truncation saturates.
+  for (float x : {2147483520.0F, 2147483648.0F, 4294967296.0F, 3e38F, -2147483520.0F, -2147483648.0F,
+                  -2147483904.0F, -3e38F, 16777216.0F, 16777217.0F, -16777216.0F,
+                  0.49999997F, -0.49999997F}) {
+    check(x);
+    check(std::nextafter(x, 1e30F));
+    check(std::nextafter(x, -1e30F));
+  }
+  // Zeros and subnormals by their bits (nextafter() into them raises the underflow flag).
+  for (std::uint32_t u : {0x00000000U, 0x80000000U, 0x00000001U, 0x00000002U, 0x007FFFFFU, 0x80000001U, 0x807FFFFFU}) check(floatOfBits(u));
+  check(std::numeric_limits<float>::quiet_NaN());
+  check(-std::numeric_limits<float>::infinity());
+  CHECK(checked > 600000L);
 }

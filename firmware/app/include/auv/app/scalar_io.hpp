@@ -4,8 +4,10 @@
 #pragma once
 
 #include <cstdint>
+#include <type_traits>
 
 #include "auv/core/fixed.hpp"
+#include "auv/core/portable_math.hpp"
 #include "auv/core/scalar.hpp"
 
 namespace auv::app {
@@ -16,8 +18,21 @@ struct ScalarIo {
   static T fromTenThousandths(std::int32_t raw) {
     return static_cast<T>(raw) * static_cast<T>(1e-4);
   }
-  /// round(x) clamped to [lo, hi]; a non-finite x gives 0.
+  /// round(x) (ties away from zero) clamped to [lo, hi]; a non-finite x gives 0. lo <= hi, each
+  /// exactly a T or rounded away from zero when converted to T, as the int32 range's ends are
+  /// (every caller's bounds are: +-8192, +-32767, +-(2^31 - 1)).
   static std::int32_t roundClamp(T x, std::int32_t lo, std::int32_t hi) {
+    if constexpr (std::is_same_v<T, float>) {
+      // Rounding first and clamping the integer: rounding is monotonic and exact at lo and hi,
+      // so this equals clamping first (the double path below). The half is x's sign on 0.5's
+      // bits, the clamp integer compares (an SSAT for the thrusters' [-8192, 8191]): on the M4F
+      // a float compare is a VCMP, a VMRS and a constant's load, three per command here.
+      const std::uint32_t bits = portable::detail::bitsOf(x);
+      if ((bits & 0x7F800000U) == 0x7F800000U) return 0;
+      const float half = portable::detail::fromBits((bits & 0x80000000U) | 0x3F000000U);
+      const std::int32_t r = truncSaturated(x + half);
+      return r < lo ? lo : (r > hi ? hi : r);
+    }
     // The common case first, with two compares: a NaN fails both and takes the slow path.
     if (x > static_cast<T>(lo) && x < static_cast<T>(hi)) {
       const T h = x < T(0) ? static_cast<T>(-0.5) : static_cast<T>(0.5);
@@ -25,6 +40,20 @@ struct ScalarIo {
     }
     if (!Math<T>::isFinite(x)) return 0;
     return x <= static_cast<T>(lo) ? lo : hi;
+  }
+  /// x rounded toward zero, saturated to the int32 range; x finite. One VCVT with an FPU
+  /// (whose conversion saturates, and then sets the FPSCR's invalid-operation flag, which traps
+  /// nothing), compares elsewhere (a C++ conversion out of range is undefined).
+  static std::int32_t truncSaturated(float x) {
+#if defined(__arm__) && defined(__GNUC__) && defined(__ARM_FP) && (__ARM_FP & 4)
+    float r = 0.0F;
+    __asm__("vcvt.s32.f32 %0, %1" : "=t"(r) : "t"(x));
+    return static_cast<std::int32_t>(portable::detail::bitsOf(r));
+#else
+    if (x >= 2147483648.0F) return INT32_MAX;
+    if (x <= -2147483648.0F) return INT32_MIN;
+    return static_cast<std::int32_t>(x);
+#endif
   }
   static T fromInt(std::int32_t v) { return static_cast<T>(v); }
   /// v x: fromInt(v) * x.

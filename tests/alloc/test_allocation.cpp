@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Thrust allocation: oracles are the defining identities (T T^+ = I, tau = T f), the layout's
 // geometry written out by hand, and the saturation contract (limits held, direction kept).
+#include <cfenv>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -96,6 +97,10 @@ TEST(ThrustAllocation, NonFiniteTauGivesZeroForce) {
   const Alloc::Result r = a.allocate(tau);
   CHECK_EQUAL(0.0, r.force_n.cwiseAbs().maxCoeff());
   CHECK_EQUAL(0.0, r.tau_applied.cwiseAbs().maxCoeff());
+  // The finiteness test is one sum of tau(k) * 0 (allFinite()): the injected infinity raises
+  // FE_INVALID there, as documented; a division by zero or an overflow would be a failure.
+  CHECK_EQUAL(0, std::fetestexcept(FE_DIVBYZERO | FE_OVERFLOW));
+  std::feclearexcept(FE_INVALID);
 }
 
 TEST(ThrustAllocation, RejectsBadSpecAndRankDeficientLayouts) {

@@ -149,7 +149,8 @@ class ThrustAllocator {
     return AllocStatus::kOk;
   }
 
-  /// Allocates tau; saturates keeping its direction. Non-finite input gives zero force.
+  /// Allocates tau; saturates keeping its direction. Non-finite input gives zero force (and,
+  /// in float and double, raises the invalid flag: the test is allFinite()'s one sum).
   Result allocate(const Vec5<T>& tau) const {
     Result out;
     if (allocateForces(tau, out)) matVecInto(t_, out.force_n, out.tau_applied);
@@ -165,8 +166,7 @@ class ThrustAllocator {
     out.force_n.setZero();
     out.tau_applied.setZero();
     if (!ok_) return false;
-    for (Eigen::Index k = 0; k < 5; ++k)
-      if (!Math<T>::isFinite(tau(k))) return false;
+    if (!allFinite(tau.data(), 5)) return false;
     matVecInto(pinv_, tau, out.force_n);
     SaturationScale<T> worst;
     for (Eigen::Index i = 0; i < Eigen::Index(N); ++i) worst.push(Math<T>::abs(out.force_n(i)), limit_(i));

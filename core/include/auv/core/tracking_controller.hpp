@@ -176,9 +176,8 @@ class TrackingController {
 
   void stepBody(const Measurement<T>& m, const ReferenceSample<T>& ref, std::uint32_t periods, bool restart,
                 ControlOutput<T>& out) {
-    using M = Math<T>;
-    if (!(M::isFinite(m.x_m) && M::isFinite(m.y_m) && M::isFinite(m.z_m) &&
-          M::isFinite(m.theta_rad) && M::isFinite(m.psi_rad))) {
+    const T measured[5] = {m.x_m, m.y_m, m.z_m, m.theta_rad, m.psi_rad};
+    if (!allFinite(measured, 5)) {
       out.tau.setZero();
       out.u_virtual.setZero();
       out.status = kStatusNonFinite;

@@ -180,13 +180,17 @@ inline float exp2InRange(float y) {
 /// polynomial.
 inline float log2Normal(std::uint32_t u, std::int32_t e0) {
   constexpr float kLog2e = 1.44269504088896341f;
-  constexpr float kSqrtHalf = 0.707106781186547524f;
+  // m = x's mantissa in [1, 2); above sqrt(2) (whose float is 0x3FB504F3) it is halved and e
+  // raised by one. The test on the bits (the same order as m's within one binade) and m / 2 as
+  // the exponent one lower, exactly: no float compare (a VCMP and a VMRS on the M4F).
+  constexpr std::uint32_t kSqrt2Mantissa = 0x003504F3u;
   std::int32_t e = e0 + static_cast<std::int32_t>((u >> 23) & 0xFFu) - 127;
-  float m = fromBits((u & 0x007FFFFFu) | 0x3F800000u);  // [1, 2)
-  if (m > 2.0f * kSqrtHalf) {
-    m = m * 0.5f;
+  std::uint32_t m_bits = (u & 0x007FFFFFu) | 0x3F800000u;  // [1, 2)
+  if ((u & 0x007FFFFFu) > kSqrt2Mantissa) {
+    m_bits -= 0x00800000u;
     e += 1;
   }
+  const float m = fromBits(m_bits);
   const float f = m - 1.0f;  // exact (Sterbenz)
   const float s = f / (f + 2.0f);
   const float z = s * s;

@@ -29,6 +29,7 @@
 #include "auv/host/scenario_cli.hpp"
 #include "auv/sim/fault.hpp"
 #include "auv/sim/fault_metrics.hpp"
+#include "auv/sim/lockstep_push_bus.hpp"
 #include "auv/sim/plant_node.hpp"
 #include "auv/sim/report.hpp"
 #include "auv/sim/run.hpp"
@@ -44,10 +45,6 @@ constexpr int kExitFailed = 1;
 constexpr int kExitBadInput = 2;
 constexpr int kExitNoInterface = 77;
 constexpr std::uint64_t kMaxWaitUs = 100000;
-/// How long one navigation frame may wait for room in the transmit queue in lockstep, where no
-/// deadline is real: a VM starved of CPU (HIL under TCG on a loaded machine) drains the queue
-/// slowly, and the run must wait for it, not fail.
-constexpr std::uint64_t kLockstepSendWaitUs = 10000000;
 constexpr std::uint64_t kResendUs = 200000;
 
 volatile std::sig_atomic_t g_stop_signal = 0;
@@ -199,8 +196,8 @@ class PlantRun {
       answered_ = false;
       const bool first = node_.sampleIndex() == 0;
       std::uint64_t now = hal::posixMonotonicNowUs();
-      const hal::PushResult sent = sendSample(bus_, frames, now, kLockstepSendWaitUs);
-      if (sent != hal::PushResult::Accepted) return sendFailed(sent, kLockstepSendWaitUs);
+      const hal::PushResult sent = sendSample(bus_, frames, now, kLockstepPushWaitUs);
+      if (sent != hal::PushResult::Accepted) return sendFailed(sent, kLockstepPushWaitUs);
       const std::uint64_t deadline = now + (first ? secondsToUs(o_.start_s) : answer_us);
       std::uint64_t resend = now + kResendUs;
       // With faults, wait only when a complete sample went out (docs/faults.md "auv-plant").
@@ -211,8 +208,8 @@ class PlantRun {
         // Before the controller has answered once, it may not have been listening yet: send the
         // same frames again (byte-identical; a controller that got them drops the copy).
         if (first && now >= resend) {
-          const hal::PushResult r = sendSample(bus_, frames, now, kLockstepSendWaitUs);
-          if (r != hal::PushResult::Accepted) return sendFailed(r, kLockstepSendWaitUs);
+          const hal::PushResult r = sendSample(bus_, frames, now, kLockstepPushWaitUs);
+          if (r != hal::PushResult::Accepted) return sendFailed(r, kLockstepPushWaitUs);
           resend = now + kResendUs;
           ++resends_;
         }

@@ -75,8 +75,8 @@ TEST(LockstepPushBus, TheTasksDeadlineIsNotTheWallClocks) {
   CHECK(PushResult::Accepted == bus.push(0, frame()));
   const std::uint64_t after = auv::hal::posixMonotonicNowUs();
   CHECK_EQUAL(1, port.pushes);
-  CHECK(port.first_deadline_us >= before + LockstepPushBus::kPushWaitUs);
-  CHECK(port.first_deadline_us <= after + LockstepPushBus::kPushWaitUs);
+  CHECK(port.first_deadline_us >= before + auv::sim::kLockstepPushWaitUs);
+  CHECK(port.first_deadline_us <= after + auv::sim::kLockstepPushWaitUs);
   CHECK_EQUAL(0x120U, port.last.id);
   CHECK_EQUAL(3U, port.last.len);
   CHECK_EQUAL(3U, port.last.data[2]);

@@ -226,7 +226,9 @@ TEST(ScalarIo, FloatRoundClampEqualsTheDefinitionEverywhere) {
   }
   // Zeros and subnormals by their bits (nextafter() into them raises the underflow flag).
   for (std::uint32_t u : {0x00000000U, 0x80000000U, 0x00000001U, 0x00000002U, 0x007FFFFFU, 0x80000001U, 0x807FFFFFU}) check(floatOfBits(u));
-  check(std::numeric_limits<float>::quiet_NaN());
+  // The quiet NaN apart too: under the sanitizers GCC's isfinite() in the definition raises
+  // the invalid flag even for it.
+  for (const auto& b : bounds) LONGS_EQUAL(0, IoF::roundClamp(std::numeric_limits<float>::quiet_NaN(), b[0], b[1]));
   check(-std::numeric_limits<float>::infinity());
   CHECK(checked > 600000L);
 }

@@ -2,13 +2,13 @@
 // The bus <-> scalar conversions of the control application (firmware/app/.../scalar_io.hpp):
 // roundClamp() rounds half away from zero in both signs and clamps at both ends (a non-finite
 // value gives 0), and the float one (rounding first, an integer clamp) equals the definition
-// (clamping first, in float) over every kind of float and the callers' bounds; the fixed-point fromTenThousandths() equals the correctly rounded quotient
-// raw 2^16 / 10^4 (computed here in 64 bits) in both signs, over every residue modulo 625, the
-// denominator of its 32-bit path, and saturates as the definition does in every format; the
-// fixed-point roundClamp() clamps at both ends; timesInt() is the exact product, saturated.
+// (clamping first, in float) over every kind of float and the callers' bounds; the fixed-point
+// fromTenThousandths() equals the correctly rounded quotient raw 2^16 / 10^4 (computed here in
+// 64 bits) in both signs, over every residue modulo 625, the denominator of its 32-bit path, and
+// saturates as the definition does in every format; the fixed-point roundClamp() clamps at both
+// ends; timesInt() is the exact product, saturated.
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <limits>
 
 #include "auv/app/scalar_io.hpp"
@@ -20,6 +20,7 @@ using auv::Q16_16;
 using IoD = auv::app::ScalarIo<double>;
 using IoF = auv::app::ScalarIo<float>;
 using IoQ = auv::app::ScalarIo<Q16_16>;
+using auv::portable::detail::fromBits;
 
 namespace {
 
@@ -37,12 +38,6 @@ std::int32_t wantRoundClamp(float x, std::int32_t lo, std::int32_t hi) {
   if (x <= static_cast<float>(lo)) return lo;
   if (x >= static_cast<float>(hi)) return hi;
   return static_cast<std::int32_t>(x + (x < 0.0F ? -0.5F : 0.5F));
-}
-
-float floatOfBits(std::uint32_t u) {
-  float x;
-  std::memcpy(&x, &u, sizeof x);
-  return x;
 }
 
 }  // namespace
@@ -202,10 +197,10 @@ TEST(ScalarIo, FloatRoundClampEqualsTheDefinitionEverywhere) {
   for (std::uint64_t u = 0; u <= 0xFFFFFFFFULL; u += 65521U) {
     const auto bits = static_cast<std::uint32_t>(u);
     if ((bits & 0x7FFFFFFFU) > 0x7F800000U) {
-      for (const auto& b : bounds) LONGS_EQUAL(0, IoF::roundClamp(floatOfBits(bits), b[0], b[1]));
+      for (const auto& b : bounds) LONGS_EQUAL(0, IoF::roundClamp(fromBits(bits), b[0], b[1]));
       continue;
     }
-    check(floatOfBits(bits));
+    check(fromBits(bits));
   }
   // The ties n + 1/2 and the floats either side of them, and of the integers, in both signs.
   for (int n = -9000; n <= 9000; ++n) {
@@ -225,10 +220,13 @@ TEST(ScalarIo, FloatRoundClampEqualsTheDefinitionEverywhere) {
     check(std::nextafter(x, -1e30F));
   }
   // Zeros and subnormals by their bits (nextafter() into them raises the underflow flag).
-  for (std::uint32_t u : {0x00000000U, 0x80000000U, 0x00000001U, 0x00000002U, 0x007FFFFFU, 0x80000001U, 0x807FFFFFU}) check(floatOfBits(u));
+  for (std::uint32_t u : {0x00000000U, 0x80000000U, 0x00000001U, 0x00000002U, 0x007FFFFFU, 0x80000001U,
+                          0x807FFFFFU})
+    check(fromBits(u));
   // The quiet NaN apart too: under the sanitizers GCC's isfinite() in the definition raises
   // the invalid flag even for it.
-  for (const auto& b : bounds) LONGS_EQUAL(0, IoF::roundClamp(std::numeric_limits<float>::quiet_NaN(), b[0], b[1]));
+  for (const auto& b : bounds)
+    LONGS_EQUAL(0, IoF::roundClamp(std::numeric_limits<float>::quiet_NaN(), b[0], b[1]));
   check(-std::numeric_limits<float>::infinity());
   CHECK(checked > 600000L);
 }

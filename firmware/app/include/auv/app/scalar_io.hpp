@@ -27,19 +27,20 @@ struct ScalarIo {
       // so this equals clamping first (the double path below). The half is x's sign on 0.5's
       // bits, the clamp integer compares (an SSAT for the thrusters' [-8192, 8191]): on the M4F
       // a float compare is a VCMP, a VMRS and a constant's load, three per command here.
-      const std::uint32_t bits = portable::detail::bitsOf(x);
-      if ((bits & 0x7F800000U) == 0x7F800000U) return 0;
-      const float half = portable::detail::fromBits((bits & 0x80000000U) | 0x3F000000U);
+      if (!portable::detail::isFinite(x)) return 0;
+      const std::uint32_t sign = portable::detail::bitsOf(x) & 0x80000000U;
+      const float half = portable::detail::fromBits(sign | 0x3F000000U);
       const std::int32_t r = truncSaturated(x + half);
       return r < lo ? lo : (r > hi ? hi : r);
+    } else {
+      // The common case first, with two compares: a NaN fails both and takes the slow path.
+      if (x > static_cast<T>(lo) && x < static_cast<T>(hi)) {
+        const T h = x < T(0) ? static_cast<T>(-0.5) : static_cast<T>(0.5);
+        return static_cast<std::int32_t>(x + h);
+      }
+      if (!Math<T>::isFinite(x)) return 0;
+      return x <= static_cast<T>(lo) ? lo : hi;
     }
-    // The common case first, with two compares: a NaN fails both and takes the slow path.
-    if (x > static_cast<T>(lo) && x < static_cast<T>(hi)) {
-      const T h = x < T(0) ? static_cast<T>(-0.5) : static_cast<T>(0.5);
-      return static_cast<std::int32_t>(x + h);
-    }
-    if (!Math<T>::isFinite(x)) return 0;
-    return x <= static_cast<T>(lo) ? lo : hi;
   }
   /// x rounded toward zero, saturated to the int32 range; x finite. One VCVT with an FPU
   /// (whose conversion saturates, and then sets the FPSCR's invalid-operation flag, which traps

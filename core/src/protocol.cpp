@@ -211,12 +211,15 @@ void ThrusterCommandEncoder::encodeFrame(const ThrusterCommandRaw& cmd, std::siz
   f.timestamp_us = 0U;
   f.data[0] = 0U;
   f.data[1] = 0U;
+  // Both commands in one 32-bit store (the two halves of data[2..5]).
+  std::uint32_t both = 0U;
   for (std::size_t k = 0; k < 2U; ++k) {
     const std::size_t t = 2U * i + k;
     const std::int16_t v = t < count ? clampRaw(cmd.cmd[t], kThrusterRawMin, kThrusterRawMax)
                                      : static_cast<std::int16_t>(0);
-    le::storeI16(&f.data[2U + 2U * k], v);
+    both |= static_cast<std::uint32_t>(static_cast<std::uint16_t>(v)) << (16U * k);
   }
+  le::storeU32(&f.data[2], both);
   le::storeU16(&f.data[6], cmd.sample_index);
   protectAs(m, state_[i], f);
 }

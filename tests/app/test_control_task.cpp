@@ -304,3 +304,58 @@ TEST(ControlTaskFailsafe, TheRecoveryIsReportedInTheSameCallAsItsStep) {
   CHECK(rig->n_statuses == before + 1);
   CHECK(proto::Mode::Running == rig->statuses[rig->n_statuses - 1].mode);
 }
+
+// The deadline every frame of a step is pushed with: one control period after the step's time
+// (control_task.hpp, step 5). A bus whose clock reads exactly that instant still takes the
+// commands; one microsecond later it refuses them, and the task counts each refusal.
+namespace {
+class SetClock final : public hal::IMonotonicClock {
+ public:
+  std::uint64_t nowUs() const noexcept override { return now_us; }
+  void sleepUntilUs(std::uint64_t deadline_us) noexcept override {
+    if (now_us < deadline_us) now_us = deadline_us;
+  }
+  std::uint64_t now_us = 0;
+};
+}  // namespace
+
+TEST_GROUP(ControlTaskDeadline) {
+  SetClock clock;
+  hal::MemoryCanBus<2, 64>* bus = nullptr;
+  app::TaskConfig<double> cfg = app::withoutSupervisor(app::defaultTaskConfig<double>(LawKind::kNtsm));
+  app::TaskStore<double>* store = nullptr;
+  app::ControlTask<double>* task = nullptr;
+  NavSender nav;
+  void setup() override {
+    bus = new hal::MemoryCanBus<2, 64>(&clock);
+    store = new app::TaskStore<double>(cfg);
+    task = new app::ControlTask<double>(bus->endpoint(1), *store);
+    CHECK(task->start(0));
+  }
+  void teardown() override {
+    delete task;
+    delete store;
+    delete bus;
+  }
+  /// Sample k at the task's time k periods, with the bus's clock reading late_us after it.
+  void sample(std::uint16_t k, std::uint64_t late_us) {
+    const std::uint64_t t_us = k * kPeriodUs;
+    clock.now_us = t_us + late_us;
+    for (std::size_t i = 0; i < kNav; ++i) (void)task->onFrame(nav.frame(i, sampleAt(k)), t_us);
+    CanFrame f;
+    while (bus->endpoint(0).pop(f) == hal::PopResult::Received) {
+    }
+  }
+};
+
+TEST(ControlTaskDeadline, CommandsAreTakenUpToOnePeriodAfterTheStepAndRefusedAfterIt) {
+  sample(0, kPeriodUs);  // the first step (and its status frame) at the deadline itself
+  UNSIGNED_LONGS_EQUAL(1, task->stepsRun());
+  UNSIGNED_LONGS_EQUAL(0, task->txFailures());
+  sample(1, kPeriodUs);
+  UNSIGNED_LONGS_EQUAL(0, task->txFailures());
+  sample(2, kPeriodUs + 1U);  // one microsecond past it: all three ThrCmd frames refused
+  UNSIGNED_LONGS_EQUAL(3, task->stepsRun());
+  UNSIGNED_LONGS_EQUAL(proto::ThrusterCommandEncoder::frameCount(task->lastStep().commands), task->txFailures());
+  CHECK((task->faults() & proto::fault::kTxOverflow) != 0U);
+}

@@ -163,10 +163,12 @@ class ThrustAllocator {
   /// input).
   bool allocateForces(const Vec5<T>& tau, Result& out) const {
     out.scale = T(1);
-    out.force_n.setZero();
     out.tau_applied.setZero();
-    if (!ok_) return false;
-    if (!allFinite(tau.data(), 5)) return false;
+    // force_n is zeroed only where it is not computed: the step's path writes it once.
+    if (!ok_ || !allFinite(tau.data(), 5)) {
+      out.force_n.setZero();
+      return false;
+    }
     matVecInto(pinv_, tau, out.force_n);
     SaturationScale<T> worst;
     for (Eigen::Index i = 0; i < Eigen::Index(N); ++i) worst.push(Math<T>::abs(out.force_n(i)), limit_(i));

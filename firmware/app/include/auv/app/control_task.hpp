@@ -177,7 +177,10 @@ class ControlTask {
     if (!config_valid_) return false;
     std::uint16_t base = 0;
     std::uint16_t ahead = 0;
-    if (sup_.flying() && fresh_.indexWindow(now_us, base, ahead)) {
+    // One reading of the clock for the window and the classification: nothing between them
+    // accepts a sample.
+    const SampleFreshness::ClockReading clock = fresh_.read(now_us);
+    if (sup_.flying() && fresh_.indexWindow(clock, base, ahead)) {
       assembler_.setIndexWindow(base, ahead);
     } else {
       assembler_.clearIndexWindow();
@@ -196,7 +199,7 @@ class ControlTask {
       have_pending_ = true;
       return false;
     }
-    const SampleDecision d = fresh_.classify(s.sample_index, now_us);
+    const SampleDecision d = fresh_.classify(s.sample_index, clock);
     if (cfg_.reject_frozen_data && !d.first && sameValues(s, last_raw_) &&
         (d.verdict == SampleVerdict::kFresh || d.verdict == SampleVerdict::kLate)) {
       saturatingAdd(health_.frozen_samples, 1U);
@@ -452,6 +455,8 @@ class ControlTask {
   [[gnu::noinline]] void sendStatus(std::uint64_t now_us);
 
   bool push(const CanFrame& f, std::uint64_t now_us);
+  /// push() with the deadline already computed (now + one period).
+  bool pushBy(const CanFrame& f, std::uint64_t deadline_us);
 
   /// Error kinds whose counters moved since the last status frame.
   std::uint16_t errorFaults() const;

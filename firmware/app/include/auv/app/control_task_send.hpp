@@ -65,10 +65,11 @@ template <class T>
 void ControlTask<T>::sendCommands(const proto::ThrusterCommandRaw& cmd, std::uint64_t now_us) {
   // Frame by frame, as telemetry: no whole set of frames on the step's stack.
   const std::size_t n = proto::ThrusterCommandEncoder::frameCount(cmd);
+  const std::uint64_t deadline_us = now_us + cfg_.period_us;
   for (std::size_t i = 0; i < n; ++i) {
     CanFrame f;
     thr_enc_.encodeFrame(cmd, i, f);
-    push(f, now_us);
+    pushBy(f, deadline_us);
   }
 }
 
@@ -93,7 +94,12 @@ void ControlTask<T>::sendStatus(std::uint64_t now_us) {
 
 template <class T>
 inline bool ControlTask<T>::push(const CanFrame& f, std::uint64_t now_us) {
-  if (bus_.push(now_us + cfg_.period_us, f) == hal::PushResult::Accepted) return true;
+  return pushBy(f, now_us + cfg_.period_us);
+}
+
+template <class T>
+inline bool ControlTask<T>::pushBy(const CanFrame& f, std::uint64_t deadline_us) {
+  if (bus_.push(deadline_us, f) == hal::PushResult::Accepted) return true;
   ++tx_failures_;
   faults_ |= proto::fault::kTxOverflow;
   return false;

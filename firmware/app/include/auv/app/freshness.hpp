@@ -142,22 +142,44 @@ class SampleFreshness {
   /// base = the last index acted on, max_ahead = the steps the clock allows. False when any
   /// index must be assembled: before the first sample and during an outage (rule 4).
   bool indexWindow(std::uint64_t now_us, std::uint16_t& base, std::uint16_t& max_ahead) const {
-    if (!synced_ || timedOut(now_us)) return false;
+    return indexWindow(read(now_us), base, max_ahead);
+  }
+
+  /// The clock at one instant: what indexWindow() and classify() read of it. Each figure is a
+  /// division; a caller that makes both calls for one frame reads the clock once. A reading is
+  /// valid until the next accept() or reset().
+  struct ClockReading {
+    std::uint64_t now_us = 0;
+    std::uint32_t clock_step = 0;  ///< clockStep(now_us)
+    bool timed_out = false;        ///< timedOut(now_us)
+  };
+  ClockReading read(std::uint64_t now_us) const {
+    return ClockReading{now_us, clockStep(now_us), timedOut(now_us)};
+  }
+
+  /// indexWindow() at a reading of the clock.
+  bool indexWindow(const ClockReading& at, std::uint16_t& base, std::uint16_t& max_ahead) const {
+    if (!synced_ || at.timed_out) return false;
     base = last_index_;
-    max_ahead = static_cast<std::uint16_t>(aheadAllowed(now_us));
+    max_ahead = static_cast<std::uint16_t>(aheadAllowedAt(at.clock_step));
     return true;
   }
 
   /// Classifies a complete sample. Changes only the restart-candidate state; call accept() to
   /// act on a kFresh or kRestarted sample.
   SampleDecision classify(std::uint16_t index, std::uint64_t now_us) {
+    return classify(index, read(now_us));
+  }
+
+  /// classify() at a reading of the clock.
+  SampleDecision classify(std::uint16_t index, const ClockReading& at) {
     SampleDecision d;
     if (!synced_) {
       d.verdict = SampleVerdict::kFresh;
       d.first = true;
       return d;
     }
-    const std::uint32_t kc = clockStep(now_us);
+    const std::uint32_t kc = at.clock_step;
     d.clock_step = kc;
     const auto ahead = static_cast<std::uint16_t>(index - last_index_);
     if (ahead != 0U && ahead <= aheadAllowedAt(kc)) {
@@ -169,7 +191,7 @@ class SampleFreshness {
       d.verdict = lat > c_.max_latency_periods ? SampleVerdict::kLate : SampleVerdict::kFresh;
       return d;
     }
-    if (!timedOut(now_us)) return d;  // kStale
+    if (!at.timed_out) return d;  // kStale
     if (have_candidate_ && index == static_cast<std::uint16_t>(candidate_index_ + 1U) &&
         kc > candidate_step_) {
       ++candidates_;
@@ -239,9 +261,7 @@ class SampleFreshness {
     return static_cast<std::uint32_t>(dt_us / c_.period_us);
   }
 
-  /// Largest index step a consistent sample may have now (rule 2), at most 32767.
-  std::uint32_t aheadAllowed(std::uint64_t now_us) const { return aheadAllowedAt(clockStep(now_us)); }
-  /// The same at clock step kc.
+  /// Largest index step a consistent sample may have at clock step kc (rule 2), at most 32767.
   std::uint32_t aheadAllowedAt(std::uint32_t kc) const {
     const std::uint32_t next = kc + 1U;
     if (next <= last_step_) return 0U;

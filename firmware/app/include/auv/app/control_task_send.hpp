@@ -63,12 +63,15 @@ void ControlTask<T>::sendArm(std::uint64_t now_us) {
 
 template <class T>
 void ControlTask<T>::sendCommands(const proto::ThrusterCommandRaw& cmd, std::uint64_t now_us) {
-  // Frame by frame, as telemetry: no whole set of frames on the step's stack.
-  const std::size_t n = proto::ThrusterCommandEncoder::frameCount(cmd);
+  // Frame by frame, as telemetry: no whole set of frames on the step's stack. The set is
+  // read from a local copy: the frames' byte stores may alias a member, not a local, so each
+  // frame would otherwise load the count and the commands again.
+  const proto::ThrusterCommandRaw set = cmd;
+  const std::size_t n = proto::ThrusterCommandEncoder::frameCount(set);
   const std::uint64_t deadline_us = now_us + cfg_.period_us;
   for (std::size_t i = 0; i < n; ++i) {
     CanFrame f;
-    thr_enc_.encodeFrame(cmd, i, f);
+    thr_enc_.encodeFrame(set, i, f);
     pushBy(f, deadline_us);
   }
 }

@@ -147,14 +147,13 @@ class SampleFreshness {
 
   /// The clock at one instant: what indexWindow() and classify() read of it. Each figure is a
   /// division; a caller that makes both calls for one frame reads the clock once. A reading is
-  /// valid until the next accept() or reset().
+  /// valid until the next accept(), reset() or reconfigure(); after one, read again.
   struct ClockReading {
-    std::uint64_t now_us = 0;
     std::uint32_t clock_step = 0;  ///< clockStep(now_us)
     bool timed_out = false;        ///< timedOut(now_us)
   };
   ClockReading read(std::uint64_t now_us) const {
-    return ClockReading{now_us, clockStep(now_us), timedOut(now_us)};
+    return ClockReading{clockStep(now_us), timedOut(now_us)};
   }
 
   /// indexWindow() at a reading of the clock.

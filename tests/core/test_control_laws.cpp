@@ -254,6 +254,10 @@ TEST(ControlLaws, InvalidGainsAreAContractViolationAndGiveZero) {
   const auv::ChannelReference<double> r{1.0, 0.5, 0.2};
   CHECK_EQUAL(0.0, ntsm.update(z, r));
   CHECK_EQUAL(0.0, ladrc.update(z, r));
+  // Its sliding variable is 0 too, whatever the caller's variable held.
+  double sliding = 7.0;
+  CHECK_EQUAL(0.0, ntsm.update(z, r, sliding));
+  CHECK_EQUAL(0.0, sliding);
 }
 
 TEST(ControlLaws, PaperGainsOfEveryChannelAreValid) {

@@ -78,8 +78,12 @@ class NtsmLaw {
 
   /// As update(); also gives the step's sliding variable (0 when the gains are invalid).
   T update(const ChannelEstimate<T>& z, const ChannelReference<T>& ref, T& sliding) const {
-    sliding = T(0);
-    if (!ok_) return T(0);
+    // sliding written once on each path: a store of 0 first could not be dropped, as the
+    // law's own loads below may alias it (the same type).
+    if (!ok_) {
+      sliding = T(0);
+      return T(0);
+    }
     const T e = z.z1 - ref.r;
     const T edot = z.z2 - ref.rd;
     // sgn(edot)|edot|^lambda and sgn(edot)|edot|^(2-lambda) from one logarithm (and, in float,

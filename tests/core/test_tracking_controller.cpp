@@ -179,6 +179,37 @@ void checkNonFiniteMeasurementZeroesOutputAndFlags() {
   std::feclearexcept(FE_INVALID);
 }
 
+// A non-finite virtual control (here from a reference the controller does not check) gives
+// zero thrust and the flag on its own: the controller tests tau only, and tau = B^-1 U is
+// non-finite wherever U is. Every channel, NaN and both infinities, at a level attitude (where
+// some of B^-1's factors are exactly 0, and 0 * inf is NaN) and at a tilted one.
+template <class T>
+void checkNonFiniteVirtualControlZeroesOutputAndFlags() {
+  const T values[3] = {std::numeric_limits<T>::quiet_NaN(), std::numeric_limits<T>::infinity(),
+                       -std::numeric_limits<T>::infinity()};
+  const Vec5d attitudes[2] = {(Vec5d() << 1.0, 2.0, 3.0, 0.0, 0.0).finished(),
+                              (Vec5d() << 1.0, 2.0, 3.0, 0.3, -1.2).finished()};
+  for (const Vec5d& y : attitudes) {
+    for (int channel = 0; channel < 5; ++channel) {
+      for (const T v : values) {
+        TrackingController<T> ctl(auv::paperControllerConfig<T>(LawKind::kNtsm));
+        ctl.update(measure<T>(y), hold<T>(y));
+        ReferenceSample<T> ref = hold<T>(y);
+        ref.rdd(channel) = v;
+        const ControlOutput<T> out = ctl.update(measure<T>(y), ref);
+        CHECK_TRUE((out.status & auv::kStatusNonFinite) != 0);
+        for (int i = 0; i < 5; ++i) {
+          CHECK_EQUAL(T(0), out.tau(i));
+          CHECK_EQUAL(T(0), out.u_virtual(i));
+          CHECK_EQUAL(T(0), ctl.appliedVirtualControl()(i));
+        }
+      }
+    }
+  }
+  CHECK_EQUAL(0, std::fetestexcept(FE_DIVBYZERO | FE_OVERFLOW));
+  std::feclearexcept(FE_INVALID);  // see checkNonFiniteMeasurementZeroesOutputAndFlags
+}
+
 template <class T>
 void checkResetRecoversFromNonFiniteMeasurement() {
   TrackingController<T> ctl(auv::paperControllerConfig<T>(LawKind::kNtsm));
@@ -386,6 +417,14 @@ TEST(TrackingController, NonFiniteMeasurementGivesZeroThrustAndNonFiniteStatusDo
 
 TEST(TrackingController, NonFiniteMeasurementGivesZeroThrustAndNonFiniteStatusFloat) {
   checkNonFiniteMeasurementZeroesOutputAndFlags<float>();
+}
+
+TEST(TrackingController, NonFiniteVirtualControlGivesZeroThrustAndNonFiniteStatusDouble) {
+  checkNonFiniteVirtualControlZeroesOutputAndFlags<double>();
+}
+
+TEST(TrackingController, NonFiniteVirtualControlGivesZeroThrustAndNonFiniteStatusFloat) {
+  checkNonFiniteVirtualControlZeroesOutputAndFlags<float>();
 }
 
 TEST(TrackingController, NonFiniteSampleIsRejectedWithoutLatchingDouble) {

@@ -225,7 +225,11 @@ class TrackingController {
     attitude_ = makeAttitude(m.theta_rad, m.psi_rad, pitch_limit_rad_);
     if (attitude_.pitch_guarded) out.status |= kStatusPitchGuarded;
     out.tau = thrustFromVirtual(out.u_virtual, attitude_, inertia_);
-    if (!(allFinite(out.tau.data(), kNumChannels) && allFinite(out.u_virtual.data(), kNumChannels))) {
+    // tau's test covers U's: U_x, U_y and U_z enter tau(0), U_theta tau(3) and U_psi tau(4),
+    // each through a product with a finite factor, which is infinite or NaN for a non-finite
+    // entry (never finite), and a sum with a non-finite term is non-finite. So tau is finite
+    // only where U is.
+    if (!allFinite(out.tau.data(), kNumChannels)) {
       out.tau.setZero();
       out.u_virtual.setZero();
       out.status |= kStatusNonFinite;

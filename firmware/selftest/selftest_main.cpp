@@ -13,14 +13,17 @@
 //
 // Output lines, per pass P ("s" for the first, "v" for the second): "P <k> <6 commands, 4 hex
 // digits> <5 tau bit patterns, 8 hex digits> <status>", then "digest: ..." (first pass) or
-// "digest-vehicle: ..." (second), each "commands=<hex> tau=<hex> steps=<n>". Lines starting with "info:" differ between
+// "digest-vehicle: ..." (second), each "commands=<hex> tau=<hex> steps=<n>". Then "c <k> <6
+// commands>": the encoder's clamp of out-of-range commands (codecPass()). Lines starting with "info:" differ between
 // host and target (sizes, stack) and are not compared. Exit 0 if every sample produced a command
-// set, 1 otherwise.
+// set and the encoder clamped every command, 1 otherwise.
 //
 // Scalar: float by default; Q16.16 fixed point with AUV_SELFTEST_FIXED defined.
 #include <cstddef>
 #include <cstdint>
 
+#include "auv/core/can_frame.hpp"
+#include "auv/core/protocol.hpp"
 #include "auv/hal/board.hpp"
 #include "auv/selftest/recorded.hpp"
 #include "auv/selftest/replay.hpp"
@@ -96,6 +99,50 @@ bool pass(Replay<Scalar>& replay, const char* tag, const char* digest_name, Line
   return true;
 }
 
+/// The thruster-command encoder's clamp on the target's own instructions (an SSAT on ARMv7,
+/// protocol.cpp): sets of raw commands around and beyond [kThrusterRawMin, kThrusterRawMax],
+/// encoded, read back from the frames' bytes and checked against the clamp. One "c" line a set,
+/// the commands as sent, compared with the host's like the step lines.
+bool codecPass(Line& line) {
+  constexpr std::int16_t kCases[][kNumThrusters] = {
+      {-32768, -20000, -8193, -8192, -8191, -1},
+      {0, 1, 8190, 8191, 8192, 8193},
+      {32767, 20000, -32767, 16384, -16384, 4096},
+  };
+  proto::ThrusterCommandEncoder enc;
+  for (std::size_t k = 0; k < sizeof kCases / sizeof kCases[0]; ++k) {
+    proto::ThrusterCommandRaw cmd;
+    cmd.sample_index = static_cast<std::uint16_t>(k);
+    cmd.count = static_cast<std::uint8_t>(kNumThrusters);
+    for (std::size_t i = 0; i < kNumThrusters; ++i) cmd.cmd[i] = kCases[k][i];
+    CanFrame frames[proto::kThrusterFrameMax];
+    const std::size_t n = enc.encode(cmd, frames);
+    if (n * 2U < kNumThrusters) {
+      line.str("auv-selftest: FAILED: the encoder made ").dec(static_cast<std::uint32_t>(n))
+          .str(" frames for a set of ").dec(static_cast<std::uint32_t>(kNumThrusters)).end();
+      return false;
+    }
+    line.str("c").sp().dec(static_cast<std::uint32_t>(k));
+    for (std::size_t i = 0; i < kNumThrusters; ++i) {
+      const std::int16_t sent = le::loadI16(&frames[i / 2U].data[2U + 2U * (i % 2U)]);
+      const std::int32_t v = kCases[k][i];
+      const std::int32_t want = v < proto::kThrusterRawMin   ? proto::kThrusterRawMin
+                                : v > proto::kThrusterRawMax ? proto::kThrusterRawMax
+                                                             : v;
+      if (sent != want) {
+        line.end();
+        line.str("auv-selftest: FAILED: command ").dec(static_cast<std::uint32_t>(i)).str(" of set ")
+            .dec(static_cast<std::uint32_t>(k)).str(" sent as 0x").hex(static_cast<std::uint16_t>(sent), 4)
+            .str(", clamped it is 0x").hex(static_cast<std::uint16_t>(want), 4).end();
+        return false;
+      }
+      line.sp().hex(static_cast<std::uint16_t>(sent), 4);
+    }
+    line.end();
+  }
+  return true;
+}
+
 int run() {
   Line line;
   line.str("auv-selftest: scalar=").str(kScalarName).str(" board=").str(hal::boardName())
@@ -107,6 +154,7 @@ int run() {
       .str(" Replay=").dec(static_cast<std::uint32_t>(sizeof(Replay<Scalar>))).end();
   if (!pass(g_replay, "s", "digest:", line)) return 1;
   if (!pass(g_vehicle, "v", "digest-vehicle:", line)) return 1;
+  if (!codecPass(line)) return 1;
   line.str("info: stack used ").dec(hal::boardStackUsedBytes()).str(" of ")
       .dec(hal::boardStackSizeBytes()).str(" bytes").end();
   line.str("auv-selftest: OK").end();

@@ -469,6 +469,22 @@ TEST(ThrusterCommands, EncoderClampsRawValuesOutsideTheScale) {
   LONGS_EQUAL(-8192, auv::le::loadI16(&f[0].data[4]));
 }
 
+TEST(ThrusterCommands, EncoderClampsAtTheScalesEdgesInBothSlotsOfAFrame) {
+  // Each value in the first and in the second slot of a frame (the two halves of one store).
+  const std::int16_t in[] = {-32768, -8193, -8192, -8191, -1, 0, 1, 8190, 8191, 8192, 32767};
+  for (const std::int16_t a : in) {
+    for (const std::int16_t b : in) {
+      auto cmd = command(2, 1);
+      cmd.cmd[0] = a;
+      cmd.cmd[1] = b;
+      CHECK(1 == enc.encode(cmd, f));
+      const auto clamp = [](std::int16_t v) { return v < -8192 ? -8192 : (v > 8191 ? 8191 : int{v}); };
+      LONGS_EQUAL(clamp(a), auv::le::loadI16(&f[0].data[2]));
+      LONGS_EQUAL(clamp(b), auv::le::loadI16(&f[0].data[4]));
+    }
+  }
+}
+
 TEST(ThrusterCommands, FramesForThrustersBeyondTheConfiguredCountAreNotHandled) {
   proto::ThrusterCommandAssembler asmb(4);
   CHECK(4 == enc.encode(command(8, 2), f));

@@ -5,7 +5,7 @@
     compare_selftest.py TARGET_OUT HOST_OUT [--float]
 
 Both are auv-selftest outputs (firmware/selftest/selftest_main.cpp), both passes ("s" and "v"
-step lines, "digest:" and "digest-vehicle:"). "info:" lines and the board name are not compared. Exit 0 if every step line and the digests are identical
+step lines, "digest:" and "digest-vehicle:") and the encoder's clamp ("c" lines). "info:" lines and the board name are not compared. Exit 0 if every step line and the digests are identical
 (bit-identical commands and tau); otherwise prints how many steps differ, the largest command
 difference in LSB and, with --float, the largest relative difference of tau (decoded from the
 bit patterns), and exits 1.
@@ -14,9 +14,9 @@ import struct
 import sys
 
 
-# The passes' step-line tags and digest names (selftest_main.cpp): the paper's controller ("s")
-# and the PID baseline on the real vehicle's thrusters ("v").
-PASSES = ("s", "v")
+# The passes' line tags and digest names (selftest_main.cpp): the paper's controller ("s"), the
+# PID baseline on the real vehicle's thrusters ("v") and the encoder's clamp ("c", commands only).
+PASSES = ("s", "v", "c")
 DIGESTS = ("digest:", "digest-vehicle:")
 
 

@@ -21,25 +21,6 @@ constexpr I clampRaw(I v, I lo, I hi) {
   return v < lo ? lo : (hi < v ? hi : v);
 }
 
-/// A thruster command clamped to [kThrusterRawMin, kThrusterRawMax], the signed 14-bit range.
-/// On a core with the saturating instructions (ARMv7-M, ARMv7-R) one SSAT: GCC finds it for one
-/// clamp, but not for a frame's two, whose compares share their constants' registers (two
-/// compares and two conditional moves each). An asm statement rather than __builtin_arm_ssat:
-/// with the builtin GCC 12 no longer keeps the frame in registers (+22 instructions a step on
-/// the M4F, docs/timing.md). The same result as clampRaw() for every int16 v (the self-test
-/// compares the two, firmware/selftest).
-std::int16_t clampCommand(std::int16_t v) {
-  static_assert(kThrusterRawMin == -(1 << 13) && kThrusterRawMax == (1 << 13) - 1,
-                "the commands' range is the signed 14-bit range that SSAT #14 saturates to");
-#if defined(__ARM_FEATURE_SAT) && defined(__GNUC__)
-  std::int32_t r;
-  __asm__("ssat %0, #14, %1" : "=r"(r) : "r"(static_cast<std::int32_t>(v)));
-  return static_cast<std::int16_t>(r);
-#else
-  return clampRaw(v, kThrusterRawMin, kThrusterRawMax);
-#endif
-}
-
 void saturatingIncrement(std::uint8_t& c) {
   if (c < 0xFFU) ++c;
 }
@@ -234,7 +215,7 @@ void ThrusterCommandEncoder::encodeFrame(const ThrusterCommandRaw& cmd, std::siz
   std::uint32_t both = 0U;
   for (std::size_t k = 0; k < 2U; ++k) {
     const std::size_t t = 2U * i + k;
-    const std::int16_t v = t < count ? clampCommand(cmd.cmd[t]) : static_cast<std::int16_t>(0);
+    const std::int16_t v = t < count ? static_cast<std::int16_t>(saturateCommand(cmd.cmd[t])) : static_cast<std::int16_t>(0);
     both |= static_cast<std::uint32_t>(static_cast<std::uint16_t>(v)) << (16U * k);
   }
   le::storeU32(&f.data[2], both);

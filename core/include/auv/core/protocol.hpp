@@ -157,6 +157,25 @@ inline constexpr std::int16_t kHeadingRawMax = 31416;        ///< 3.1416 rad >= 
 inline constexpr std::int16_t kThrusterRawMin = -8192;
 inline constexpr std::int16_t kThrusterRawMax = 8191;
 
+/// v clamped to [kThrusterRawMin, kThrusterRawMax], the signed 14-bit range, for any int32 v.
+/// On a core with the saturating instructions (ARMv7-M, ARMv7-R) one SSAT: GCC finds it for one
+/// clamp, but not for a frame's two, whose compares share their constants' registers (two
+/// compares and two conditional moves each), and it does not know the SSAT's range (a
+/// sign extension more before an int16 store). An asm statement rather than
+/// __builtin_arm_ssat: with the builtin GCC 12 no longer keeps an encoded frame in registers
+/// (docs/timing.md). The firmware self-test checks this path on the targets (codecPass()).
+inline std::int32_t saturateCommand(std::int32_t v) noexcept {
+  static_assert(kThrusterRawMin == -(1 << 13) && kThrusterRawMax == (1 << 13) - 1,
+                "the commands' range is the signed 14-bit range that SSAT #14 saturates to");
+#if defined(__ARM_FEATURE_SAT) && defined(__GNUC__)
+  std::int32_t r;
+  __asm__("ssat %0, #14, %1" : "=r"(r) : "r"(v));
+  return r;
+#else
+  return v < kThrusterRawMin ? kThrusterRawMin : (v > kThrusterRawMax ? kThrusterRawMax : v);
+#endif
+}
+
 inline constexpr std::size_t kNavFrameCount = 4;
 inline constexpr std::size_t kMaxThrusters = 8;
 inline constexpr std::size_t kThrusterFrameMax = kMaxThrusters / 2;

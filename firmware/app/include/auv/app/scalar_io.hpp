@@ -20,13 +20,13 @@ struct ScalarIo {
   }
   /// round(x) (ties away from zero) clamped to [lo, hi]; a non-finite x gives 0. lo <= hi, each
   /// exactly a T or rounded away from zero when converted to T, as the int32 range's ends are
-  /// (every caller's bounds are: +-8192, +-32767, +-(2^31 - 1)).
+  /// (every caller's bounds are: +-32767, +-(2^31 - 1), the int32 range).
   static std::int32_t roundClamp(T x, std::int32_t lo, std::int32_t hi) {
     if constexpr (std::is_same_v<T, float>) {
       // Rounding first and clamping the integer: rounding is monotonic and exact at lo and hi,
       // so this equals clamping first (the double path below). The half is x's sign on 0.5's
-      // bits, the clamp integer compares (an SSAT for the thrusters' [-8192, 8191]): on the M4F
-      // a float compare is a VCMP, a VMRS and a constant's load, three per command here.
+      // bits, the clamp integer compares: on the M4F a float compare is a VCMP, a VMRS and a
+      // constant's load.
       if (!portable::detail::isFinite(x)) return 0;
       const std::uint32_t sign = portable::detail::bitsOf(x) & 0x80000000U;
       const float half = portable::detail::fromBits(sign | 0x3F000000U);

@@ -23,6 +23,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 
 #include "auv/app/scalar_io.hpp"
 #include "auv/core/allocation.hpp"
@@ -63,11 +64,14 @@ class ThrusterStage {
   /// force is written.
   bool quantise(const Forces& force_n, proto::ThrusterCommandRaw& cmd, Forces& applied) const {
     using Io = ScalarIo<T>;
+    // Rounded to the int32 range, then clamped by saturateCommand() (one SSAT on the targets);
+    // its int32 result gives the applied force without an int16 round trip (a sign extension).
+    constexpr std::int32_t kWideMin = std::numeric_limits<std::int32_t>::min();
+    constexpr std::int32_t kWideMax = std::numeric_limits<std::int32_t>::max();
     if (curve_.identity()) {
       for (std::size_t i = 0; i < kNumThrusters; ++i) {
         const auto k = Eigen::Index(i);
-        const std::int32_t raw = Io::roundClamp(force_n(k) * to_raw_[i], proto::kThrusterRawMin,
-                                                proto::kThrusterRawMax);
+        const std::int32_t raw = proto::saturateCommand(Io::roundClamp(force_n(k) * to_raw_[i], kWideMin, kWideMax));
         cmd.cmd[i] = static_cast<std::int16_t>(raw);
         applied(k) = Io::timesInt(raw, from_raw_[i]);
       }
@@ -80,7 +84,7 @@ class ThrusterStage {
       const T u = curve_.command(force_n(k) * inv_max_[i], clamped);
       curve_clamped = curve_clamped || clamped;
       const std::int32_t raw =
-          Io::roundClamp(u * sc<T>(1.0 / proto::kThrusterLsb), proto::kThrusterRawMin, proto::kThrusterRawMax);
+          proto::saturateCommand(Io::roundClamp(u * sc<T>(1.0 / proto::kThrusterLsb), kWideMin, kWideMax));
       cmd.cmd[i] = static_cast<std::int16_t>(raw);
       // What that command really gives once quantised: the observers' applied thrust.
       applied(k) = curve_.thrust(Io::timesInt(raw, sc<T>(proto::kThrusterLsb))) * max_force_n_[i];

@@ -159,7 +159,7 @@ TEST(MissionOnTheBus, BeforeItsStartStepTheMissionIsHeldAtItsTimeZero) {
   for (std::uint16_t k = 1; k < 15; ++k) {
     s.fly(k);
     const std::int32_t mk = k < 10 ? 0 : k - 10;
-    for (Eigen::Index i = 0; i < 5; ++i) DOUBLES_EQUAL(h.sampleStep(mk).r(i), s.task.lastStep().reference(i), 0.0);
+    for (Eigen::Index i = 0; i < 5; ++i) DOUBLES_EQUAL(h.sampleStep(mk).r(i), s.task.lastStep().reference.r(i), 0.0);
   }
 }
 
@@ -288,7 +288,7 @@ TEST(TelemetryOnTheBus, ASetOfTheLastStepEveryPeriodWhileSteppingNoneBefore) {
   // One at the arming step's tick, then one every 100 ms over the 20 periods of 50 ms after it.
   UNSIGNED_LONGS_EQUAL(1 + 20 * kPeriodUs / app::AppDefaults::kTelemetryPeriodUs, s.n_tlm_sets);
   ReferenceSample<double> ref;
-  ref.r = s.task.lastStep().reference;
+  ref.r = s.task.lastStep().reference.r;
   ref.rd = ref.rdd = Vec5<double>::Zero();
   const proto::tlm::SetRaw expect = app::telemetrySet(s.task.controller(), ref, s.task.lastStep().sample_index);
   const proto::tlm::SetRaw& got = s.tlm_rx.set();

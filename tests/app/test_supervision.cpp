@@ -407,7 +407,7 @@ TEST(SupervisedTask, HeartbeatLossWithHoldActionHoldsTheLastReference) {
     CHECK(ArmState::Armed == s.task.supervisor().state());
   }
   s.sample(k);
-  const Vec5<double> held = s.task.lastStep().reference;  // of the last step before the loss
+  const Vec5<double> held = s.task.lastStep().reference.r;  // of the last step before the loss
   s.tick(k * kPeriodUs);
   CHECK(ArmState::Hold == s.report.state);
   CHECK((s.report.flags & proto::armflag::kHeartbeatLost) != 0U);
@@ -416,7 +416,7 @@ TEST(SupervisedTask, HeartbeatLossWithHoldActionHoldsTheLastReference) {
   for (std::uint16_t j = 1; j <= 5; ++j) {
     s.sample(static_cast<std::uint16_t>(k + j));
     CHECK(s.stepped);
-    for (int i = 0; i < 5; ++i) DOUBLES_EQUAL(held(i), s.task.lastStep().reference(i), 0.0);
+    for (int i = 0; i < 5; ++i) DOUBLES_EQUAL(held(i), s.task.lastStep().reference.r(i), 0.0);
   }
   UNSIGNED_LONGS_EQUAL(steps + 5, s.task.stepsRun());
 }
@@ -445,12 +445,18 @@ TEST(SupervisedTask, HeartbeatLossWithFailsafeActionIsZeroThrustWithinThePeriod)
 TEST(SupervisedTask, HoldCommandFliesOnTheHeldReference) {
   Supervised s;
   s.flyTo(10);
-  const Vec5<double> held = s.task.lastStep().reference;
+  const Vec5<double> held = s.task.lastStep().reference.r;
   s.command(SupCommand::Hold, 9 * kPeriodUs + 1000);
   CHECK(ArmState::Hold == s.report.state);
   s.sample(10);
   CHECK(s.stepped);
-  for (int i = 0; i < 5; ++i) DOUBLES_EQUAL(held(i), s.task.lastStep().reference(i), 0.0);
+  // At rest on the held point: the helix's rate and acceleration are not fed forward.
+  const ReferenceSample<double>& ref = s.task.lastStep().reference;
+  for (int i = 0; i < 5; ++i) {
+    DOUBLES_EQUAL(held(i), ref.r(i), 0.0);
+    DOUBLES_EQUAL(0.0, ref.rd(i), 0.0);
+    DOUBLES_EQUAL(0.0, ref.rdd(i), 0.0);
+  }
 }
 
 TEST(SupervisedTask, BadSupCmdFramesAreNeverActedOn) {

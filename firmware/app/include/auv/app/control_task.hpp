@@ -106,7 +106,9 @@ struct StepInfo {
   std::uint32_t step = 0;  ///< reference step: reference time = step * period from the first sample
   std::uint32_t gap_periods = 0;      ///< steps since the step before (1 when none was lost)
   ControlOutput<T> output{};
-  Vec5<T> reference = Vec5<T>::Zero();  ///< r of the step (the held one in Hold)
+  /// The step's reference: r (the held point in Hold, with no rate and no acceleration), rd,
+  /// rdd. Before the first step, the trajectory's first sample.
+  ReferenceSample<T> reference{};
   Vec5<T> tau_applied = Vec5<T>::Zero();
   proto::ThrusterCommandRaw commands{};
 };
@@ -129,7 +131,7 @@ class ControlTask {
         thr_(store.thrusters),
         traj_(store.traj),
         mission_(store.mission) {
-    last_ref_ = traj_.sampleStep(0);
+    last_.reference = traj_.sampleStep(0);
   }
 
   ControlTask(const ControlTask&) = delete;
@@ -321,7 +323,7 @@ class ControlTask {
         if (t == Transition::kArm) step_owed = arm(now_us);
         break;
       case proto::ArmState::Hold:
-        hold_r_ = last_ref_.r;
+        hold_r_ = last_.reference.r;
         break;
       case proto::ArmState::Disarmed:
       case proto::ArmState::Stopped:
@@ -466,7 +468,6 @@ class ControlTask {
   // cold storage last.
   hal::ICanBus& bus_;
   StepInfo<T> last_{};
-  ReferenceSample<T> last_ref_{};     ///< reference of the last step
   proto::Mode mode_ = proto::Mode::Stopped;
   std::uint16_t faults_ = 0;
   std::uint16_t last_sent_index_ = 0;

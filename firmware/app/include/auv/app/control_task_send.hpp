@@ -14,7 +14,7 @@ inline void ControlTask<T>::sendTelemetry(std::uint64_t now_us) {
   last_tlm_us_ = now_us;
   telemetry_steps_ = steps_run_;
   // Frame by frame: a whole set of frames would be 240 bytes of this call's stack.
-  const proto::tlm::SetRaw set = telemetrySet(ctl_, last_ref_, last_.sample_index);
+  const proto::tlm::SetRaw set = telemetrySet(ctl_, last_.reference, last_.sample_index);
   for (std::size_t slot = 0; slot < proto::tlm::kFrameCount; ++slot) {
     CanFrame f;
     tlm_enc_.encodeFrame(set, slot, f);

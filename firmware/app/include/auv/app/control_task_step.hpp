@@ -40,13 +40,13 @@ void ControlTask<T>::controlStep(const proto::NavSampleRaw& s, const SampleDecis
                          Io::fromTenThousandths(s.psi)};
   // The step's results are written where lastStep() reports them, not copied there.
   if (sup_.state() == proto::ArmState::Hold) {
-    last_ref_.r = hold_r_;  // at rest on the held point: no rate, no acceleration
-    last_ref_.rd.setZero();
-    last_ref_.rdd.setZero();
+    last_.reference.r = hold_r_;  // at rest on the held point: no rate, no acceleration
+    last_.reference.rd.setZero();
+    last_.reference.rdd.setZero();
   } else {
-    referenceAt(d.ref_step, last_ref_);
+    referenceAt(d.ref_step, last_.reference);
   }
-  const ReferenceSample<T>& ref = last_ref_;
+  const ReferenceSample<T>& ref = last_.reference;
   ControlOutput<T>& out = last_.output;
   if (d.first) {
     ctl_.reset();
@@ -105,7 +105,6 @@ void ControlTask<T>::actuateStep(const proto::NavSampleRaw& s, const SampleDecis
   last_.step = d.ref_step;
   last_.gap_periods = d.gap_periods;
   last_.latency_periods = d.latency_periods;
-  last_.reference = last_ref_.r;
   ++steps_run_;
   last_sent_index_ = cmd.sample_index;
 }

@@ -76,7 +76,8 @@ void ControlTask<T>::actuateStep(const proto::NavSampleRaw& s, const SampleDecis
   (void)thr_.allocate(out.tau, a);
 
   proto::ThrusterCommandRaw& cmd = last_.commands;
-  cmd = proto::ThrusterCommandRaw{};
+  // Every field is written below: quantise() the first kNumThrusters commands, this the rest.
+  for (std::size_t i = kNumThrusters; i < proto::kMaxThrusters; ++i) cmd.cmd[i] = 0;
   // The sample it answers; right after a failsafe whose last zero set already carried that
   // index (a recovery sample up to max_latency_periods late), the next index, so that the set
   // supersedes the zero set at every receiver instead of being dropped as already completed;

@@ -215,7 +215,7 @@ void ThrusterCommandEncoder::encodeFrame(const ThrusterCommandRaw& cmd, std::siz
   std::uint32_t both = 0U;
   for (std::size_t k = 0; k < 2U; ++k) {
     const std::size_t t = 2U * i + k;
-    const std::int16_t v = t < count ? static_cast<std::int16_t>(saturateCommand(cmd.cmd[t])) : static_cast<std::int16_t>(0);
+    const auto v = static_cast<std::int16_t>(t < count ? saturateCommand(cmd.cmd[t]) : 0);
     both |= static_cast<std::uint32_t>(static_cast<std::uint16_t>(v)) << (16U * k);
   }
   le::storeU32(&f.data[2], both);

@@ -160,10 +160,11 @@ inline constexpr std::int16_t kThrusterRawMax = 8191;
 /// v clamped to [kThrusterRawMin, kThrusterRawMax], the signed 14-bit range, for any int32 v.
 /// On a core with the saturating instructions (ARMv7-M, ARMv7-R) one SSAT: GCC finds it for one
 /// clamp, but not for a frame's two, whose compares share their constants' registers (two
-/// compares and two conditional moves each), and it does not know the SSAT's range (a
-/// sign extension more before an int16 store). An asm statement rather than
-/// __builtin_arm_ssat: with the builtin GCC 12 no longer keeps an encoded frame in registers
-/// (docs/timing.md). The firmware self-test checks this path on the targets (codecPass()).
+/// compares and two conditional moves each). The result is an int32, so that a caller using
+/// it both as an int16 command and as an integer (the quantisation's applied force) needs no
+/// sign extension. An asm statement rather than __builtin_arm_ssat: with the builtin GCC 12 no
+/// longer keeps an encoded frame in registers (docs/timing.md). The firmware self-test checks
+/// this path on the targets (codecPass()).
 inline std::int32_t saturateCommand(std::int32_t v) noexcept {
   static_assert(kThrusterRawMin == -(1 << 13) && kThrusterRawMax == (1 << 13) - 1,
                 "the commands' range is the signed 14-bit range that SSAT #14 saturates to");

@@ -71,7 +71,8 @@ class ThrusterStage {
     if (curve_.identity()) {
       for (std::size_t i = 0; i < kNumThrusters; ++i) {
         const auto k = Eigen::Index(i);
-        const std::int32_t raw = proto::saturateCommand(Io::roundClamp(force_n(k) * to_raw_[i], kWideMin, kWideMax));
+        const std::int32_t raw =
+            proto::saturateCommand(Io::roundClamp(force_n(k) * to_raw_[i], kWideMin, kWideMax));
         cmd.cmd[i] = static_cast<std::int16_t>(raw);
         applied(k) = Io::timesInt(raw, from_raw_[i]);
       }

@@ -14,9 +14,9 @@
 // Output lines, per pass P ("s" for the first, "v" for the second): "P <k> <6 commands, 4 hex
 // digits> <5 tau bit patterns, 8 hex digits> <status>", then "digest: ..." (first pass) or
 // "digest-vehicle: ..." (second), each "commands=<hex> tau=<hex> steps=<n>". Then "c <k> <6
-// commands>": the encoder's clamp of out-of-range commands (codecPass()). Lines starting with "info:" differ between
-// host and target (sizes, stack) and are not compared. Exit 0 if every sample produced a command
-// set and the encoder clamped every command, 1 otherwise.
+// commands>": the encoder's clamp of out-of-range commands (codecPass()). Lines starting with
+// "info:" differ between host and target (sizes, stack) and are not compared. Exit 0 if every
+// sample produced a command set and the encoder clamped every command, 1 otherwise.
 //
 // Scalar: float by default; Q16.16 fixed point with AUV_SELFTEST_FIXED defined.
 #include <cstddef>
@@ -99,10 +99,10 @@ bool pass(Replay<Scalar>& replay, const char* tag, const char* digest_name, Line
   return true;
 }
 
-/// The thruster-command encoder's clamp on the target's own instructions (an SSAT on ARMv7,
-/// protocol.cpp): sets of raw commands around and beyond [kThrusterRawMin, kThrusterRawMax],
-/// encoded, read back from the frames' bytes and checked against the clamp. One "c" line a set,
-/// the commands as sent, compared with the host's like the step lines.
+/// The thruster-command encoder's clamp on the target's own instructions (saturateCommand(),
+/// an SSAT on ARMv7, protocol.hpp): sets of raw commands around and beyond [kThrusterRawMin,
+/// kThrusterRawMax], encoded, read back from the frames' bytes and checked against the clamp.
+/// One "c" line a set, the commands as sent, compared with the host's like the step lines.
 bool codecPass(Line& line) {
   constexpr std::int16_t kCases[][kNumThrusters] = {
       {-32768, -20000, -8193, -8192, -8191, -1},

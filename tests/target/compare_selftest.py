@@ -5,8 +5,9 @@
     compare_selftest.py TARGET_OUT HOST_OUT [--float]
 
 Both are auv-selftest outputs (firmware/selftest/selftest_main.cpp), both passes ("s" and "v"
-step lines, "digest:" and "digest-vehicle:") and the encoder's clamp ("c" lines). "info:" lines and the board name are not compared. Exit 0 if every step line and the digests are identical
-(bit-identical commands and tau); otherwise prints how many steps differ, the largest command
+step lines, "digest:" and "digest-vehicle:") and the encoder's clamp ("c" lines). "info:" lines
+and the board name are not compared. Exit 0 if every step line, every "c" line and the digests
+are identical (bit-identical commands and tau); otherwise prints how many steps differ, the largest command
 difference in LSB and, with --float, the largest relative difference of tau (decoded from the
 bit patterns), and exits 1.
 """

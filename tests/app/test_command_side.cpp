@@ -287,10 +287,9 @@ TEST(TelemetryOnTheBus, ASetOfTheLastStepEveryPeriodWhileSteppingNoneBefore) {
   for (std::uint16_t k = 11; k <= 30; ++k) s.fly(k);
   // One at the arming step's tick, then one every 100 ms over the 20 periods of 50 ms after it.
   UNSIGNED_LONGS_EQUAL(1 + 20 * kPeriodUs / app::AppDefaults::kTelemetryPeriodUs, s.n_tlm_sets);
-  ReferenceSample<double> ref;
-  ref.r = s.task.lastStep().reference.r;
-  ref.rd = ref.rdd = Vec5<double>::Zero();
-  const proto::tlm::SetRaw expect = app::telemetrySet(s.task.controller(), ref, s.task.lastStep().sample_index);
+  // The last step's reference, as the task keeps it (lastStep() has the whole sample).
+  const app::StepInfo<double>& last = s.task.lastStep();
+  const proto::tlm::SetRaw expect = app::telemetrySet(s.task.controller(), last.reference, last.sample_index);
   const proto::tlm::SetRaw& got = s.tlm_rx.set();
   LONGS_EQUAL(expect.sample_index, got.sample_index);
   for (std::size_t i = 0; i < proto::tlm::kChannels; ++i) {

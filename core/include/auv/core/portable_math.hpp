@@ -192,7 +192,7 @@ inline float log2Normal(std::uint32_t u, std::int32_t e0) {
   }
   const float m = fromBits(m_bits);
   const float f = m - 1.0f;  // exact (Sterbenz)
-  const float s = f / (f + 2.0f);
+  const float s = f / (m + 1.0f);  // m + 1 is f + 2, the same rounding of the same sum
   const float z = s * s;
   const float two_s = s + s;
   const float ln_m = two_s + two_s * z * (3.3333333333e-1f + z * (2.0e-1f + z * 1.4285714286e-1f));
@@ -348,9 +348,9 @@ inline void signedPowComplement(float x, float a, float& xa, float& xc) {
   std::int32_t q = 0;
   // The same bits as exp2InRange: a log2|x| in (-80, 80) needs no scaling beyond 2^127.
   const float ma = detail::exp2Mantissa(a * detail::log2Normal(u, 0), q) * detail::pow2i(q);
-  const float mc = (ax * ax) / ma;
+  // x |x| carries x's sign, exactly: (-a) b and (-a) / b round as -(a b) and -(a / b).
+  xc = (x * ax) / ma;
   xa = x < 0.0f ? -ma : ma;
-  xc = x < 0.0f ? -mc : mc;
 }
 
 }  // namespace auv::portable

@@ -5,6 +5,7 @@
 // The ideal plant: eta'' = B(theta_k, psi_k) tau_k + d per period, with B written out from
 // docs/design.md section 2 in the test and d constant, integrated exactly (constant acceleration over
 // each period). It is what the decoupling promises the controller: five double integrators.
+#include <array>
 #include <cfenv>
 #include <cmath>
 #include <limits>
@@ -13,6 +14,7 @@
 
 #include "auv/core/paper_params.hpp"
 #include "auv/core/tracking_controller.hpp"
+#include "contract_probe.hpp"
 #include "scalar_tolerance.hpp"
 
 #include <CppUTest/TestHarness.h>
@@ -25,6 +27,7 @@ using auv::HelixParams;
 using auv::HelixTrajectory;
 using auv::LawKind;
 using auv::Measurement;
+using auv::NtsmLaw;
 using auv::ReferenceSample;
 using auv::TrackingController;
 using auv::Vec5;
@@ -378,9 +381,64 @@ void checkReconfigureEqualsNewController(LawKind from, LawKind to) {
   }
 }
 
+// A law with invalid gains outputs 0 in its own channel and leaves the others alone: the
+// channels are decoupled, so the other four fly bit for bit as under valid gains. The test
+// of the gains is the controller's, once per set of gains: setLawGains() re-tests it in both
+// directions.
+template <class T>
+void checkAnInvalidLawStopsItsChannelOnly() {
+  const ControllerConfig<T> good = auv::paperControllerConfig<T>(LawKind::kNtsm);
+  ControllerConfig<T> bad = good;
+  bad.ntsm[2].lambda = static_cast<T>(2);  // outside (1, 2)
+  auv::test::ExpectContractViolations expect;
+  TrackingController<T> ref(good), a(bad), b(good);
+  CHECK_TRUE(expect.count() > 0U);
+  const HelixTrajectory<T> traj = paperHelix<T>();
+  IdealPlant plant;
+  const auto stepAll = [&](int k) {
+    const T t = T(0.05) * T(k);
+    const Measurement<T> m = measure<T>(plant.eta);
+    const ReferenceSample<T> r = traj.sample(t);
+    const ControlOutput<T> o_ref = ref.update(m, r);
+    const ControlOutput<T> o_a = a.update(m, r);
+    const ControlOutput<T> o_b = b.update(m, r);
+    plant.step(0.05, toD(o_ref.tau));
+    return std::array<ControlOutput<T>, 3>{o_ref, o_a, o_b};
+  };
+  for (int k = 0; k < 20; ++k) {
+    const auto o = stepAll(k);
+    for (int i = 0; i < 5; ++i) {
+      if (i == 2) {
+        CHECK_TEXT(o[1].u_virtual(i) == T(0), ScalarInfo<T>::kName);
+        CHECK_TEXT(a.slidingVariables()(i) == T(0), ScalarInfo<T>::kName);
+        // The reference controller's channel 2 does push (the helix descends).
+        if (k > 0) CHECK_TEXT(o[0].u_virtual(i) != T(0), ScalarInfo<T>::kName);
+      } else {
+        CHECK_TEXT(o[1].u_virtual(i) == o[0].u_virtual(i), ScalarInfo<T>::kName);
+      }
+    }
+  }
+  // Valid gains for a, invalid ones for b: a's channel 2 computes again, b's stops.
+  a.setLawGains(good);
+  b.setLawGains(bad);
+  for (int k = 20; k < 30; ++k) {
+    const auto o = stepAll(k);
+    const auv::ChannelEstimate<T> z{a.observer(2).z1(), a.observer(2).z2(), a.observer(2).z3()};
+    const NtsmLaw<T> law(good.ntsm[2]);
+    const T want = law.update(z, traj.sample(T(0.05) * T(k)).channel(2));
+    CHECK_TEXT(o[1].u_virtual(2) == want, ScalarInfo<T>::kName);
+    CHECK_TEXT(want != T(0), ScalarInfo<T>::kName);
+    CHECK_TEXT(o[2].u_virtual(2) == T(0), ScalarInfo<T>::kName);
+    CHECK_TEXT(o[2].u_virtual(1) == o[0].u_virtual(1), ScalarInfo<T>::kName);
+  }
+}
+
 }  // namespace
 
 TEST_GROUP(TrackingController){};
+
+TEST(TrackingController, AnInvalidLawStopsItsChannelOnlyDouble) { checkAnInvalidLawStopsItsChannelOnly<double>(); }
+TEST(TrackingController, AnInvalidLawStopsItsChannelOnlyFloat) { checkAnInvalidLawStopsItsChannelOnly<float>(); }
 
 // NTSM-ADRDC on five exact double integrators with constant disturbances, from 15 m away:
 // the LESO is exact for constant x3, so the only residual is the ZOH of U against a

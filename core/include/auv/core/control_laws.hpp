@@ -84,6 +84,16 @@ class NtsmLaw {
       sliding = T(0);
       return T(0);
     }
+    return updateValid(z, ref, sliding);
+  }
+
+  /// True if the gains were valid (the law computes; otherwise it outputs 0).
+  bool ok() const { return ok_; }
+
+  /// update() of a law whose gains are valid (ok() true; otherwise the result is meaningless,
+  /// though finite): for a caller that has checked ok() once for several steps or channels.
+  [[gnu::always_inline]] T updateValid(const ChannelEstimate<T>& z, const ChannelReference<T>& ref,
+                                       T& sliding) const {
     const T e = z.z1 - ref.r;
     const T edot = z.z2 - ref.rd;
     // sgn(edot)|edot|^lambda and sgn(edot)|edot|^(2-lambda) from one logarithm (and, in float,

@@ -102,6 +102,12 @@ class LesoState {
       resetTo(y);
       return;
     }
+    updateInitialised(g, y, u_applied);
+  }
+
+  /// update() of an observer already initialised (initialised() true; otherwise z is whatever
+  /// the state held): for a caller that knows it of several observers at once.
+  void updateInitialised(const LesoGains<T>& g, T y, T u_applied) {
     const T a = z3_ + u_applied;
     const T p1 = z1_ + g.h_s * z2_ + g.half_h2_s2 * a;
     const T p2 = z2_ + g.h_s * a;

@@ -97,6 +97,7 @@ class TrackingController {
   /// stale estimates.
   void reset() {
     for (auto& l : leso_) l.reset();
+    observers_ready_ = false;
     heading_.reset();
     u_applied_.setZero();
     attitude_ = makeAttitude(T(0), T(0), pitch_limit_rad_);
@@ -194,19 +195,28 @@ class TrackingController {
     // The other laws' loops are the baselines', not the vehicle's step.
     if (restart) {
       for (std::size_t i = 0; i < kNumChannels; ++i) leso_[i].resumeAt(y[i], ref.rd(Eigen::Index(i)));
-    } else {
-      // A local copy of the shared gains: the observers' stores cannot alias it, so it stays
-      // in registers across the five channels instead of being reloaded for each.
+    } else if (periods == 1U && observers_ready_) {
+      // The common step: one period on, every observer running (tested here once, not once
+      // an observer). A local copy of the shared gains: the observers' stores cannot alias
+      // it, so it stays in registers across the five channels instead of being reloaded.
       const LesoGains<T> g = gains_;
 #pragma GCC unroll 5
-      for (std::size_t i = 0; i < kNumChannels; ++i) leso_[i].update(g, y[i], u_applied_(Eigen::Index(i)), periods);
+      for (std::size_t i = 0; i < kNumChannels; ++i) leso_[i].updateInitialised(g, y[i], u_applied_(Eigen::Index(i)));
+    } else {
+      observersAfterGap(y, periods);
     }
+    observers_ready_ = true;  // every path above initialises all five
     switch (law_) {
       case LawKind::kNtsm:
+        // The gains' validity tested once (buildLaws()), not once a channel and step.
+        if (ntsm_valid_) {
 #pragma GCC unroll 5
-        for (std::size_t i = 0; i < kNumChannels; ++i) {
-          const auto k = Eigen::Index(i);
-          out.u_virtual(k) = laws_.ntsm[i].update(estimate(i), ref.channel(i), sliding_(k));
+          for (std::size_t i = 0; i < kNumChannels; ++i) {
+            const auto k = Eigen::Index(i);
+            out.u_virtual(k) = laws_.ntsm[i].updateValid(estimate(i), ref.channel(i), sliding_(k));
+          }
+        } else {
+          ntsmChecked(ref, out);
         }
         break;
       case LawKind::kLadrc:
@@ -257,6 +267,7 @@ class TrackingController {
       if (law_ == LawKind::kNtsm) laws_.ntsm[i] = NtsmLaw<T>(cfg.ntsm[i]);
       if (law_ == LawKind::kLadrc) laws_.ladrc[i] = LadrcLaw<T>(cfg.ladrc[i]);
     }
+    ntsm_valid_ = ntsmLawsValid();
   }
 
   /// The observer state of a channel (0..4) and the gains all five share.
@@ -281,6 +292,8 @@ class TrackingController {
 
  private:
   LawKind law_;
+  bool ntsm_valid_ = false;      ///< law_ is kNtsm and all five laws' gains are valid
+  bool observers_ready_ = false;  ///< every observer initialised (a step since reset())
   T observer_bw_rad_s_;
   T pitch_limit_rad_;
   VehicleInertia<T> inertia_;
@@ -311,6 +324,28 @@ class TrackingController {
         default: break;
       }
     }
+    ntsm_valid_ = ntsmLawsValid();
+  }
+  /// The observers' stage of a step after reset() or across a gap (periods != 1): each
+  /// observer initialises itself or predicts over the gap. Out of line, as ntsmChecked().
+  [[gnu::noinline]] void observersAfterGap(const T (&y)[kNumChannels], std::uint32_t periods) {
+    for (std::size_t i = 0; i < kNumChannels; ++i) leso_[i].update(gains_, y[i], u_applied_(Eigen::Index(i)), periods);
+  }
+  /// The NTSM stage with an invalid law among the five (each law tests its own gains). Out of
+  /// line, also in the flattened fixed-point step: a second copy of the stage inline cost
+  /// the M3 more than the test it saves.
+  [[gnu::noinline]] void ntsmChecked(const ReferenceSample<T>& ref, ControlOutput<T>& out) {
+    for (std::size_t i = 0; i < kNumChannels; ++i) {
+      const auto k = Eigen::Index(i);
+      out.u_virtual(k) = laws_.ntsm[i].update(estimate(i), ref.channel(i), sliding_(k));
+    }
+  }
+  bool ntsmLawsValid() const {
+    if (law_ != LawKind::kNtsm) return false;
+    for (const NtsmLaw<T>& l : laws_.ntsm) {
+      if (!l.ok()) return false;
+    }
+    return true;
   }
   ChannelEstimate<T> estimate(std::size_t i) const {
     return ChannelEstimate<T>{leso_[i].z1(), leso_[i].z2(), leso_[i].z3()};

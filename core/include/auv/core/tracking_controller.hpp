@@ -208,15 +208,22 @@ class TrackingController {
     observers_ready_ = true;  // every path above initialises all five
     switch (law_) {
       case LawKind::kNtsm:
-        // The gains' validity tested once (buildLaws()), not once a channel and step.
-        if (ntsm_valid_) {
+        {
+          // The gains' validity tested once (buildLaws(), setLawGains()): a flag in a register
+          // instead of each law's own test, a load, a compare and a branch a channel. (Two copies
+          // of the stage, one for each case, cost the flattened fixed-point step more on the
+          // M3; one out of line, its frame on the step's static stack.)
+          const bool all_valid = ntsm_valid_;
 #pragma GCC unroll 5
           for (std::size_t i = 0; i < kNumChannels; ++i) {
             const auto k = Eigen::Index(i);
-            out.u_virtual(k) = laws_.ntsm[i].updateValid(estimate(i), ref.channel(i), sliding_(k));
+            if (all_valid || laws_.ntsm[i].ok()) {
+              out.u_virtual(k) = laws_.ntsm[i].updateValid(estimate(i), ref.channel(i), sliding_(k));
+            } else {
+              out.u_virtual(k) = T(0);
+              sliding_(k) = T(0);
+            }
           }
-        } else {
-          ntsmChecked(ref, out);
         }
         break;
       case LawKind::kLadrc:
@@ -330,15 +337,6 @@ class TrackingController {
   /// observer initialises itself or predicts over the gap. Out of line, as ntsmChecked().
   [[gnu::noinline]] void observersAfterGap(const T (&y)[kNumChannels], std::uint32_t periods) {
     for (std::size_t i = 0; i < kNumChannels; ++i) leso_[i].update(gains_, y[i], u_applied_(Eigen::Index(i)), periods);
-  }
-  /// The NTSM stage with an invalid law among the five (each law tests its own gains). Out of
-  /// line, also in the flattened fixed-point step: a second copy of the stage inline cost
-  /// the M3 more than the test it saves.
-  [[gnu::noinline]] void ntsmChecked(const ReferenceSample<T>& ref, ControlOutput<T>& out) {
-    for (std::size_t i = 0; i < kNumChannels; ++i) {
-      const auto k = Eigen::Index(i);
-      out.u_virtual(k) = laws_.ntsm[i].update(estimate(i), ref.channel(i), sliding_(k));
-    }
   }
   bool ntsmLawsValid() const {
     if (law_ != LawKind::kNtsm) return false;

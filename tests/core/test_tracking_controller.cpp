@@ -12,6 +12,8 @@
 
 #include <Eigen/Dense>
 
+#include "auv/core/fixed_eigen.hpp"
+#include "auv/core/fixed_math.hpp"
 #include "auv/core/paper_params.hpp"
 #include "auv/core/tracking_controller.hpp"
 #include "contract_probe.hpp"
@@ -433,9 +435,64 @@ void checkAnInvalidLawStopsItsChannelOnly() {
   }
 }
 
+// After reset() the controller is a new one: on the same sample it gives the bits of a
+// controller just built, whatever it flew before. Then a sample three periods on (two lost)
+// moves each observer as one LesoState does with the same gains, applied control and gap.
+// For every scalar, Q16.16 included (whose step tests the observers' readiness once a step).
+template <class T>
+void checkResetIsNewAndGapsArePredicted() {
+  using auv::LesoState;
+  using auv::sc;
+  const ControllerConfig<T> cfg = auv::paperControllerConfig<T>(LawKind::kNtsm);
+  TrackingController<T> a(cfg);
+  const auto sampleAt = [](int k) {
+    return Measurement<T>{sc<T>(10.0 * std::sin(0.02 * k)), sc<T>(10.0 * std::cos(0.02 * k) - 0.5),
+                          sc<T>(0.05 * k), sc<T>(0.01), sc<T>(0.3 + 0.01 * k)};
+  };
+  const auto refAt = [](int k) {
+    ReferenceSample<T> r;
+    r.r << sc<T>(10.0 * std::sin(0.02 * k)), sc<T>(10.0 * std::cos(0.02 * k)), sc<T>(0.05 * k), sc<T>(0.0),
+        sc<T>(0.3 + 0.01 * k);
+    r.rd << sc<T>(0.2), sc<T>(-0.1), sc<T>(0.05), sc<T>(0.0), sc<T>(0.01);
+    r.rdd.setZero();
+    return r;
+  };
+  for (int k = 0; k < 60; ++k) (void)a.update(sampleAt(k), refAt(k));
+  a.reset();
+  TrackingController<T> fresh(cfg);
+  for (int k = 60; k < 63; ++k) {
+    const ControlOutput<T> oa = a.update(sampleAt(k), refAt(k));
+    const ControlOutput<T> of = fresh.update(sampleAt(k), refAt(k));
+    for (int i = 0; i < 5; ++i) CHECK(oa.u_virtual(i) == of.u_virtual(i));
+  }
+  // Two samples lost: the next one is three periods on.
+  LesoState<T> x = a.observer(0);
+  const T u_x = a.appliedVirtualControl()(0);
+  const Measurement<T> m = sampleAt(65);
+  (void)a.update(m, refAt(65), 3U);
+  LesoState<T> one = x;
+  x.update(a.observerGains(), m.x_m, u_x, 3U);
+  CHECK(x.z1() == a.observer(0).z1());
+  CHECK(x.z2() == a.observer(0).z2());
+  CHECK(x.z3() == a.observer(0).z3());
+  // Not what one period on gives: the gap was predicted.
+  one.update(a.observerGains(), m.x_m, u_x, 1U);
+  CHECK(!(one.z1() == x.z1()) || !(one.z2() == x.z2()));
+}
+
 }  // namespace
 
 TEST_GROUP(TrackingController){};
+
+TEST(TrackingController, ResetIsANewControllerAndGapsArePredictedDouble) {
+  checkResetIsNewAndGapsArePredicted<double>();
+}
+TEST(TrackingController, ResetIsANewControllerAndGapsArePredictedFloat) {
+  checkResetIsNewAndGapsArePredicted<float>();
+}
+TEST(TrackingController, ResetIsANewControllerAndGapsArePredictedQ16) {
+  checkResetIsNewAndGapsArePredicted<auv::Fixed<16>>();
+}
 
 TEST(TrackingController, AnInvalidLawStopsItsChannelOnlyDouble) { checkAnInvalidLawStopsItsChannelOnly<double>(); }
 TEST(TrackingController, AnInvalidLawStopsItsChannelOnlyFloat) { checkAnInvalidLawStopsItsChannelOnly<float>(); }

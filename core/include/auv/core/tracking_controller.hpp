@@ -195,17 +195,22 @@ class TrackingController {
     // The other laws' loops are the baselines', not the vehicle's step.
     if (restart) {
       for (std::size_t i = 0; i < kNumChannels; ++i) leso_[i].resumeAt(y[i], ref.rd(Eigen::Index(i)));
-    } else if (periods == 1U && observers_ready_) {
-      // The common step: one period on, every observer running (tested here once, not once
-      // an observer). A local copy of the shared gains: the observers' stores cannot alias
-      // it, so it stays in registers across the five channels instead of being reloaded.
-      const LesoGains<T> g = gains_;
-#pragma GCC unroll 5
-      for (std::size_t i = 0; i < kNumChannels; ++i) leso_[i].updateInitialised(g, y[i], u_applied_(Eigen::Index(i)));
     } else {
-      observersAfterGap(y, periods);
+      // A local copy of the shared gains: the observers' stores cannot alias it, so it stays
+      // in registers across the five channels instead of being reloaded for each.
+      const LesoGains<T> g = gains_;
+      // In fixed point the common step, one period on with every observer running, is tested
+      // once instead of once an observer (the M3 step -39 instructions). Not in floating point,
+      // where the second loop cost the M4F's step frame 48 B (32 -> 80) for 3 instructions.
+      if (!std::is_floating_point_v<T> && periods == 1U && observers_ready_) {
+#pragma GCC unroll 5
+        for (std::size_t i = 0; i < kNumChannels; ++i) leso_[i].updateInitialised(g, y[i], u_applied_(Eigen::Index(i)));
+      } else {
+#pragma GCC unroll 5
+        for (std::size_t i = 0; i < kNumChannels; ++i) leso_[i].update(g, y[i], u_applied_(Eigen::Index(i)), periods);
+      }
     }
-    observers_ready_ = true;  // every path above initialises all five
+    if constexpr (!std::is_floating_point_v<T>) observers_ready_ = true;  // every path initialises all five
     switch (law_) {
       case LawKind::kNtsm:
         {
@@ -300,7 +305,7 @@ class TrackingController {
  private:
   LawKind law_;
   bool ntsm_valid_ = false;      ///< law_ is kNtsm and all five laws' gains are valid
-  bool observers_ready_ = false;  ///< every observer initialised (a step since reset())
+  bool observers_ready_ = false;  ///< fixed point: every observer initialised (a step since reset())
   T observer_bw_rad_s_;
   T pitch_limit_rad_;
   VehicleInertia<T> inertia_;
@@ -332,11 +337,6 @@ class TrackingController {
       }
     }
     ntsm_valid_ = ntsmLawsValid();
-  }
-  /// The observers' stage of a step after reset() or across a gap (periods != 1): each
-  /// observer initialises itself or predicts over the gap. Out of line, as ntsmChecked().
-  [[gnu::noinline]] void observersAfterGap(const T (&y)[kNumChannels], std::uint32_t periods) {
-    for (std::size_t i = 0; i < kNumChannels; ++i) leso_[i].update(gains_, y[i], u_applied_(Eigen::Index(i)), periods);
   }
   bool ntsmLawsValid() const {
     if (law_ != LawKind::kNtsm) return false;

@@ -90,8 +90,9 @@ class NtsmLaw {
   /// True if the gains were valid (the law computes; otherwise it outputs 0).
   bool ok() const { return ok_; }
 
-  /// update() of a law whose gains are valid (ok() true; otherwise the result is meaningless,
-  /// though finite): for a caller that has checked ok() once for several steps or channels.
+  /// update() of a law whose gains are valid (ok() true; otherwise the result means nothing and
+  /// may not be finite): for a caller that has checked ok() once for several steps or channels.
+  /// Always inlined: GCC kept it out of line in the float step, a call a channel (+95 a step).
   [[gnu::always_inline]] T updateValid(const ChannelEstimate<T>& z, const ChannelReference<T>& ref,
                                        T& sliding) const {
     const T e = z.z1 - ref.r;

@@ -436,9 +436,10 @@ void checkAnInvalidLawStopsItsChannelOnly() {
 }
 
 // After reset() the controller is a new one: on the same sample it gives the bits of a
-// controller just built, whatever it flew before. Then a sample three periods on (two lost)
-// moves each observer as one LesoState does with the same gains, applied control and gap.
-// For every scalar, Q16.16 included (whose step tests the observers' readiness once a step).
+// controller just built, whatever it flew before, on its first step and on the two after it.
+// Then a sample three periods on (two lost) moves the x channel's observer as one LesoState
+// does with the same gains, applied control and gap. For every scalar, Q16.16 included (whose
+// step tests the observers' readiness once a step instead of once an observer).
 template <class T>
 void checkResetIsNewAndGapsArePredicted() {
   using auv::LesoState;

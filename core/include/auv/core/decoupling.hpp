@@ -11,6 +11,8 @@
 // is finite for finite input.
 #pragma once
 
+#include <type_traits>
+
 #include "auv/core/mat_vec.hpp"
 #include "auv/core/scalar.hpp"
 #include "auv/core/types.hpp"
@@ -45,6 +47,20 @@ InverseInertia<T> inverseOf(const VehicleInertia<T>& m) {
 template <class T>
 struct Attitude {
   T sin_theta, cos_theta, sin_psi, cos_psi;
+
+  /// True where makeAttitude() stores the rotation's four products for both maps (B^-1 and
+  /// B): in fixed point, where a product (about 10 instructions on a Cortex-M3) costs more than
+  /// its store and load. In floating point a product is one instruction, and each map forms it.
+  static constexpr bool kStoresProducts = !std::is_floating_point_v<T>;
+  /// The rotation's four products, each rounded once: the same bits whether stored or formed.
+  T cosPsiCosTheta() const { return kStoresProducts ? products[0] : cos_psi * cos_theta; }
+  T sinPsiCosTheta() const { return kStoresProducts ? products[1] : sin_psi * cos_theta; }
+  T cosPsiSinTheta() const { return kStoresProducts ? products[2] : cos_psi * sin_theta; }
+  T sinPsiSinTheta() const { return kStoresProducts ? products[3] : sin_psi * sin_theta; }
+  /// Set by makeAttitude() where kStoresProducts (else unused); read through the functions above.
+  T products[kStoresProducts ? 4 : 1];
+
+  // Last: between the sines and the products, its padding cost the M3 step 80 instructions.
   bool pitch_guarded;  ///< |theta| exceeded the limit and was clamped
 };
 
@@ -56,6 +72,12 @@ Attitude<T> makeAttitude(T theta_rad, T psi_rad, T pitch_limit_rad) {
   Attitude<T> a{};
   M::sinCos(th, a.sin_theta, a.cos_theta);
   M::sinCos(psi_rad, a.sin_psi, a.cos_psi);
+  if constexpr (Attitude<T>::kStoresProducts) {
+    a.products[0] = a.cos_psi * a.cos_theta;
+    a.products[1] = a.sin_psi * a.cos_theta;
+    a.products[2] = a.cos_psi * a.sin_theta;
+    a.products[3] = a.sin_psi * a.sin_theta;
+  }
   a.pitch_guarded = !(th == theta_rad);
   return a;
 }
@@ -64,15 +86,11 @@ Attitude<T> makeAttitude(T theta_rad, T psi_rad, T pitch_limit_rad) {
 /// step, which cost the M4F 29 instructions a step (the call, the result's copy, reloads).
 template <class T>
 [[gnu::always_inline]] inline Vec5<T> thrustFromVirtual(const Vec5<T>& u, const Attitude<T>& a, const VehicleInertia<T>& m) {
-  const T cc = a.cos_psi * a.cos_theta;
-  const T sc = a.sin_psi * a.cos_theta;
-  const T cs = a.cos_psi * a.sin_theta;
-  const T ss = a.sin_psi * a.sin_theta;
   Vec5<T> tau;
   // Each rotated component is one sum (dotUnit: exact in fixed point, rounded once).
-  tau(0) = m.m11 * dotUnit(cc, u(0), sc, u(1), -a.sin_theta, u(2));
+  tau(0) = m.m11 * dotUnit(a.cosPsiCosTheta(), u(0), a.sinPsiCosTheta(), u(1), -a.sin_theta, u(2));
   tau(1) = m.m22 * dotUnit(a.cos_psi, u(1), -a.sin_psi, u(0));
-  tau(2) = m.m33 * dotUnit(cs, u(0), ss, u(1), a.cos_theta, u(2));
+  tau(2) = m.m33 * dotUnit(a.cosPsiSinTheta(), u(0), a.sinPsiSinTheta(), u(1), a.cos_theta, u(2));
   tau(3) = m.m55 * u(3);
   tau(4) = m.m66 * a.cos_theta * u(4);
   return tau;
@@ -89,8 +107,8 @@ Vec5<T> virtualFromThrust(const Vec5<T>& tau, const Attitude<T>& a, const Invers
   const T fv = M::mulCoef(tau(1), inv.m22);
   const T fw = M::mulCoef(tau(2), inv.m33);
   Vec5<T> u;
-  u(0) = dotUnit(a.cos_psi * a.cos_theta, fu, -a.sin_psi, fv, a.cos_psi * a.sin_theta, fw);
-  u(1) = dotUnit(a.sin_psi * a.cos_theta, fu, a.cos_psi, fv, a.sin_psi * a.sin_theta, fw);
+  u(0) = dotUnit(a.cosPsiCosTheta(), fu, -a.sin_psi, fv, a.cosPsiSinTheta(), fw);
+  u(1) = dotUnit(a.sinPsiCosTheta(), fu, a.cos_psi, fv, a.sinPsiSinTheta(), fw);
   u(2) = dotUnit(-a.sin_theta, fu, a.cos_theta, fw);
   u(3) = M::mulCoef(tau(3), inv.m55);
   u(4) = M::mulCoef(tau(4), inv.m66) / a.cos_theta;

@@ -178,6 +178,26 @@ TEST(FixedExp, WithinStatedBoundAndSaturates) {
   CHECK(errLsb(kBeta, std::exp(M::fromDouble(-0.75).toDouble())) <= 1.0);
 }
 
+// The Q32 kernel under exp, tanh and signedPow against 2^f in long double, on every 4093rd
+// fraction of [0, 1) and both ends of each table interval's last step: its stated relative
+// bound (fixed_kernels.hpp), which signedPow's and exp's relative terms inherit.
+TEST(FixedExp, Exp2FractionWithinItsRelativeBound) {
+  double worst = 0.0;
+  const auto check = [&worst](uint32_t fq) {
+    const long double exact = std::exp2(static_cast<long double>(fq) / 4294967296.0L);
+    const long double got = static_cast<long double>(auv::fixed_detail::exp2FracQ32(fq)) / 4294967296.0L;
+    const double rel = static_cast<double>(std::fabs(got - exact) / exact);
+    if (rel > worst) worst = rel;
+  };
+  for (uint64_t fq = 0; fq <= 0xFFFFFFFFULL; fq += 4093U) check(static_cast<uint32_t>(fq));
+  for (uint64_t j = 1; j <= 256U; ++j) {
+    const uint64_t edge = (j << 24) - 1U;  // the last fraction before each 1/256 step
+    if (edge <= 0xFFFFFFFFULL) check(static_cast<uint32_t>(edge));
+  }
+  std::printf("\n  [measured] exp2FracQ32: max relative error %.3g", worst);
+  CHECK(worst <= 5e-10);
+}
+
 namespace {
 /// exp2ToRaw's definition on 64-bit words: round(2^frac 2^(e + F) ) from the Q32 mantissa.
 template <int F>

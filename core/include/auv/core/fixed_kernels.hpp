@@ -73,46 +73,46 @@ constexpr double constExp2(double f) {
   return sum;
 }
 
-/// Table of exp2FracQ32: frac[j] = (2^(j/64) - 1) in Q0.32, rounded to nearest. 256 B of flash.
+/// Table of exp2FracQ32: frac[j] = (2^(j/128) - 1) in Q0.32, rounded to nearest. 512 B of flash.
 struct Exp2Table {
-  uint32_t frac[64];
+  uint32_t frac[128];
 };
 
 constexpr Exp2Table makeExp2Table() {
   Exp2Table t{};
-  for (int j = 0; j < 64; ++j) {
-    t.frac[j] = static_cast<uint32_t>(constScaled(constExp2(j / 64.0) - 1.0, 32));
+  for (int j = 0; j < 128; ++j) {
+    t.frac[j] = static_cast<uint32_t>(constScaled(constExp2(j / 128.0) - 1.0, 32));
   }
   return t;
 }
 
 inline constexpr Exp2Table kExp2Table = makeExp2Table();
-static_assert(kExp2Table.frac[0] == 0U && kExp2Table.frac[32] == 1779033704U,
+static_assert(kExp2Table.frac[0] == 0U && kExp2Table.frac[64] == 1779033704U,
               "exp2 table: 2^0 - 1 = 0, 2^(1/2) - 1 = 0.41421356237 (Q0.32)");
 
-/// 2^f for f = fq / 2^32 in [0, 1), as Q32 in [2^32, 2^33). f = j/64 + t with j the top six
-/// bits and 0 <= t < 2^-6: 2^f = 2^(j/64) (1 + d), 2^(j/64) from a 64-entry table and
-/// d = 2^t - 1 from its Taylor polynomial to t^4 (truncation < 1.3e-12) in 32-bit words
-/// (t in Q(-6).38, coefficients in Q0.32): five 32x32 -> 64-bit products, none of 64 bits.
-/// Error below 5e-10 relative (the table's rounding, the four Horner roundings and the last
-/// product's, each at most half of 2^-32).
+/// 2^f for f = fq / 2^32 in [0, 1), as Q32 in [2^32, 2^33). f = j/128 + t with j the top seven
+/// bits and 0 <= t < 2^-7: 2^f = 2^(j/128) (1 + d), 2^(j/128) from a 128-entry table and
+/// d = 2^t - 1 from its Taylor polynomial to t^3 (truncation < 4e-11) in 32-bit words
+/// (t in Q(-7).39, coefficients in Q0.32): four 32x32 -> 64-bit products, none of 64 bits.
+/// Error below 5e-10 relative (the table's rounding, the three Horner roundings and the last
+/// product's, each at most half of 2^-32; measured 3.4e-10 by tests/fixed). The table's
+/// 128 entries buy one Horner step fewer than 64 entries to t^4, with the same bound.
 constexpr uint64_t exp2FracQ32(uint32_t fq) {
-  const uint32_t j = fq >> 26;
-  const uint32_t t = fq << 6;  // t in Q(-6).38: the low 26 bits of fq
+  const uint32_t j = fq >> 25;
+  const uint32_t t = fq << 7;  // t in Q(-7).39: the low 25 bits of fq
   const auto mulT = [t](uint32_t q) {
-    return static_cast<uint32_t>((mulWideUnsigned(t, q) + (uint64_t{1} << 37)) >> 38);
+    return static_cast<uint32_t>((mulWideUnsigned(t, q) + (uint64_t{1} << 38)) >> 39);
   };
   constexpr auto coef = [](int k) {  // ln(2)^k / k! in Q0.32: the Taylor coefficients of 2^t
     double c = 1.0;
     for (int i = 1; i <= k; ++i) c *= 0.693147180559945309417 / i;
     return static_cast<uint32_t>(constScaled(c, 32));
   };
-  uint32_t q = coef(3) + mulT(coef(4));
-  q = coef(2) + mulT(q);
+  uint32_t q = coef(2) + mulT(coef(3));
   q = coef(1) + mulT(q);
-  const uint32_t d = mulT(q);  // 2^t - 1 in Q0.32, below 2^26
+  const uint32_t d = mulT(q);  // 2^t - 1 in Q0.32, below 2^25
   const uint32_t c = kExp2Table.frac[j];
-  // 2^(j/64) (1 + d) = 1 + c + d + c d.
+  // 2^(j/128) (1 + d) = 1 + c + d + c d.
   return (uint64_t{1} << 32) + c + d + ((uint64_t{c} * d + (uint64_t{1} << 31)) >> 32);
 }
 

@@ -113,7 +113,7 @@ struct Math<Fixed<F>> {
   /// every input (measured 0.5 LSB + 3.6e-10 e^x on every input in [-12, 11]: 1.03 LSB near the
   /// top of the range, x = 10.26, below 0.51 LSB for x <= 3; 4.6e-10 and 1.41 LSB with the
   /// former degree-11 polynomial). The relative part is the Q0.32 table and polynomial for
-  /// 2^frac; for F = 20 it reaches 0.89 LSB near the top of that format's range.
+  /// 2^frac; for F = 20 it reaches 0.83 LSB near the top of that format's range.
   static constexpr T exp(T x) {
     const int64_t r = x.raw();
     if (r >= (int64_t{32} << F)) return T::max();
@@ -144,10 +144,10 @@ struct Math<Fixed<F>> {
   /// saturate to +-max(). Defined for every a (a <= 0 included); the bound is for 0 < a < 2.
   /// Bound (Q16.16), against std::pow(|x|, a.toDouble()) clipped to the range:
   ///   |err| <= 1 LSB + 2e-9 |x|^a
-  /// (measured 0.5 LSB + 4.9e-10 |x|^a for the 8 NTSM exponents of docs/design.md section 4 and a = 0.01, 0.5,
-  /// 1, 1.5, 1.99: at most 0.51 LSB for |x| <= 20, 1.29 LSB where |x|^a is near 32768;
+  /// (measured 0.5 LSB + 4.6e-10 |x|^a for the 8 NTSM exponents of docs/design.md section 4 and a = 0.01, 0.5,
+  /// 1, 1.5, 1.99: at most 0.51 LSB for |x| <= 20, 1.32 LSB where |x|^a is near 32768;
   /// with the former degree-11 exp2 polynomial, 5.5e-10 and 1.66 LSB).
-  /// Cost: a table step and 5 multiplies for log2, a table step and 5 for exp2; signedPowPair
+  /// Cost: a table step and 5 multiplies for log2, a table step and 4 for exp2; signedPowPair
   /// shares the log2, signedPowComplement the log2 and the exponent's product.
   static constexpr T signedPow(T x, T a) {
     const int32_t xr = x.raw();

@@ -44,24 +44,43 @@ InverseInertia<T> inverseOf(const VehicleInertia<T>& m) {
           M::coefReciprocal(m.m55), M::coefReciprocal(m.m66)};
 }
 
+/// The rotation's four products, cos(psi) cos(theta), sin(psi) cos(theta), cos(psi) sin(theta)
+/// and sin(psi) sin(theta), each rounded once, where makeAttitude() stores them for both maps
+/// (B^-1 and B): in fixed point, where a product (about 10 instructions on a Cortex-M3) costs
+/// more than its store and load. In floating point a product is one instruction: the type is
+/// empty, and each map forms the products itself, with the same bits.
+template <class T, bool kStored = !std::is_floating_point_v<T>>
+struct RotationProducts {
+  T v[4];
+};
+template <class T>
+struct RotationProducts<T, false> {};
+
 template <class T>
 struct Attitude {
-  T sin_theta, cos_theta, sin_psi, cos_psi;
-
-  /// True where makeAttitude() stores the rotation's four products for both maps (B^-1 and
-  /// B): in fixed point, where a product (about 10 instructions on a Cortex-M3) costs more than
-  /// its store and load. In floating point a product is one instruction, and each map forms it.
   static constexpr bool kStoresProducts = !std::is_floating_point_v<T>;
-  /// The rotation's four products, each rounded once: the same bits whether stored or formed.
-  T cosPsiCosTheta() const { return kStoresProducts ? products[0] : cos_psi * cos_theta; }
-  T sinPsiCosTheta() const { return kStoresProducts ? products[1] : sin_psi * cos_theta; }
-  T cosPsiSinTheta() const { return kStoresProducts ? products[2] : cos_psi * sin_theta; }
-  T sinPsiSinTheta() const { return kStoresProducts ? products[3] : sin_psi * sin_theta; }
-  /// Set by makeAttitude() where kStoresProducts (else unused); read through the functions above.
-  T products[kStoresProducts ? 4 : 1];
 
-  // Last: between the sines and the products, its padding cost the M3 step 80 instructions.
+  T sin_theta, cos_theta, sin_psi, cos_psi;
+  /// Set by makeAttitude() where kStoresProducts; read through the four functions below.
+  /// Here and not after pitch_guarded: padding between the sines and the products cost the
+  /// M3 step 80 instructions. Empty in floating point, it takes a byte of the bool's padding.
+  RotationProducts<T> products;
   bool pitch_guarded;  ///< |theta| exceeded the limit and was clamped
+
+  T cosPsiCosTheta() const { return product<0>(cos_psi, cos_theta); }
+  T sinPsiCosTheta() const { return product<1>(sin_psi, cos_theta); }
+  T cosPsiSinTheta() const { return product<2>(cos_psi, sin_theta); }
+  T sinPsiSinTheta() const { return product<3>(sin_psi, sin_theta); }
+
+ private:
+  template <int I>
+  T product(T a, T b) const {
+    if constexpr (kStoresProducts) {
+      return products.v[I];
+    } else {
+      return a * b;
+    }
+  }
 };
 
 /// Trigonometry of the attitude used by both maps; computed once per control step.
@@ -73,10 +92,10 @@ Attitude<T> makeAttitude(T theta_rad, T psi_rad, T pitch_limit_rad) {
   M::sinCos(th, a.sin_theta, a.cos_theta);
   M::sinCos(psi_rad, a.sin_psi, a.cos_psi);
   if constexpr (Attitude<T>::kStoresProducts) {
-    a.products[0] = a.cos_psi * a.cos_theta;
-    a.products[1] = a.sin_psi * a.cos_theta;
-    a.products[2] = a.cos_psi * a.sin_theta;
-    a.products[3] = a.sin_psi * a.sin_theta;
+    a.products.v[0] = a.cos_psi * a.cos_theta;
+    a.products.v[1] = a.sin_psi * a.cos_theta;
+    a.products.v[2] = a.cos_psi * a.sin_theta;
+    a.products.v[3] = a.sin_psi * a.sin_theta;
   }
   a.pitch_guarded = !(th == theta_rad);
   return a;

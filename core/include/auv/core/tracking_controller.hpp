@@ -305,7 +305,11 @@ class TrackingController {
  private:
   LawKind law_;
   bool ntsm_valid_ = false;      ///< law_ is kNtsm and all five laws' gains are valid
-  bool observers_ready_ = false;  ///< fixed point: every observer initialised (a step since reset())
+  /// Fixed point: every observer initialised (a step since reset()). Always equal to
+  /// leso_[0].initialised(), since the five are initialised, resumed and reset together; kept
+  /// as a member all the same, because reading the observer's flag cost the M3 step 8
+  /// instructions (docs/timing.md).
+  bool observers_ready_ = false;
   T observer_bw_rad_s_;
   T pitch_limit_rad_;
   VehicleInertia<T> inertia_;

@@ -111,6 +111,7 @@ class ThrustAllocator {
       t_(3, c) = s.pos_z_m * s.dir_x - s.pos_x_m * s.dir_z;  // (r x d)_y
       t_(4, c) = s.pos_x_m * s.dir_y - s.pos_y_m * s.dir_x;  // (r x d)_z
       limit_(c) = s.max_force_n;
+      neg_limit_(c) = -s.max_force_n;
       // The step's products (matVecInto) sum each row exactly only below this bound.
       for (Eigen::Index r = 3; r < 5; ++r)
         if (!(Math<T>::abs(t_(r, c)) < sc<T>(kMatVecEntryLimit))) return AllocStatus::kBadSpec;
@@ -177,7 +178,7 @@ class ThrustAllocator {
       out.force_n *= out.scale;
       // Rounding must not leave a force a hair above its limit.
       for (Eigen::Index i = 0; i < Eigen::Index(N); ++i)
-        out.force_n(i) = Math<T>::clamp(out.force_n(i), -limit_(i), limit_(i));
+        out.force_n(i) = Math<T>::clamp(out.force_n(i), neg_limit_(i), limit_(i));
     }
     return true;
   }
@@ -200,6 +201,7 @@ class ThrustAllocator {
   ConfigMatrix t_ = ConfigMatrix::Zero();
   PseudoInverse pinv_ = PseudoInverse::Zero();
   Forces limit_ = Forces::Zero();
+  Forces neg_limit_ = Forces::Zero();  ///< -limit_, for the clamp of a saturated step (no negation there)
   bool ok_ = false;
 };
 

@@ -189,6 +189,31 @@ TEST(Decoupling, OutputsStayFiniteAndInvertibleAtExactlyNinetyDegreesPitchFloat)
   checkOutputsFiniteAtExactlyNinetyDegrees<float>(1e-5);
 }
 
+namespace {
+/// The rotation's four products of makeAttitude(), stored (fixed point) or formed (floating
+/// point), against the attitude's own sines and cosines multiplied here: the same bits, over a
+/// grid of pitch and heading (the heading far beyond one turn, the pitch past its limit).
+template <class T>
+void checkRotationProductsAreTheAttitudesOwn() {
+  const T limit = auv::sc<T>(1.4);
+  for (int i = -9; i <= 9; ++i) {
+    for (int j = -12; j <= 12; ++j) {
+      const Attitude<T> a = makeAttitude(auv::sc<T>(0.17 * i), auv::sc<T>(0.93 * j), limit);
+      CHECK(a.cosPsiCosTheta() == a.cos_psi * a.cos_theta);
+      CHECK(a.sinPsiCosTheta() == a.sin_psi * a.cos_theta);
+      CHECK(a.cosPsiSinTheta() == a.cos_psi * a.sin_theta);
+      CHECK(a.sinPsiSinTheta() == a.sin_psi * a.sin_theta);
+    }
+  }
+}
+}  // namespace
+
+TEST(Decoupling, TheRotationProductsAreTheAttitudesOwnInEveryScalar) {
+  checkRotationProductsAreTheAttitudesOwn<double>();
+  checkRotationProductsAreTheAttitudesOwn<float>();
+  checkRotationProductsAreTheAttitudesOwn<auv::Q16_16>();
+}
+
 TEST(Decoupling, TheInverseMapsReciprocalsNeedPositiveInertiasAboveAnEighthInFixedPoint) {
   // The paper's vehicle passes in every scalar; each entry at zero, negative, or in fixed point
   // at 1/8 (whose Q3.28 reciprocal would saturate) is a contract violation, one a call.

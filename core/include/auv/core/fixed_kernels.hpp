@@ -95,7 +95,7 @@ static_assert(kExp2Table.frac[0] == 0U && kExp2Table.frac[64] == 1779033704U,
 /// d = 2^t - 1 from its Taylor polynomial to t^3 (truncation < 4e-11) in 32-bit words
 /// (t in Q(-7).39, coefficients in Q0.32): four 32x32 -> 64-bit products, none of 64 bits.
 /// Error below 5e-10 relative (the table's rounding, the three Horner roundings and the last
-/// product's, each at most half of 2^-32; measured 3.4e-10 by tests/fixed). The table's
+/// product's, each at most half of 2^-32; measured 3.6e-10 by tests/fixed). The table's
 /// 128 entries buy one Horner step fewer than 64 entries to t^4, with the same bound.
 constexpr uint64_t exp2FracQ32(uint32_t fq) {
   const uint32_t j = fq >> 25;

@@ -179,8 +179,9 @@ TEST(FixedExp, WithinStatedBoundAndSaturates) {
 }
 
 // The Q32 kernel under exp, tanh and signedPow against 2^f in long double, on every 4093rd
-// fraction of [0, 1) and both ends of each table interval's last step: its stated relative
-// bound (fixed_kernels.hpp), which signedPow's and exp's relative terms inherit.
+// fraction of [0, 1) and both ends of each of the table's 128 intervals (t = 0 and t's largest
+// value): its stated relative bound (fixed_kernels.hpp), which signedPow's and exp's relative
+// terms inherit.
 TEST(FixedExp, Exp2FractionWithinItsRelativeBound) {
   double worst = 0.0;
   const auto check = [&worst](uint32_t fq) {
@@ -190,9 +191,9 @@ TEST(FixedExp, Exp2FractionWithinItsRelativeBound) {
     if (rel > worst) worst = rel;
   };
   for (uint64_t fq = 0; fq <= 0xFFFFFFFFULL; fq += 4093U) check(static_cast<uint32_t>(fq));
-  for (uint64_t j = 1; j <= 256U; ++j) {
-    const uint64_t edge = (j << 24) - 1U;  // the last fraction before each 1/256 step
-    if (edge <= 0xFFFFFFFFULL) check(static_cast<uint32_t>(edge));
+  for (uint32_t j = 0; j < 128U; ++j) {
+    check(j << 25);                 // the interval's first fraction: the table's value alone
+    check((j << 25) | 0x1FFFFFFU);  // its last: the polynomial's largest t
   }
   std::printf("\n  [measured] exp2FracQ32: max relative error %.3g", worst);
   CHECK(worst <= 5e-10);

@@ -48,8 +48,9 @@ InverseInertia<T> inverseOf(const VehicleInertia<T>& m) {
 /// and sin(psi) sin(theta), each rounded once, where makeAttitude() stores them for both maps
 /// (B^-1 and B): in fixed point, where a product (about 10 instructions on a Cortex-M3) costs
 /// more than its store and load. In floating point a product is one instruction: the type is
-/// empty, and each map forms the products itself, with the same bits.
-template <class T, bool kStored = !std::is_floating_point_v<T>>
+/// empty, and each map forms the products itself, with the same bits. kStored is
+/// Attitude<T>::kStoresProducts, the one place that choice is made.
+template <class T, bool kStored>
 struct RotationProducts {
   T v[4];
 };
@@ -64,7 +65,7 @@ struct Attitude {
   /// Set by makeAttitude() where kStoresProducts; read through the four functions below.
   /// Here and not after pitch_guarded: padding between the sines and the products cost the
   /// M3 step 80 instructions. Empty in floating point, it takes a byte of the bool's padding.
-  RotationProducts<T> products;
+  RotationProducts<T, kStoresProducts> products;
   bool pitch_guarded;  ///< |theta| exceeded the limit and was clamped
 
   T cosPsiCosTheta() const { return product<0>(cos_psi, cos_theta); }

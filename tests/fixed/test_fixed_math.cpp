@@ -183,20 +183,20 @@ TEST(FixedExp, WithinStatedBoundAndSaturates) {
 // value): its stated relative bound (fixed_kernels.hpp), which signedPow's and exp's relative
 // terms inherit.
 TEST(FixedExp, Exp2FractionWithinItsRelativeBound) {
-  double worst = 0.0;
-  const auto check = [&worst](uint32_t fq) {
-    const long double exact = std::exp2(static_cast<long double>(fq) / 4294967296.0L);
+  auv_test::MaxErr rel;  // relative error, not LSB, as exp's relative term above
+  const auto check = [&rel](uint32_t fq) {
+    const long double f = static_cast<long double>(fq) / 4294967296.0L;
+    const long double exact = std::exp2(f);
     const long double got = static_cast<long double>(auv::fixed_detail::exp2FracQ32(fq)) / 4294967296.0L;
-    const double rel = static_cast<double>(std::fabs(got - exact) / exact);
-    if (rel > worst) worst = rel;
+    rel.add(static_cast<double>(std::fabs(got - exact) / exact), static_cast<double>(f));
   };
   for (uint64_t fq = 0; fq <= 0xFFFFFFFFULL; fq += 4093U) check(static_cast<uint32_t>(fq));
   for (uint32_t j = 0; j < 128U; ++j) {
     check(j << 25);                 // the interval's first fraction: the table's value alone
     check((j << 25) | 0x1FFFFFFU);  // its last: the polynomial's largest t
   }
-  std::printf("\n  [measured] exp2FracQ32: max relative error %.3g", worst);
-  CHECK(worst <= 5e-10);
+  std::printf("\n  [measured] exp2FracQ32: max relative error %.3g at f = %.6f", rel.lsb, rel.at);
+  CHECK(rel.lsb <= 5e-10);
 }
 
 namespace {

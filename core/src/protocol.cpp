@@ -21,8 +21,11 @@ constexpr I clampRaw(I v, I lo, I hi) {
   return v < lo ? lo : (hi < v ? hi : v);
 }
 
-void saturatingIncrement(std::uint8_t& c) {
-  if (c < 0xFFU) ++c;
+/// One drop of a kind: its counter n (one of c's, saturating) and its fault bit in c.seen, which
+/// is set whether or not the counter still moves.
+void countInto(ErrorCounters& c, std::uint8_t& n, std::uint16_t seen_bit) {
+  if (n < 0xFFU) ++n;
+  c.seen = static_cast<std::uint16_t>(c.seen | seen_bit);
 }
 
 /// A fresh frame for message m: id, len 8, all data 0.
@@ -112,24 +115,24 @@ void countError(ErrorCounters& c, FrameStatus st) noexcept {
     case FrameStatus::NotHandled:
       break;
     case FrameStatus::WrongLength:
-      saturatingIncrement(c.length);
+      countInto(c, c.length, fault::kLengthErrorSeen);
       break;
     case FrameStatus::BadCrc:
-      saturatingIncrement(c.crc);
+      countInto(c, c.crc, fault::kCrcErrorSeen);
       break;
     case FrameStatus::BadCounter:
     case FrameStatus::Repeated:
     case FrameStatus::Skipped:
-      saturatingIncrement(c.counter);
+      countInto(c, c.counter, fault::kCounterErrorSeen);
       break;
     case FrameStatus::OutOfRange:
-      saturatingIncrement(c.range);
+      countInto(c, c.range, fault::kRangeErrorSeen);
       break;
     case FrameStatus::Mismatch:
-      saturatingIncrement(c.mismatch);
+      countInto(c, c.mismatch, fault::kMismatchSeen);
       break;
     case FrameStatus::Stale:
-      saturatingIncrement(c.stale);
+      countInto(c, c.stale, fault::kStaleSampleSeen);
       break;
   }
 }
@@ -259,7 +262,7 @@ SampleTracker::Result SampleTracker::add(std::uint16_t index, std::uint8_t bit, 
     } else if (step < 0 && step >= -static_cast<std::int16_t>(kStaleWindow)) {
       return Result::Mismatch;
     } else {
-      if (!completed_ && mask_ != 0U) saturatingIncrement(counters.incomplete);
+      if (!completed_ && mask_ != 0U) countInto(counters, counters.incomplete, fault::kMismatchSeen);
       newest_ = index;
       mask_ = bit;
       completed_ = false;
@@ -337,7 +340,8 @@ FrameStatus SensorSampleAssembler::push(const CanFrame& f) noexcept {
         e2e_[slot] = seq;
         repeated_mask_ = static_cast<std::uint8_t>(repeated_mask_ | (1U << slot));
         if (repeated_mask_ == kNavFullMask) {
-          saturatingIncrement(counters_.repeated_index);
+          countInto(counters_, counters_.repeated_index, fault::kStaleSampleSeen);
+          repeated_sample_ = true;
           repeated_mask_ = 0;
         }
       }

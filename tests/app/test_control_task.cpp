@@ -85,6 +85,27 @@ TEST(ControlTaskBadFrames, CrcErrorSeenIsClearedOnceAStatusFrameCarriedIt) {
   CHECK((rig->task.faults() & kCrcErrorSeen) == 0U);
 }
 
+// The counter stops at 255; the flag does not: every CRC error after the last status frame
+// is reported by the next one, however many came before.
+TEST(ControlTaskBadFrames, CrcErrorSeenIsSetPastTheCountersSaturation) {
+  CanFrame bad = rig->nav.frame(1, sampleAt(4));
+  bad.data[0] = static_cast<std::uint8_t>(bad.data[0] ^ 0x01U);
+  for (int i = 0; i < 300; ++i) rig->feed(bad, 4 * kPeriodUs);
+  UNSIGNED_LONGS_EQUAL(255, rig->task.counters().crc);
+  // Good samples until two status frames have left: the last one is clean.
+  std::uint16_t k = 5;
+  for (const std::size_t before = rig->n_statuses; rig->n_statuses < before + 2; ++k) rig->period(k);
+  CHECK((rig->statuses[rig->n_statuses - 1].faults & kCrcErrorSeen) == 0U);
+  CHECK((rig->task.faults() & kCrcErrorSeen) == 0U);
+  // One more: the counter stays at 255, the flag is set, and the next status frame carries it.
+  rig->feed(bad, k * kPeriodUs);
+  UNSIGNED_LONGS_EQUAL(255, rig->task.counters().crc);
+  CHECK((rig->task.faults() & kCrcErrorSeen) != 0U);
+  const std::size_t before = rig->n_statuses;
+  for (; rig->n_statuses == before; ++k) rig->period(k);
+  CHECK((rig->statuses[rig->n_statuses - 1].faults & kCrcErrorSeen) != 0U);
+}
+
 TEST(ControlTaskBadFrames, RepeatedCounterIsDroppedCountedAndNeverActedOn) {
   // Sample 4's NavPosX with the counter of sample 3's NavPosX: valid CRC, counter not advanced.
   const auto last = static_cast<std::uint8_t>((rig->nav.nextCounter(0) + 14U) % 15U);

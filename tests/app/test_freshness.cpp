@@ -103,6 +103,38 @@ TEST(Freshness, FrozenIndexIsNeverActedOnAgainNorReportedRunning) {
   UNSIGNED_LONGS_EQUAL(30, rig->task.lastStep().step);
 }
 
+// Rule 2 however often it happens: the count of stuck samples stops at 255 (CtrlErrors), the
+// detection does not. A source that sticks for one period and then recovers, 300 times over, is
+// caught every time.
+TEST(Freshness, AStuckSourceIsCaughtEveryTimePastItsCountersLimit) {
+  run(0, 2);
+  std::uint16_t k = 2;
+  for (int i = 0; i < 300; ++i, ++k) {
+    rig->period(k);
+    CHECK(proto::Mode::Running == rig->task.mode());
+    rig->sendSample(sampleAt(k), k * kPeriodUs + kPeriodUs / 2);  // the same index again
+    CHECK_TEXT(proto::Mode::Failsafe == rig->task.mode(), StringFromFormat("stuck sample %d", i + 1).asCharString());
+  }
+  UNSIGNED_LONGS_EQUAL(255, rig->task.counters().repeated_index);
+  UNSIGNED_LONGS_EQUAL(300, rig->task.navHealth().failsafe_entries);
+}
+
+// Rule 5's other half: a fresh index carrying the last sample's five values exactly is a
+// frozen source. Failsafe at once, the sample never acted on, and the status says why.
+TEST(Freshness, FrozenValuesUnderAFreshIndexAreFailsafeAndFlagged) {
+  run(0, 10);
+  CHECK((rig->faultsSeen() & proto::fault::kStaleSampleSeen) == 0U);
+  const std::uint32_t steps = rig->task.stepsRun();
+  proto::NavSampleRaw frozen = sampleAt(9);
+  frozen.sample_index = 10;
+  rig->sendSample(frozen, 10 * kPeriodUs);
+  rig->tick(10 * kPeriodUs);
+  UNSIGNED_LONGS_EQUAL(steps, rig->task.stepsRun());
+  CHECK(proto::Mode::Failsafe == rig->task.mode());
+  UNSIGNED_LONGS_EQUAL(1, rig->task.navHealth().frozen_samples);
+  CHECK((rig->statuses[rig->n_statuses - 1].faults & proto::fault::kStaleSampleSeen) != 0U);
+}
+
 // Rule 3: a sample delayed by more than max_latency_periods is late: dropped, counted, flagged;
 // one delayed by one period is still acted on, at its own (earlier) step.
 TEST(Freshness, DelayedSampleBeyondTheLatencyBoundIsLateAndFlagged) {
@@ -171,6 +203,7 @@ TEST(Freshness, RestartedNavigationNodeIsRecognisedByTheDocumentedRule) {
   std::uint16_t k = 200;
   for (; k < 204; ++k) rig->tick(k * kPeriodUs);  // the old node is gone
   CHECK(proto::Mode::Failsafe == rig->task.mode());
+  CHECK((rig->faultsSeen() & proto::fault::kStaleSampleSeen) == 0U);
   const std::uint32_t steps = rig->task.stepsRun();
   for (std::uint16_t i = 0; i < 3; ++i, ++k) {
     const proto::NavSampleRaw s = sampleAt(i);
@@ -179,6 +212,8 @@ TEST(Freshness, RestartedNavigationNodeIsRecognisedByTheDocumentedRule) {
     UNSIGNED_LONGS_EQUAL(i < 2 ? steps : steps + 1, rig->task.stepsRun());
   }
   CHECK(proto::Mode::Running == rig->task.mode());
+  // The two samples held back as restart candidates were dropped, and the status says so.
+  CHECK((rig->faultsSeen() & proto::fault::kStaleSampleSeen) != 0U);
   UNSIGNED_LONGS_EQUAL(1, rig->task.navHealth().restarts);
   UNSIGNED_LONGS_EQUAL(k - 1U, rig->task.lastStep().step);
 }

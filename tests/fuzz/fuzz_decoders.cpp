@@ -29,8 +29,11 @@
 //   counters         each push moves only the counter of its status, by one, saturating at 255
 //                    (never wrapping; Stale moves `stale`); `incomplete` moves by at most one and
 //                    only on an accepted frame; `repeated_index` moves by one exactly when the
-//                    model's fourth slot repeats the base index under a fresh counter; reset(),
-//                    resetSequences() and the window calls keep the counters
+//                    model's fourth slot repeats the base index under a fresh counter, and
+//                    the sensor receiver's takeRepeatedSample() is true after exactly that push
+//                    (also at 255); `seen` keeps its bits and gains exactly those of the kinds
+//                    counted, also where a counter stays at 255; reset(), resetSequences() and
+//                    the window calls keep the counters
 #include <cinttypes>
 #include <cstddef>
 #include <cstdint>
@@ -204,13 +207,36 @@ int counterOf(FrameStatus st) {
 constexpr int kIncomplete = 5;
 constexpr int kRepeatedIndex = 7;
 
+/// The fault::k*Seen bit of each counterArray() field (ErrorCounters::seen).
+constexpr std::uint16_t kSeenOf[kCounterFields] = {
+    proto::fault::kCrcErrorSeen,    proto::fault::kCounterErrorSeen, proto::fault::kLengthErrorSeen,
+    proto::fault::kRangeErrorSeen,  proto::fault::kMismatchSeen,     proto::fault::kMismatchSeen,
+    proto::fault::kStaleSampleSeen, proto::fault::kStaleSampleSeen};
+
 /// repeated_sample: the model says this frame completes a sample of repeated base indices.
+/// took_repeated: what the sensor receiver's takeRepeatedSample() said after the push, where the
+/// model knows (null: it does not).
 void checkCounters(const proto::ErrorCounters& before, const proto::ErrorCounters& after, FrameStatus st,
-                   const char* who, bool repeated_sample = false) {
+                   const char* who, bool repeated_sample = false, const bool* took_repeated = nullptr) {
   std::uint8_t b[kCounterFields], a[kCounterFields];
   counterArray(before, b);
   counterArray(after, a);
   const int own = counterOf(st);
+  // seen: the bit of every kind counted, also at 255 where the counter stays; the others kept.
+  std::uint16_t must = 0;
+  if (own >= 0) must = static_cast<std::uint16_t>(must | kSeenOf[own]);
+  if (repeated_sample) must = static_cast<std::uint16_t>(must | kSeenOf[kRepeatedIndex]);
+  if (a[kIncomplete] != b[kIncomplete]) must = static_cast<std::uint16_t>(must | kSeenOf[kIncomplete]);
+  const std::uint16_t may =
+      static_cast<std::uint16_t>(before.seen | must | (st == FrameStatus::Accepted ? kSeenOf[kIncomplete] : 0U));
+  AUV_FUZZ_CHECK((after.seen & (before.seen | must)) == (before.seen | must) && (after.seen & ~may) == 0U,
+                 "counters", "%s: seen went 0x%04x -> 0x%04x on a frame of status %u (must 0x%04x, may 0x%04x)",
+                 who, static_cast<unsigned>(before.seen), static_cast<unsigned>(after.seen),
+                 static_cast<unsigned>(st), static_cast<unsigned>(must), static_cast<unsigned>(may));
+  if (took_repeated != nullptr) {
+    AUV_FUZZ_CHECK(*took_repeated == repeated_sample, "window", "%s: takeRepeatedSample() %d, the model says %d",
+                   who, static_cast<int>(*took_repeated), static_cast<int>(repeated_sample));
+  }
   for (int i = 0; i < static_cast<int>(kCounterFields); ++i) {
     unsigned want_lo = b[i], want_hi = b[i];
     if (i == own) want_lo = want_hi = b[i] == 0xFFU ? 0xFFU : b[i] + 1U;
@@ -284,12 +310,20 @@ struct Last {  ///< the last accepted frame of one slot
 /// (its candidate) and a Stale one of the window's base index with a fresh (not Initial)
 /// counter; the range verdict; the index window (Stale, repeated_index); the counters.
 /// Returns the receiver's status.
+/// takeRepeatedSample() of the sensor receiver; false for the others, which have none.
+bool tookRepeated(proto::SensorSampleAssembler& rx) { return rx.takeRepeatedSample(); }
+template <class Rx>
+bool tookRepeated(Rx&) {
+  return false;
+}
+
 template <class Rx, class RangeOk>
 FrameStatus pushChecked(Rx& rx, Handled& h, const CanFrame& f, RangeOk range_ok, const char* who, std::size_t& s) {
   const proto::ErrorCounters before = rx.counters();
   const FrameStatus got = rx.push(f);
+  const bool took = tookRepeated(rx);
   if (!h.slot(f, s)) {
-    checkCounters(before, rx.counters(), got, who);
+    checkCounters(before, rx.counters(), got, who, false, &took);
     AUV_FUZZ_CHECK(got == FrameStatus::NotHandled, "accepted-e2e",
                    "%s: id 0x%" PRIx32 " flags %u is not its message, status %u", who, f.id,
                    static_cast<unsigned>(f.flags), static_cast<unsigned>(got));
@@ -307,7 +341,7 @@ FrameStatus pushChecked(Rx& rx, Handled& h, const CanFrame& f, RangeOk range_ok,
   const e2e::Status e2e_status = modelCheck(proto::kMessages[h.first + s].data_id, h.max_delta, seq, f);
   const FrameStatus e2e_want = modelFrameStatus(e2e_status);
   if (e2e_want != FrameStatus::Accepted) {
-    checkCounters(before, rx.counters(), got, who);
+    checkCounters(before, rx.counters(), got, who, false, &took);
     h.note(s, got == e2e_want, was_dropped);
     AUV_FUZZ_CHECK(got == e2e_want, seq_oracle, "%s: id 0x%" PRIx32 " got status %u, the E2E model says %u", who,
                    f.id, static_cast<unsigned>(got), static_cast<unsigned>(e2e_want));
@@ -317,7 +351,7 @@ FrameStatus pushChecked(Rx& rx, Handled& h, const CanFrame& f, RangeOk range_ok,
     return got;
   }
   if (!range_ok(s)) {
-    checkCounters(before, rx.counters(), got, who);
+    checkCounters(before, rx.counters(), got, who, false, &took);
     h.note(s, got == FrameStatus::OutOfRange, was_dropped);
     AUV_FUZZ_CHECK(got == FrameStatus::OutOfRange, take_oracle, "%s: id 0x%" PRIx32 " with a field out of range got %u",
                    who, f.id, static_cast<unsigned>(got));
@@ -338,7 +372,7 @@ FrameStatus pushChecked(Rx& rx, Handled& h, const CanFrame& f, RangeOk range_ok,
     } else {
       h.dropped[s] = true;
     }
-    checkCounters(before, rx.counters(), got, who, repeated_sample);
+    checkCounters(before, rx.counters(), got, who, repeated_sample, &took);
     h.note(s, got == FrameStatus::Stale, was_dropped);
     AUV_FUZZ_CHECK(got == FrameStatus::Stale, window_oracle,
                    "%s: id 0x%" PRIx32 " index %u outside the window %u + 1..%u got %u", who, f.id,
@@ -346,7 +380,7 @@ FrameStatus pushChecked(Rx& rx, Handled& h, const CanFrame& f, RangeOk range_ok,
                    static_cast<unsigned>(got));
     return got;
   }
-  checkCounters(before, rx.counters(), got, who);
+  checkCounters(before, rx.counters(), got, who, false, &took);
   h.note(s, got == FrameStatus::Accepted || got == FrameStatus::Mismatch, was_dropped);
   AUV_FUZZ_CHECK(got == FrameStatus::Accepted || got == FrameStatus::Mismatch, take_oracle,
                  "%s: id 0x%" PRIx32 " passing E2E, range and window got %u", who, f.id, static_cast<unsigned>(got));

@@ -288,7 +288,8 @@ struct ControllerStatus {
   std::uint8_t sample_age = 0;     ///< control periods since it, saturating at 255
 };
 
-/// Receive error counters, each saturating at 255.
+/// Receive error counters, each saturating at 255, and the "seen" fault bits of the kinds
+/// counted since the owner last cleared them.
 struct ErrorCounters {
   std::uint8_t crc = 0;         ///< BadCrc
   std::uint8_t counter = 0;     ///< BadCounter, Repeated, Skipped
@@ -299,6 +300,12 @@ struct ErrorCounters {
   std::uint8_t stale = 0;       ///< Stale: frames outside the receiver's index window
   std::uint8_t repeated_index = 0;  ///< samples whose every frame came again under the window's
                                     ///< base index with fresh alive counters: a stuck sender
+  /// Not a counter, and not sent in CtrlErrors: the fault::k*Seen bit of each kind counted
+  /// (crc: kCrcErrorSeen, counter: kCounterErrorSeen, length: kLengthErrorSeen, range:
+  /// kRangeErrorSeen, mismatch and incomplete: kMismatchSeen, stale and repeated_index:
+  /// kStaleSampleSeen), set by every drop, also one that finds its counter at 255. Cleared only
+  /// by the owner (SensorSampleAssembler::clearSeen()).
+  std::uint16_t seen = 0;
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -319,8 +326,8 @@ enum class FrameStatus : std::uint8_t {
                 ///< or implausibly far ahead); its E2E counter is not taken into the sequence
 };
 
-/// Increments the counter that st belongs to (saturating at 255); no-op for Accepted and
-/// NotHandled.
+/// Increments the counter that st belongs to (saturating at 255) and sets its bit in
+/// counters.seen; no-op for Accepted and NotHandled.
 void countError(ErrorCounters& counters, FrameStatus st) noexcept;
 
 /// Maps an E2E status to the frame status (Accepted for the accepted E2E statuses).
@@ -431,6 +438,17 @@ class SensorSampleAssembler {
   void setMaxDeltaCounter(std::uint8_t max_delta_counter) noexcept;
 
   [[nodiscard]] const ErrorCounters& counters() const noexcept { return counters_; }
+  /// Clears counters().seen (a status frame carrying those bits has left); the counts stay.
+  void clearSeen() noexcept { counters_.seen = 0; }
+  /// True once after the push() that found a repeated sample (every frame of the window's base
+  /// index again under fresh alive counters: a stuck sender, counted in
+  /// counters().repeated_index), then false until the next one. Unlike the count, which stops
+  /// at 255, it reports every one.
+  [[nodiscard]] bool takeRepeatedSample() noexcept {
+    if (!repeated_sample_) return false;  // the common case: a load, no store
+    repeated_sample_ = false;
+    return true;
+  }
 
  private:
   e2e::CheckState e2e_[kNavFrameCount]{};
@@ -438,6 +456,7 @@ class SensorSampleAssembler {
   std::uint16_t window_ahead_ = 0;
   bool window_ = false;
   std::uint8_t repeated_mask_ = 0;  ///< messages that repeated the window's base index
+  bool repeated_sample_ = false;    ///< for takeRepeatedSample()
   e2e::Config config_[kNavFrameCount]{};
   detail::SampleTracker tracker_{};
   NavSampleRaw partial_{};

@@ -187,11 +187,8 @@ class ControlTask {
     } else {
       assembler_.clearIndexWindow();
     }
-    const std::uint8_t repeated = assembler_.counters().repeated_index;
     (void)assembler_.push(frame);
-    if (cfg_.reject_frozen_data && assembler_.counters().repeated_index != repeated) {
-      stuckSource(now_us);
-    }
+    if (assembler_.takeRepeatedSample() && cfg_.reject_frozen_data) stuckSource(now_us);
     proto::NavSampleRaw s;
     if (!assembler_.popSample(s)) return false;
     if (!sup_.flying()) {
@@ -205,19 +202,23 @@ class ControlTask {
     if (cfg_.reject_frozen_data && !d.first && sameValues(s, last_raw_) &&
         (d.verdict == SampleVerdict::kFresh || d.verdict == SampleVerdict::kLate)) {
       saturatingAdd(health_.frozen_samples, 1U);
+      health_seen_ |= proto::fault::kStaleSampleSeen;
       stuckSource(now_us);
       return false;
     }
     switch (d.verdict) {
       case SampleVerdict::kStale:
         saturatingAdd(health_.stale_samples, 1U);
+        health_seen_ |= proto::fault::kStaleSampleSeen;
         return false;
       case SampleVerdict::kLate:
         saturatingAdd(health_.late_samples, 1U);
+        health_seen_ |= proto::fault::kLateSampleSeen;
         noteLatency(d.latency_periods);
         return false;
       case SampleVerdict::kRestartPending:
         saturatingAdd(health_.restart_candidates, 1U);
+        health_seen_ |= proto::fault::kStaleSampleSeen;
         return false;
       case SampleVerdict::kFresh:
       case SampleVerdict::kRestarted:
@@ -460,7 +461,9 @@ class ControlTask {
   /// push() with the deadline already computed (now + one period).
   bool pushBy(const CanFrame& f, std::uint64_t deadline_us);
 
-  /// Error kinds whose counters moved since the last status frame.
+  /// The "seen" bits of every drop counted since the last status frame left: the frames'
+  /// (the assembler's counters().seen) and the samples' (health_seen_). Kept as bits where the
+  /// drop is counted: a counter at its limit still raises its bit.
   std::uint16_t errorFaults() const;
 
   // Member order: what every step touches first, so that it lies within the short load/store
@@ -471,6 +474,9 @@ class ControlTask {
   proto::Mode mode_ = proto::Mode::Stopped;
   std::uint16_t faults_ = 0;
   std::uint16_t last_sent_index_ = 0;
+  /// The fault::k*Seen bits of the samples health_ counted as dropped (stale, late, restart
+  /// candidates, frozen) since the last status frame left; the frames' are the assembler's.
+  std::uint16_t health_seen_ = 0;
   bool have_pending_ = false;         ///< pending_ is there and not acted on
   bool config_valid_ = false;         ///< start() accepted the configuration
   bool armed_once_ = false;           ///< zero sets are due when not flying (the ESCs hold)
@@ -496,13 +502,7 @@ class ControlTask {
   ParamServer<T>& params_;
   Supervisor sup_;
   TrackingController<T> ctl_;
-  /// The NavHealth counters that raise a "seen" fault bit, as the last status frame left.
-  struct ReportedHealth {
-    std::uint32_t stale_samples, late_samples, restart_candidates, frozen_samples;
-  };
-  ReportedHealth reported_health_{};
   proto::StatusEncoder status_enc_;
-  proto::ErrorCounters reported_{};
   proto::SupCmdReceiver sup_rx_;
   proto::tlm::TelemetryEncoder tlm_enc_;  // bytes beside bytes: no padding before pending_
   proto::NavSampleRaw pending_{};     ///< newest complete sample while not flying (at pending_us_)

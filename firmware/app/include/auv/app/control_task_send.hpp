@@ -89,9 +89,8 @@ void ControlTask<T>::sendStatus(std::uint64_t now_us) {
   last_status_us_ = now_us;
   // The "seen" flags are cleared only once a status frame carrying them has left.
   if (push(f, now_us)) {
-    reported_ = assembler_.counters();
-    reported_health_ = ReportedHealth{health_.stale_samples, health_.late_samples,
-                                      health_.restart_candidates, health_.frozen_samples};
+    assembler_.clearSeen();
+    health_seen_ = 0;
   }
 }
 
@@ -110,21 +109,7 @@ inline bool ControlTask<T>::pushBy(const CanFrame& f, std::uint64_t deadline_us)
 
 template <class T>
 inline std::uint16_t ControlTask<T>::errorFaults() const {
-  const proto::ErrorCounters& c = assembler_.counters();
-  std::uint16_t f = 0;
-  if (c.crc != reported_.crc) f |= proto::fault::kCrcErrorSeen;
-  if (c.counter != reported_.counter) f |= proto::fault::kCounterErrorSeen;
-  if (c.length != reported_.length) f |= proto::fault::kLengthErrorSeen;
-  if (c.range != reported_.range) f |= proto::fault::kRangeErrorSeen;
-  if (c.mismatch != reported_.mismatch || c.incomplete != reported_.incomplete)
-    f |= proto::fault::kMismatchSeen;
-  if (c.stale != reported_.stale || health_.stale_samples != reported_health_.stale_samples ||
-      health_.restart_candidates != reported_health_.restart_candidates ||
-      health_.frozen_samples != reported_health_.frozen_samples ||
-      c.repeated_index != reported_.repeated_index)
-    f |= proto::fault::kStaleSampleSeen;
-  if (health_.late_samples != reported_health_.late_samples) f |= proto::fault::kLateSampleSeen;
-  return f;
+  return static_cast<std::uint16_t>(assembler_.counters().seen | health_seen_);
 }
 
 }  // namespace auv::app

@@ -250,3 +250,45 @@ TEST(ThrustAllocation, FixedPointSaturationHoldsLimitsAndScalesTheLargestDemandT
     }
   }
 }
+
+namespace {
+
+/// Saturated allocations of random demands in scalar T: every force within its limit and of
+/// its demand's sign (or 0), and the scaled force that rounding left above its limit (the
+/// clamp's case) met at least once, so that the clamp is what is tested.
+template <class T>
+void checkSaturatedClamp() {
+  ThrusterSpec<T> spec[kNumThrusters];
+  defaultThrusterLayout(spec, T(100));
+  ThrustAllocator<T, kNumThrusters> a;
+  CHECK_TRUE(a.configure(spec) == AllocStatus::kOk);
+  std::uint32_t seed = 2024U;
+  auto uniform = [&seed]() {  // in [-1, 1)
+    seed = seed * 1664525U + 1013904223U;
+    return static_cast<double>(seed >> 8U) / 8388608.0 - 1.0;
+  };
+  int clamped = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    Vec5<T> tau;
+    for (Eigen::Index k = 0; k < 5; ++k) tau(k) = Math<T>::fromDouble(1000.0 * uniform());
+    const auto r = a.allocate(tau);
+    if (!(r.scale < T(1))) continue;
+    Eigen::Matrix<T, int(kNumThrusters), 1> demand;
+    matVecInto(a.pseudoInverse(), tau, demand);
+    for (Eigen::Index i = 0; i < Eigen::Index(kNumThrusters); ++i) {
+      const T scaled = demand(i) * r.scale;
+      if (T(100) < Math<T>::abs(scaled)) ++clamped;
+      CHECK_TRUE(Math<T>::abs(r.force_n(i)) <= T(100));
+      CHECK_TRUE(r.force_n(i) == T(0) || ((r.force_n(i) < T(0)) == (demand(i) < T(0))));
+    }
+  }
+  CHECK_TRUE(clamped > 0);
+}
+
+}  // namespace
+
+TEST(ThrustAllocation, ASaturatedForceThatRoundingLeftAboveItsLimitIsClampedKeepingItsSign) {
+  checkSaturatedClamp<float>();
+  checkSaturatedClamp<double>();
+  checkSaturatedClamp<Q16_16>();
+}

@@ -176,9 +176,12 @@ class ThrustAllocator {
     if (worst.saturated()) {
       out.scale = worst.scale();
       out.force_n *= out.scale;
-      // Rounding must not leave a force a hair above its limit.
-      for (Eigen::Index i = 0; i < Eigen::Index(N); ++i)
-        out.force_n(i) = Math<T>::clamp(out.force_n(i), neg_limit_(i), limit_(i));
+      // Rounding must not leave a force a hair above its limit: clamp(f, -limit, limit), with
+      // one compare for the forces within it (a NaN is left as clamp() leaves it).
+      for (Eigen::Index i = 0; i < Eigen::Index(N); ++i) {
+        const T f = out.force_n(i);
+        if (limit_(i) < Math<T>::abs(f)) out.force_n(i) = f < T(0) ? neg_limit_(i) : limit_(i);
+      }
     }
     return true;
   }

@@ -160,6 +160,11 @@ TEST(Freshness, DelayedSampleBeyondTheLatencyBoundIsLateAndFlagged) {
   for (const CanFrame& f : c15.f) rig->feed(f, 16 * kPeriodUs);
   UNSIGNED_LONGS_EQUAL(15, rig->task.lastStep().step);
   UNSIGNED_LONGS_EQUAL(1, rig->task.lastStep().latency_periods);
+  // The flag went out with a status frame, and nothing late came since: the next frames are
+  // clean of it.
+  for (std::uint16_t k = 16; k < 22; ++k) rig->period(k);
+  CHECK((rig->statuses[rig->n_statuses - 1].faults & proto::fault::kLateSampleSeen) == 0U);
+  CHECK((rig->task.faults() & proto::fault::kLateSampleSeen) == 0U);
 }
 
 // Rule 3: a persistent latency beyond the bound is never acted on: the task goes to Failsafe

@@ -303,8 +303,8 @@ struct ErrorCounters {
   /// Not a counter, and not sent in CtrlErrors: the fault::k*Seen bit of each kind counted
   /// (crc: kCrcErrorSeen, counter: kCounterErrorSeen, length: kLengthErrorSeen, range:
   /// kRangeErrorSeen, mismatch and incomplete: kMismatchSeen, stale and repeated_index:
-  /// kStaleSampleSeen), set by every drop, also one that finds its counter at 255. Cleared only
-  /// by the owner (SensorSampleAssembler::clearSeen()).
+  /// kStaleSampleSeen), set by every drop, also one that finds its counter at 255. The sensor
+  /// assembler's are cleared by its clearSeen(); the other receivers' only accumulate.
   std::uint16_t seen = 0;
 };
 

@@ -103,8 +103,8 @@ TEST(Freshness, FrozenIndexIsNeverActedOnAgainNorReportedRunning) {
   UNSIGNED_LONGS_EQUAL(30, rig->task.lastStep().step);
 }
 
-// Rule 2 however often it happens: the count of stuck samples stops at 255 (CtrlErrors), the
-// detection does not. A source that sticks for one period and then recovers, 300 times over, is
+// Rule 2 however often it happens: the assembler's count of stuck samples stops at 255
+// (ErrorCounters), the detection and the task's own count do not. A source that sticks for one period and then recovers, 300 times over, is
 // caught every time.
 TEST(Freshness, AStuckSourceIsCaughtEveryTimePastItsCountersLimit) {
   run(0, 2);
@@ -116,6 +116,8 @@ TEST(Freshness, AStuckSourceIsCaughtEveryTimePastItsCountersLimit) {
     CHECK_TEXT(proto::Mode::Failsafe == rig->task.mode(), StringFromFormat("stuck sample %d", i + 1).asCharString());
   }
   UNSIGNED_LONGS_EQUAL(255, rig->task.counters().repeated_index);
+  // The task's own count of the stuck samples is 32 bits: every one of them.
+  UNSIGNED_LONGS_EQUAL(300, rig->task.navHealth().frozen_samples);
   UNSIGNED_LONGS_EQUAL(300, rig->task.navHealth().failsafe_entries);
 }
 

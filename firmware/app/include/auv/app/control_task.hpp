@@ -9,7 +9,8 @@
 //   1. freshness (freshness.hpp, the rules in one place): only a sample newer than the last
 //      one acted on, consistent with the controller's clock and not late is acted on; the
 //      reference step comes from the clock and the index step, never from the index alone.
-//      Stale, late and replayed samples are dropped and counted (navHealth(), fault bits
+//      Stale, late and replayed samples are dropped and counted (frames outside the index
+//      window by the assembler, counters(); samples by the task, navHealth(); fault bits
 //      kStaleSampleSeen / kLateSampleSeen);
 //   2. TrackingController::update() -> tau, the observers predicting across any lost samples
 //      with the elapsed periods;
@@ -84,13 +85,17 @@
 
 namespace auv::app {
 
-/// What the navigation link did since start (saturating counters).
+/// What the navigation link did since start (saturating counters), for the samples the task
+/// itself drops. A frame whose index the freshness window rejects (stale, replayed or ahead of
+/// the clock) never completes a sample: the assembler drops and counts it, per frame, in
+/// ErrorCounters::stale; a sample repeating the last index, in ErrorCounters::repeated_index.
 struct NavHealth {
-  std::uint32_t stale_samples = 0;     ///< complete samples dropped as stale or repeated
   std::uint32_t late_samples = 0;      ///< complete samples dropped as late
   std::uint32_t restart_candidates = 0;///< samples counted towards a navigation restart
   std::uint32_t restarts = 0;          ///< navigation restarts recognised
-  std::uint32_t frozen_samples = 0;    ///< samples dropped as a stuck source (same values/index)
+  /// Samples taken for a stuck source (reject_frozen_data): the same index again, or the last
+  /// sample's five values under a fresh index.
+  std::uint32_t frozen_samples = 0;
   std::uint32_t lost_samples = 0;      ///< samples never received between two acted on
   std::uint32_t failsafe_entries = 0;
   std::uint32_t failsafe_periods = 0;  ///< zero command sets sent in failsafe
@@ -201,14 +206,14 @@ class ControlTask {
     const SampleDecision d = fresh_.classify(s.sample_index, clock);
     if (cfg_.reject_frozen_data && !d.first && sameValues(s, last_raw_) &&
         (d.verdict == SampleVerdict::kFresh || d.verdict == SampleVerdict::kLate)) {
-      saturatingAdd(health_.frozen_samples, 1U);
       health_seen_ |= proto::fault::kStaleSampleSeen;
       stuckSource(now_us);
       return false;
     }
     switch (d.verdict) {
       case SampleVerdict::kStale:
-        saturatingAdd(health_.stale_samples, 1U);
+        // Not reached while the window is set (freshness.hpp, rule 2): its frames were dropped
+        // in push(). Kept so that every verdict drops its sample.
         health_seen_ |= proto::fault::kStaleSampleSeen;
         return false;
       case SampleVerdict::kLate:
@@ -427,8 +432,9 @@ class ControlTask {
     sendStatus(now_us);
   }
 
-  /// A stuck navigation source: failsafe now rather than after the timeout.
+  /// A stuck navigation source's sample (counted): failsafe now rather than after the timeout.
   [[gnu::noinline]] void stuckSource(std::uint64_t now_us) {
+    saturatingAdd(health_.frozen_samples, 1U);
     if (mode_ == proto::Mode::Running) enterFailsafe(now_us);
   }
 

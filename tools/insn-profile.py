@@ -4,7 +4,7 @@
 
     tools/run-qemu.sh --board an386 IMAGE.elf --insn-profile P.txt --profile-intervals 1:2001
     tools/insn-profile.py IMAGE.elf P.txt [--per N] [--top K]
-    tools/insn-profile.py IMAGE.elf P.txt --per 2001 --parts m4f|m3|none [--max-unattributed N] [--verbose]
+    tools/insn-profile.py IMAGE.elf P.txt --per 2001 --parts m4f|m3|none [--json FILE] [--max-unattributed N] [--verbose]
 
 P.txt holds "0xADDR COUNT" lines (tools/qemu-insn-plugin, profile=FILE): instructions executed
 at each address inside the profiled intervals. Each address is attributed to the function symbol
@@ -15,12 +15,14 @@ covers are listed as "?".
 --parts folds the bench's recorded case (step.sequence, intervals 1..2001 of firmware/bench: the
 frame that completes a sample through the three ThrCmd frames pushed) into the parts of issue
 10's table instead (tools/lib/step_parts.py says how), as a markdown table beside the issue's
-"today" and "floor" columns for that target (none: without them). --max-unattributed N exits 1
+"today" and "floor" columns for that target (none: without them). --json FILE also writes the table's figures as JSON, for tools/plot-step-parts.py.
+--max-unattributed N exits 1
 if more than N instructions per step belong to no part (a renamed function that no pattern
 names any more); --verbose lists on stderr the functions behind each part. Exit 2 on bad input.
 """
 import argparse
 import bisect
+import json
 import os
 import subprocess
 import sys
@@ -59,6 +61,14 @@ def parts(a, syms, counts):
             print("helper %8.1f  %s: %s" % (c / a.per, name, spread), file=sys.stderr)
     lines, unattributed = step_parts.table(per_part, a.per, a.parts)
     print("\n".join(lines))
+    if a.json:
+        try:
+            with open(a.json, "w") as f:
+                json.dump(step_parts.summary(per_part, a.per, a.parts), f, indent=1)
+                f.write("\n")
+        except OSError as e:
+            print("insn-profile: cannot write %s: %s" % (a.json, e), file=sys.stderr)
+            return 2
     if a.max_unattributed is not None and unattributed > a.max_unattributed:
         print("insn-profile: %.0f instructions per step belong to no part, above %g"
               % (unattributed, a.max_unattributed), file=sys.stderr)
@@ -76,9 +86,14 @@ def main():
     ap.add_argument("--top", type=int, default=40)
     ap.add_argument("--parts", choices=sorted(step_parts.ISSUE) + ["none"],
                     help="fold into the control step's parts, with issue 10's columns for this target")
+    ap.add_argument("--json", metavar="FILE",
+                    help="with --parts: also write the table's figures to FILE (tools/plot-step-parts.py)")
     ap.add_argument("--max-unattributed", type=float, default=None, metavar="N")
     ap.add_argument("--verbose", action="store_true")
     a = ap.parse_args()
+    if a.json and not a.parts:
+        print("insn-profile: --json needs --parts", file=sys.stderr)
+        return 2
     if a.per < 1 or a.top < 1:
         print("insn-profile: --per and --top must be positive", file=sys.stderr)
         return 2

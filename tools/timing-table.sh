@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds what is needed and prints the timing, stack and memory figures of the control step as
 # one markdown table:
-#   tools/timing-table.sh [--no-build] [--no-host]
+#   tools/timing-table.sh [--no-build] [--no-host] [--plot PICTURE]
 #
 # Builds the m4f and m3 presets (build/m4f, build/m3) and the host preset's auv-bench
 # (build/host), then
@@ -25,18 +25,24 @@
 #     m4f-float and m3-q16.16 (a profiling run each; tools/insn-profile.py --parts);
 #   - build/host/sim_host/auv-bench: host wall-clock ns per step (its own tables, appended).
 # Instruction counts are deterministic (QEMU TCG plugin, no wall clock); host ns are wall clock.
-# --no-build uses the images as they are; --no-host skips auv-bench.
+# --no-build uses the images as they are; --no-host skips auv-bench; --plot PICTURE also draws
+# the two part-by-part tables (tools/plot-step-parts.py; docs/figures/step_parts.png is this).
 # SPDX-License-Identifier: Apache-2.0
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-build=1 host=1
-for a in "$@"; do
-  case "$a" in
+build=1 host=1 plot=
+usage() { awk 'NR > 1 && /^#/ { if (!/SPDX-License-Identifier/) { sub(/^# ?/, ""); print } next } NR > 1 { exit }' "$0"; }
+while [[ $# -gt 0 ]]; do
+  case "$1" in
     --no-build) build=0 ;;
     --no-host) host=0 ;;
-    -h|--help) awk 'NR > 1 && /^#/ { if (!/SPDX-License-Identifier/) { sub(/^# ?/, ""); print } next } NR > 1 { exit }' "$0"; exit 0 ;;
-    *) awk 'NR > 1 && /^#/ { if (!/SPDX-License-Identifier/) { sub(/^# ?/, ""); print } next } NR > 1 { exit }' "$0" >&2; exit 2 ;;
+    --plot)
+      [[ $# -ge 2 && -n $2 ]] || { echo "timing-table.sh: --plot needs a file name" >&2; exit 2; }
+      plot=$(realpath -m -- "$2"); shift ;;
+    -h|--help) usage; exit 0 ;;
+    *) echo "timing-table.sh: unknown argument '$1'" >&2; usage >&2; exit 2 ;;
   esac
+  shift
 done
 cd "$root"
 if [[ $build -eq 1 ]]; then
@@ -160,8 +166,13 @@ for entry in "build/m4f/firmware/bench/auv-bench.elf an386 m4f m4f-float M4F flo
   echo
   echo "The recorded case part by part, $title, instructions per step (tools/insn-profile.py --parts):"
   echo
-  tools/insn-profile.py "$img" "$work/$target.profile" --per "${range#*:}" --parts "$target"
+  tools/insn-profile.py "$img" "$work/$target.profile" --per "${range#*:}" --parts "$target" \
+    --json "$work/$target.parts.json"
 done
+if [[ -n $plot ]]; then
+  echo
+  tools/plot-step-parts.py --out "$plot" "$work/m4f.parts.json" "$work/m3.parts.json"
+fi
 
 if [[ $host -eq 1 ]]; then
   echo

@@ -12,4 +12,8 @@ add_test(NAME tools_help
 add_test(NAME stack_usage_ci_files
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_stack_usage_ci.py
                  ${PROJECT_SOURCE_DIR}/tools/stack-usage.py)
-set_tests_properties(spdx_check spdx_fix tools_help stack_usage_ci_files PROPERTIES LABELS "repo")
+# The step-parts picture (tools/plot-step-parts.py) from insn-profile.py's figures, and its
+# errors (needs python3-matplotlib, which tools/setup.sh installs).
+add_test(NAME plot_step_parts
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_plot_step_parts.py ${PROJECT_SOURCE_DIR}/tools)
+set_tests_properties(spdx_check spdx_fix tools_help stack_usage_ci_files plot_step_parts PROPERTIES LABELS "repo")

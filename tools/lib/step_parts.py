@@ -183,3 +183,22 @@ def table(per_part, per, target):
         lines.append(f"| unattributed | {unattributed:.0f} |")
         lines.append(f"| **total** | **{total:.0f}** |")
     return lines, unattributed
+
+
+def summary(per_part, per, target):
+    """The table's figures as a dict (tools/insn-profile.py --json, read by
+    tools/plot-step-parts.py): {"target", "parts": [{"name", "today", "floor", "now"}],
+    "unattributed", "total", "issue_total"}. today and floor are issue 10's columns for target
+    (None where the issue has no figure, or for a target it has no columns for); a "~"
+    figure is kept as the issue's string."""
+    issue = ISSUE.get(target)
+    rows = []
+    for k, (name, _) in enumerate(PARTS):
+        rows.append({"name": name,
+                     "today": issue["today"][k] if issue else None,
+                     "floor": issue["floor"][k] if issue else None,
+                     "now": round(per_part.get(k, 0) / per, 1)})
+    return {"target": target, "parts": rows,
+            "unattributed": round(per_part.get(None, 0) / per, 1),
+            "total": round(sum(per_part.values()) / per, 1),
+            "issue_total": list(issue["total"]) if issue else None}

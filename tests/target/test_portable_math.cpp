@@ -231,6 +231,36 @@ TEST(PortableMath, SinCosIsBitIdenticalToTwoCalls) {
   CHECK_EQUAL(std::cos(0.7), dc);
 }
 
+// Within a quarter of pi/2 the nearest multiple of pi/2 is 0: the reduction must give r = x
+// exactly and quadrant 0 (its shortcut there, the rounded k = 0 of the general path), and past
+// pi/4 quadrant 1 with r = x - pi/2 (the shortcut must end before pi/4).
+TEST(PortableMath, RangeReductionIsTheIdentityWithinAQuarterTurnAndOnlyThere) {
+  const std::uint32_t quarter_pi_bits = P::detail::bitsOf(0.785398163397448309616f);
+  long checked = 0;
+  for (std::uint32_t bits = P::detail::kTinyAngleBits; bits < quarter_pi_bits; bits += 7u) {
+    for (const float x : {P::detail::fromBits(bits), -P::detail::fromBits(bits)}) {
+      std::uint32_t q = 99u;
+      const float r = P::detail::reduceHalfPi(x, q);
+      if (P::detail::bitsOf(r) != P::detail::bitsOf(x) || q != 0u) {
+        FAIL(StringFromFormat("x = %.9g: r = %.9g, quadrant %u", static_cast<double>(x),
+                              static_cast<double>(r), static_cast<unsigned>(q)).asCharString());
+      }
+      ++checked;
+    }
+  }
+  CHECK(checked > 1000000L);
+  for (long i = 1; i <= 100000; ++i) {
+    const double xd = 0.785398163397448309616 * (1.0 + 1e-6) + 0.7 * static_cast<double>(i) / 100000.0;
+    const auto x = static_cast<float>(xd);
+    std::uint32_t q = 99u;
+    const float r = P::detail::reduceHalfPi(x, q);
+    if (q != 1u || !(std::fabs(static_cast<double>(r) - (static_cast<double>(x) - 1.57079632679489661923)) < 1e-6)) {
+      FAIL(StringFromFormat("x = %.9g: r = %.9g, quadrant %u", static_cast<double>(x),
+                            static_cast<double>(r), static_cast<unsigned>(q)).asCharString());
+    }
+  }
+}
+
 TEST(PortableMath, SignedPowPairIsBitIdenticalToTwoCalls) {
   const float exps[] = {15.0f / 13.0f, 13.0f / 11.0f, 11.0f / 9.0f, 17.0f / 15.0f, 0.05f, 1.95f};
   auto same = [](float u, float v) { return P::detail::bitsOf(u) == P::detail::bitsOf(v); };

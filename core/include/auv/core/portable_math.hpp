@@ -106,6 +106,11 @@ inline float cosPoly(float r) {
          0.5f * z + 1.0f;
 }
 
+/// |x| below this (0.77734375, under pi/4 by 0.008) rounds x * 2/pi to k = 0 in the reduction
+/// below, which then gives r = x exactly and quadrant 0: the angles of the step (pitch, most
+/// headings) take that result without the reduction's arithmetic.
+inline constexpr std::uint32_t kQuarterTurnBits = 0x3F470000u;
+
 /// Range reduction x = k pi/2 + r; returns r and the quadrant k mod 4. k is the float rounding
 /// of x * 2/pi, so |r| may exceed pi/4 by |x| 2^-24; r is clamped to pi/4 + 1/32 so that a
 /// huge argument still gives a bounded result.
@@ -117,6 +122,10 @@ inline float reduceHalfPi(float x, std::uint32_t& quadrant) {
   constexpr float kC3 = 7.54978995489188216e-8f;
   constexpr float kLimit = 0.785398163397448309616f + 0.03125f;
   constexpr float kShift = 12582912.0f;  // 1.5 * 2^23
+  if (magnitudeBits(x) < kQuarterTurnBits) {  // k = 0, r = x exactly
+    quadrant = 0;
+    return x;
+  }
   if (magnitudeBits(x) < 0x46000000u) {  // |x| < 8192 = 2^13
     // Every heading, pitch and helix phase a mission has: k fits an int (its low bits are the
     // quadrant) and |r| <= pi/4 + 2^-11, inside the clamp below. The same bits as the general path.
@@ -223,6 +232,13 @@ inline float cos(float x) {
 
 /// s = sin(x) and c = cos(x), bit for bit, with one range reduction for both.
 inline void sinCos(float x, float& s, float& c) {
+  // Within a quarter turn (tiny angles and zeros included: the polynomials return them as the
+  // tiny-angle branch below does) quadrant 0's results, without the quadrant's selections.
+  if (detail::magnitudeBits(x) < detail::kQuarterTurnBits) {
+    s = detail::sinPoly(x);
+    c = detail::cosPoly(x);
+    return;
+  }
   if (!detail::isFinite(x)) {
     s = std::numeric_limits<float>::quiet_NaN();
     c = s;

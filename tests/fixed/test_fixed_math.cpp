@@ -152,6 +152,36 @@ TEST(FixedTanh, WithinOneLsbAndSaturatesToPlusMinusOne) {
   CHECK(M::tanh(-Q::fromDouble(0.3)) == -M::tanh(Q::fromDouble(0.3)));
 }
 
+// Below the polynomial's identity end tanh returns x itself; the polynomial would give the same
+// bits there (tanhIdentityEnd() is found by evaluating it), and above it tanh is the
+// polynomial up to 0.625. Every input of |x| < 0.625, both signs, in Q16.16 and Q12.20.
+template <int F>
+void checkTanhIsItsPolynomial() {
+  using QF = Fixed<F>;
+  constexpr uint32_t end = auv::fixed_detail::tanhIdentityEnd<F>();
+  CHECK(end > (uint32_t{1} << (F - 8)));  // above 1/256: the shortcut is not empty
+  long differs = 0;
+  for (uint32_t a = 0; a < (uint32_t{5} << (F - 3)); ++a) {
+    const int32_t poly = auv::fixed_detail::tanhSmallRaw<F>(a);
+    if (a < end) CHECK(poly == static_cast<int32_t>(a));
+    if (poly != static_cast<int32_t>(a)) ++differs;
+    const int32_t r = static_cast<int32_t>(a);
+    if (auv::Math<QF>::tanh(QF::fromRaw(r)).raw() != poly || auv::Math<QF>::tanh(QF::fromRaw(-r)).raw() != -poly) {
+      FAIL(StringFromFormat("F = %d, raw %d: tanh %d, polynomial %d", F, static_cast<int>(r),
+                            static_cast<int>(auv::Math<QF>::tanh(QF::fromRaw(r)).raw()),
+                            static_cast<int>(poly)).asCharString());
+    }
+  }
+  CHECK(differs > 0);
+  CHECK(auv::fixed_detail::tanhSmallRaw<F>(end) != static_cast<int32_t>(end));
+}
+
+TEST(FixedTanh, ReturnsItsArgumentExactlyWhereThePolynomialRoundsToIt) {
+  CHECK_EQUAL(1861U, auv::fixed_detail::tanhIdentityEnd<16>());  // 0.0284, as the header says
+  checkTanhIsItsPolynomial<16>();
+  checkTanhIsItsPolynomial<20>();
+}
+
 TEST_GROUP(FixedExp){};
 
 TEST(FixedExp, WithinStatedBoundAndSaturates) {

@@ -213,6 +213,51 @@ constexpr int32_t exp2ToRaw(int64_t y_q32) {
   return static_cast<int32_t>((q + (uint32_t{1} << (s - 3))) >> (s - 2));
 }
 
+/// A coefficient c, |c| < 1, in Q1.31 rounded to nearest (compile-time use).
+constexpr int32_t constQ31(double c) {
+  return static_cast<int32_t>(c < 0.0 ? -static_cast<int64_t>(constScaled(-c, 31))
+                                      : static_cast<int64_t>(constScaled(c, 31)));
+}
+
+/// tanhSmallRaw()'s polynomial P, top power first, in Q1.31 (computed once, at compile time:
+/// tanhIdentityEnd() evaluates the polynomial thousands of times there).
+struct TanhPolyQ31 {
+  int32_t p[5];
+};
+inline constexpr TanhPolyQ31 kTanhQ31 = {{constQ31(-5.70498872745e-3), constQ31(2.06390887954e-2),
+                                          constQ31(-5.37397155531e-2), constQ31(1.33314422036e-1),
+                                          constQ31(-3.33332819422e-1)}};
+
+/// tanh(a 2^-F) for a raw magnitude a below 0.625 (a < 5 2^(F-3)), F <= 20, as a raw Q.F
+/// value, rounded: a + a z P(z) with z = a^2 and P of degree 4 (the Cephes tanhf coefficients,
+/// relative error about 1e-8 there) in Q1.31, z in Q0.32, no division.
+template <int F>
+constexpr int32_t tanhSmallRaw(uint32_t a) {
+  static_assert(F <= 20, "tanhSmallRaw: the polynomial's error is under 0.01 LSB up to F = 20 only");
+  const auto a31 = static_cast<int32_t>(a << (31 - F));  // |x| in Q1.31, < 0.625
+  // z = x^2 in Q0.32, below 0.391: a non-negative int32, so each Horner step is a product's
+  // high word (mulFracS).
+  const auto z = static_cast<int32_t>((mulWide(a31, a31) + (int64_t{1} << 29)) >> 30);
+  int32_t p = kTanhQ31.p[0];
+  p = kTanhQ31.p[1] + mulFracS(z, p);
+  p = kTanhQ31.p[2] + mulFracS(z, p);
+  p = kTanhQ31.p[3] + mulFracS(z, p);
+  p = kTanhQ31.p[4] + mulFracS(z, p);
+  const int32_t t31 = a31 + mulQ31(mulFracS(z, a31), p);  // tanh|x| in Q1.31, >= 0
+  return static_cast<int32_t>((t31 + (int32_t{1} << (30 - F))) >> (31 - F));
+}
+
+/// The smallest raw magnitude a at which tanhSmallRaw<F>(a) differs from a: below it tanh
+/// rounds to its argument (|x|^3 / 3 is under half an LSB; 1861, 0.0284, in Q16.16). Found at
+/// compile time by evaluating the polynomial itself, so that a shortcut below it gives the
+/// polynomial's bits by construction.
+template <int F>
+constexpr uint32_t tanhIdentityEnd() {
+  uint32_t a = 0;
+  while (a < (uint32_t{5} << (F - 3)) && tanhSmallRaw<F>(a) == static_cast<int32_t>(a)) ++a;
+  return a;
+}
+
 constexpr uint32_t magnitude32(int32_t v) {
   return v < 0 ? 0U - static_cast<uint32_t>(v) : static_cast<uint32_t>(v);
 }

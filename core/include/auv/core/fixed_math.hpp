@@ -62,33 +62,23 @@ struct Math<Fixed<F>> {
   /// tanh(x); exactly +-1 for |x| >= (F + 2) / 2 (9 in Q16.16), where the rounded value is 1.
   /// For |x| < 0.625 (and F <= 20) an odd polynomial, x + x z P(z) with z = x^2 and P of
   /// degree 4 (the Cephes tanhf coefficients, relative error about 1e-8 there), in Q1.31 with
-  /// z in Q0.32: no division. Above, (1 - e^-2|x|) / (1 + e^-2|x|) with e^-2|x| in Q32 and one exact 64-bit
+  /// z in Q0.32: no division (fixed_detail::tanhSmallRaw); where it rounds to x, x. Above, (1 - e^-2|x|) / (1 + e^-2|x|) with e^-2|x| in Q32 and one exact 64-bit
   /// division by 32-bit ones (fixed_detail::divideWide()).
   /// Bound (Q16.16): |tanh(x) - std::tanh(x)| <= 1 LSB for every input (measured 0.5000 LSB
   /// on every input in [-12, 12]).
   static constexpr T tanh(T x) {
     const uint64_t a = fixed_detail::magnitude32(x.raw());
-    if (a >= (uint64_t{F + 2} << (F - 1))) return x.raw() < 0 ? -T(1) : T(1);
     // The polynomial's own error (about 6e-9 absolute) is under 0.01 LSB only up to F = 20.
     if constexpr (F <= 20) {
+      // Where the polynomial rounds to x itself (|x| < 0.0284 in Q16.16: a sliding variable
+      // near the surface, the law's common case), x without it: the same bits.
+      constexpr uint32_t kIdentityEnd = fixed_detail::tanhIdentityEnd<F>();
+      if (a < kIdentityEnd) return x;
+    }
+    if (a >= (uint64_t{F + 2} << (F - 1))) return x.raw() < 0 ? -T(1) : T(1);
+    if constexpr (F <= 20) {
       if (a < (uint64_t{5} << (F - 3))) {  // |x| < 0.625
-        using fixed_detail::mulQ31;
-        constexpr auto q31 = [](double c) {  // a coefficient of magnitude < 1 in Q1.31
-          return static_cast<int32_t>(c < 0.0 ? -static_cast<int64_t>(fixed_detail::constScaled(-c, 31))
-                                              : static_cast<int64_t>(fixed_detail::constScaled(c, 31)));
-        };
-        using fixed_detail::mulFracS;
-        const auto a31 = static_cast<int32_t>(a << (31 - F));  // |x| in Q1.31, < 0.625
-        // z = x^2 in Q0.32, below 0.391: a non-negative int32, so each Horner step is a
-        // product's high word (mulFracS).
-        const auto z = static_cast<int32_t>((fixed_detail::mulWide(a31, a31) + (int64_t{1} << 29)) >> 30);
-        int32_t p = q31(-5.70498872745e-3);
-        p = q31(2.06390887954e-2) + mulFracS(z, p);
-        p = q31(-5.37397155531e-2) + mulFracS(z, p);
-        p = q31(1.33314422036e-1) + mulFracS(z, p);
-        p = q31(-3.33332819422e-1) + mulFracS(z, p);
-        const int32_t t31 = a31 + mulQ31(mulFracS(z, a31), p);  // tanh|x| in Q1.31, >= 0
-        const auto t = static_cast<int32_t>((t31 + (int32_t{1} << (30 - F))) >> (31 - F));
+        const int32_t t = fixed_detail::tanhSmallRaw<F>(static_cast<uint32_t>(a));
         return T::fromRaw(x.raw() < 0 ? -t : t);
       }
     }

@@ -62,8 +62,9 @@ struct Math<Fixed<F>> {
   /// tanh(x); exactly +-1 for |x| >= (F + 2) / 2 (9 in Q16.16), where the rounded value is 1.
   /// For |x| < 0.625 (and F <= 20) an odd polynomial, x + x z P(z) with z = x^2 and P of
   /// degree 4 (the Cephes tanhf coefficients, relative error about 1e-8 there), in Q1.31 with
-  /// z in Q0.32: no division (fixed_detail::tanhSmallRaw); where it rounds to x, x. Above, (1 - e^-2|x|) / (1 + e^-2|x|) with e^-2|x| in Q32 and one exact 64-bit
-  /// division by 32-bit ones (fixed_detail::divideWide()).
+  /// z in Q0.32: no division (fixed_detail::tanhSmallRaw); x itself where that rounds to x.
+  /// Above, (1 - e^-2|x|) / (1 + e^-2|x|) with e^-2|x| in Q32 and one exact 64-bit division by
+  /// 32-bit ones (fixed_detail::divideWide()).
   /// Bound (Q16.16): |tanh(x) - std::tanh(x)| <= 1 LSB for every input (measured 0.5000 LSB
   /// on every input in [-12, 12]).
   static constexpr T tanh(T x) {

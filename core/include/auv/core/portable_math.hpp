@@ -107,8 +107,9 @@ inline float cosPoly(float r) {
 }
 
 /// |x| below this (0.77734375, under pi/4 by 0.008) rounds x * 2/pi to k = 0 in the reduction
-/// below, which then gives r = x exactly and quadrant 0: the angles of the step (pitch, most
-/// headings) take that result without the reduction's arithmetic.
+/// below, which then gives r = x exactly and quadrant 0: the step's small angles (the pitch;
+/// the heading and the helix's phase while they are small) take that result without the
+/// reduction's arithmetic.
 inline constexpr std::uint32_t kQuarterTurnBits = 0x3F470000u;
 
 /// Range reduction x = k pi/2 + r; returns r and the quadrant k mod 4. k is the float rounding

@@ -15,10 +15,10 @@ covers are listed as "?".
 --parts folds the bench's recorded case (step.sequence, intervals 1..2001 of firmware/bench: the
 frame that completes a sample through the three ThrCmd frames pushed) into the parts of issue
 10's table instead (tools/lib/step_parts.py says how), as a markdown table beside the issue's
-"today" and "floor" columns for that target (none: without them). --json FILE also writes the table's figures as JSON, for tools/plot-step-parts.py.
---max-unattributed N exits 1
-if more than N instructions per step belong to no part (a renamed function that no pattern
-names any more); --verbose lists on stderr the functions behind each part. Exit 2 on bad input.
+"today" and "floor" columns for that target (none: without them); --json FILE also writes the
+table's figures as JSON, for tools/plot-step-parts.py. --max-unattributed N exits 1 if more
+than N instructions per step belong to no part (a renamed function that no pattern names any
+more); --verbose lists on stderr the functions behind each part. Exit 2 on bad input.
 """
 import argparse
 import bisect

@@ -17,6 +17,7 @@ are not numbers) or when the picture cannot be written.
 """
 import argparse
 import json
+import math
 import os
 import sys
 
@@ -33,7 +34,7 @@ def figure(v, what):
     if isinstance(v, bool):
         raise ValueError("%s: %r is not a number" % (what, v))
     if isinstance(v, (int, float)):
-        if v != v or v < 0 or v in (float("inf"),):
+        if not math.isfinite(v) or v < 0:
             raise ValueError("%s: %r is not a count" % (what, v))
         return float(v), False
     if isinstance(v, str) and v.startswith("~"):

@@ -161,21 +161,27 @@ def attribute(elf, syms, counts):
     return per_part, why, helpers
 
 
+def figures(per_part, per):
+    """Instructions per step (per: the profiled intervals): each part's, in PARTS' order, the
+    unattributed ones and the total, unrounded (table() and summary() both show these)."""
+    return ([per_part.get(k, 0) / per for k in range(len(PARTS))], per_part.get(None, 0) / per,
+            sum(per_part.values()) / per)
+
+
 def table(per_part, per, target):
     """The markdown table, instructions per step (per: the profiled intervals); with issue 10's
     columns when target is one of ISSUE's keys."""
     issue = ISSUE.get(target)
+    nows, unattributed, total = figures(per_part, per)
     lines = ["| part | issue 10: today | issue 10: floor | now |", "|---|---:|---:|---:|"] if issue \
         else ["| part | now |", "|---|---:|"]
     for k, (name, _) in enumerate(PARTS):
-        now = per_part.get(k, 0) / per
+        now = nows[k]
         if issue:
             t, fl = issue["today"][k], issue["floor"][k]
             lines.append(f"| {name} | {'-' if t is None else t} | {'-' if fl is None else fl} | {now:.0f} |")
         else:
             lines.append(f"| {name} | {now:.0f} |")
-    unattributed = per_part.get(None, 0) / per
-    total = sum(per_part.values()) / per
     if issue:
         lines.append(f"| unattributed | - | - | {unattributed:.0f} |")
         lines.append(f"| **total** | **{issue['total'][0]}** | **{issue['total'][1]}** | **{total:.0f}** |")
@@ -192,13 +198,10 @@ def summary(per_part, per, target):
     (None where the issue has no figure, or for a target it has no columns for); a "~"
     figure is kept as the issue's string."""
     issue = ISSUE.get(target)
-    rows = []
-    for k, (name, _) in enumerate(PARTS):
-        rows.append({"name": name,
-                     "today": issue["today"][k] if issue else None,
-                     "floor": issue["floor"][k] if issue else None,
-                     "now": round(per_part.get(k, 0) / per, 1)})
-    return {"target": target, "parts": rows,
-            "unattributed": round(per_part.get(None, 0) / per, 1),
-            "total": round(sum(per_part.values()) / per, 1),
-            "issue_total": list(issue["total"]) if issue else None}
+    nows, unattributed, total = figures(per_part, per)
+    rows = [{"name": name,
+             "today": issue["today"][k] if issue else None,
+             "floor": issue["floor"][k] if issue else None,
+             "now": round(nows[k], 1)} for k, (name, _) in enumerate(PARTS)]
+    return {"target": target, "parts": rows, "unattributed": round(unattributed, 1),
+            "total": round(total, 1), "issue_total": list(issue["total"]) if issue else None}

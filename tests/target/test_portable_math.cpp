@@ -131,6 +131,38 @@ TEST(PortableMath, TanhWithinBoundAndExactlyOneAtTheClamp) {
   }
 }
 
+// Below 2^-5 tanh takes the polynomial's first three coefficients, and below 2^-12 returns x:
+// both must be the whole polynomial's bits. Every float of the short range is checked, and
+// every 13th below it down to 2^-40 (below 2^-42 the polynomial's x^3 underflows: there, and
+// for the subnormals, tanh must return x without raising FE_UNDERFLOW, which the test's IEEE754
+// plugin reports). A range end one binade wider, or a changed coefficient, fails here.
+TEST(PortableMath, TanhIsItsWholePolynomialWhereItShortensIt) {
+  auto same = [](float u, float v) { return P::detail::bitsOf(u) == P::detail::bitsOf(v); };
+  auto check = [&](std::uint32_t bits) {
+    const float x = P::detail::fromBits(bits);
+    if (!same(P::tanh(x), P::detail::tanhPoly(x)) || !same(P::tanh(-x), P::detail::tanhPoly(-x))) {
+      FAIL(StringFromFormat("x = %.9g: tanh %.9g, polynomial %.9g", static_cast<double>(x),
+                            static_cast<double>(P::tanh(x)),
+                            static_cast<double>(P::detail::tanhPoly(x))).asCharString());
+    }
+  };
+  const std::uint32_t two_to_minus_40 = 0x2B800000u;
+  for (std::uint32_t bits = two_to_minus_40; bits < P::detail::kTanhIdentityEndBits; bits += 13u) check(bits);
+  for (std::uint32_t bits = P::detail::kTanhIdentityEndBits; bits < P::detail::kTanhShortEndBits; ++bits) {
+    check(bits);
+  }
+  // Past the short range, up to the polynomial's end, the whole polynomial itself.
+  for (std::uint32_t bits = P::detail::kTanhShortEndBits; bits < P::detail::kTanhPolyEndBits; bits += 101u) {
+    check(bits);
+  }
+  for (std::uint32_t bits = 1u; bits < two_to_minus_40; bits = bits * 3u + 1u) {
+    const float x = P::detail::fromBits(bits);
+    CHECK(same(P::tanh(x), x));
+    CHECK(same(P::tanh(-x), -x));
+  }
+  CHECK(same(P::tanh(-0.0f), -0.0f));
+}
+
 TEST(PortableMath, Log2WithinBound) {
   auto bounded = [](double lo, double hi) {
     Worst w;

@@ -12,7 +12,8 @@
 //
 // Algorithms: Cody-Waite range reduction with a three-part pi/2 (sin, cos) or ln 2 (exp), then
 // Cephes' single-precision minimax polynomials (Moshier, "Methods and Programs for Mathematical
-// Functions", 1989). tanh is a polynomial below 0.625 and 1 - 2 / (exp(2|x|) + 1) above. exp2
+// Functions", 1989). tanh is a polynomial below 0.625 (its first three coefficients below 2^-5,
+// the same bits; x itself below 2^-12) and 1 - 2 / (exp(2|x|) + 1) above. exp2
 // splits off eighths (a table of 2^(j/8)) and takes 2^f, |f| <= 1/16, from its Taylor polynomial
 // to f^4; log2 takes ln m = 2 atanh((m - 1)/(m + 1)) to s^7 (one division, four terms): both are
 // short because the control step spends most of its law on them (docs/timing.md).
@@ -209,6 +210,32 @@ inline float log2Normal(std::uint32_t u, std::int32_t e0) {
   return static_cast<float>(e) + ln_m * kLog2e;
 }
 
+/// tanh below 0.625: Cephes tanhf's odd polynomial, x + x z (c0 + c1 z + ... + c4 z^2), z = x^2.
+inline constexpr std::uint32_t kTanhPolyEndBits = 0x3F200000u;  // 0.625
+
+inline float tanhPoly(float x) {
+  const float z = x * x;
+  return ((((-5.70498872745e-3f * z + 2.06390887954e-2f) * z - 5.37397155531e-2f) * z +
+           1.33314422036e-1f) * z - 3.33332819422e-1f) * z * x + x;
+}
+
+/// Below 2^-5 the polynomial's last two terms are about 1e-14 x, and its first three
+/// coefficients give the same bits. Not a bound that proves it (the shorter Horner sums round
+/// differently, and now and then that moves the result): checked on every float from
+/// kTanhIdentityEndBits up to this end by tests/target/test_portable_math.cpp. The first float
+/// where they differ is 0.0353734; 2^-5 is a compare with an immediate on the M4F.
+inline constexpr std::uint32_t kTanhShortEndBits = 0x3D000000u;  // 2^-5
+
+inline float tanhPolyShort(float x) {
+  const float z = x * x;
+  return ((-5.37397155531e-2f * z + 1.33314422036e-1f) * z - 3.33332819422e-1f) * z * x + x;
+}
+
+/// Below 2^-12, x^3 / 3 is under a third of an ulp of x, and the polynomial rounds to x (the
+/// first float where it does not is 3.5e-4). Returned directly: for |x| below 2^-63, x * x
+/// would underflow and raise FE_UNDERFLOW.
+inline constexpr std::uint32_t kTanhIdentityEndBits = 0x39800000u;  // 2^-12
+
 }  // namespace detail
 
 /// sin(x), radians. See the file comment for the error bound.
@@ -303,14 +330,15 @@ inline float log2(float x) {
 
 /// tanh(x). See the file comment.
 inline float tanh(float x) {
-  // The range tests on |x|'s bits (magnitudeBits): one integer compare each.
+  // The range tests on |x|'s bits (magnitudeBits): one integer compare each. The short
+  // polynomial's range first: the law's surfaces are there in most steps.
   const std::uint32_t u = detail::magnitudeBits(x);
   const std::uint32_t sign = detail::bitsOf(x) & 0x80000000u;
-  if (u < 0x3F200000u) {  // |x| < 0.625
-    const float z = x * x;
-    return ((((-5.70498872745e-3f * z + 2.06390887954e-2f) * z - 5.37397155531e-2f) * z +
-             1.33314422036e-1f) * z - 3.33332819422e-1f) * z * x + x;
+  if (u < detail::kTanhShortEndBits) {
+    if (u < detail::kTanhIdentityEndBits) return x;
+    return detail::tanhPolyShort(x);
   }
+  if (u < detail::kTanhPolyEndBits) return detail::tanhPoly(x);
   if (u >= 0x41100000u) {                // |x| >= 9, infinite or NaN
     if (u > 0x7F800000u) return x;       // NaN
     return detail::fromBits(sign | 0x3F800000u);  // +-1

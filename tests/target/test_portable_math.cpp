@@ -135,7 +135,8 @@ TEST(PortableMath, TanhWithinBoundAndExactlyOneAtTheClamp) {
 // both must be the whole polynomial's bits. Every float of the short range is checked, and
 // every 13th below it down to 2^-40 (below 2^-42 the polynomial's x^3 underflows: there, and
 // for the subnormals, tanh must return x without raising FE_UNDERFLOW, which the test's IEEE754
-// plugin reports). A range end one binade wider, or a changed coefficient, fails here.
+// plugin reports). A range end one binade wider, a changed coefficient, or the identity range
+// left to the polynomial (through the plugin) fails here.
 TEST(PortableMath, TanhIsItsWholePolynomialWhereItShortensIt) {
   auto same = [](float u, float v) { return P::detail::bitsOf(u) == P::detail::bitsOf(v); };
   auto check = [&](std::uint32_t bits) {

@@ -210,7 +210,7 @@ inline float log2Normal(std::uint32_t u, std::int32_t e0) {
   return static_cast<float>(e) + ln_m * kLog2e;
 }
 
-/// tanh below 0.625: Cephes tanhf's odd polynomial, x + x z (c0 + c1 z + ... + c4 z^2), z = x^2.
+/// tanh below 0.625: Cephes tanhf's odd polynomial, x + x z (c0 + c1 z + ... + c4 z^4), z = x^2.
 inline constexpr std::uint32_t kTanhPolyEndBits = 0x3F200000u;  // 0.625
 
 inline float tanhPoly(float x) {
@@ -232,8 +232,8 @@ inline float tanhPolyShort(float x) {
 }
 
 /// Below 2^-12, x^3 / 3 is under a third of an ulp of x, and the polynomial rounds to x (the
-/// first float where it does not is 3.5e-4). Returned directly: for |x| below 2^-63, x * x
-/// would underflow and raise FE_UNDERFLOW.
+/// first float where it does not is 3.5e-4). Returned directly: for |x| below 2^-42 the
+/// polynomial's x^3 would underflow and raise FE_UNDERFLOW.
 inline constexpr std::uint32_t kTanhIdentityEndBits = 0x39800000u;  // 2^-12
 
 }  // namespace detail

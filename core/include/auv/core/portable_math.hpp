@@ -212,11 +212,15 @@ inline float log2Normal(std::uint32_t u, std::int32_t e0) {
 
 /// tanh below 0.625: Cephes tanhf's odd polynomial, x + x z (c0 + c1 z + ... + c4 z^4), z = x^2.
 inline constexpr std::uint32_t kTanhPolyEndBits = 0x3F200000u;  // 0.625
+inline constexpr float kTanhC0 = -3.33332819422e-1f;
+inline constexpr float kTanhC1 = 1.33314422036e-1f;
+inline constexpr float kTanhC2 = -5.37397155531e-2f;
+inline constexpr float kTanhC3 = 2.06390887954e-2f;
+inline constexpr float kTanhC4 = -5.70498872745e-3f;
 
 inline float tanhPoly(float x) {
   const float z = x * x;
-  return ((((-5.70498872745e-3f * z + 2.06390887954e-2f) * z - 5.37397155531e-2f) * z +
-           1.33314422036e-1f) * z - 3.33332819422e-1f) * z * x + x;
+  return ((((kTanhC4 * z + kTanhC3) * z + kTanhC2) * z + kTanhC1) * z + kTanhC0) * z * x + x;
 }
 
 /// Below 2^-5 the polynomial's last two terms are about 1e-14 x, and its first three
@@ -226,9 +230,10 @@ inline float tanhPoly(float x) {
 /// where they differ is 0.0353734; 2^-5 is a compare with an immediate on the M4F.
 inline constexpr std::uint32_t kTanhShortEndBits = 0x3D000000u;  // 2^-5
 
+/// tanhPoly() without its c3 and c4 terms (the same Horner order from c2 down).
 inline float tanhPolyShort(float x) {
   const float z = x * x;
-  return ((-5.37397155531e-2f * z + 1.33314422036e-1f) * z - 3.33332819422e-1f) * z * x + x;
+  return ((kTanhC2 * z + kTanhC1) * z + kTanhC0) * z * x + x;
 }
 
 /// Below 2^-12, x^3 / 3 is under a third of an ulp of x, and the polynomial rounds to x (the
